@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.22)
+project(visatec VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+# Executables in <build>/bin, libraries in <build>/lib, so tools find plugins and
+# shared libraries the same way in the build tree and after install.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
+
+option(VISATEC_BUILD_TESTS "Build the Catch2 tests" ON)
+option(VISATEC_BUILD_BENCHMARKS "Build visatec-bench (Google Benchmark)" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(VisatecDependencies)
+include(VisatecHelpers)
+
+add_subdirectory(engine)
+add_subdirectory(robot)
+add_subdirectory(sim)
+add_subdirectory(nodes)
+add_subdirectory(tools)
+
+if(VISATEC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(VisatecInstall)

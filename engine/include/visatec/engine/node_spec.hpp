@@ -1,0 +1,104 @@
+#pragma once
+// NodeSpec: the static contract of a node type (MediaPipe's calculator contract,
+// Drake's declared ports): typed inputs and outputs, typed parameters with
+// defaults, ranges and docs, and whether process() may run concurrently.
+// The engine checks a whole graph against these contracts before anything runs.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "visatec/engine/params.hpp"
+#include "visatec/engine/value.hpp"
+
+namespace visatec {
+
+class Node;
+
+struct PortSpec {
+  std::string name;
+  std::string type;  // a registered type name, or kAnyType
+  std::string doc;
+  bool optional = false;  // inputs only: the graph may leave it unconnected
+};
+
+enum class NodeKind { Source, Transform, Sink };
+const char* to_string(NodeKind kind);
+
+class NodeSpec {
+ public:
+  using Factory = std::function<std::unique_ptr<Node>()>;
+
+  NodeSpec() = default;
+  NodeSpec(std::string type, std::string doc) : type_(std::move(type)), doc_(std::move(doc)) {}
+
+  template <class T>
+  NodeSpec& input(std::string name, std::string doc) {
+    return add_input(std::move(name), TypeName<T>::value, std::move(doc), false);
+  }
+  template <class T>
+  NodeSpec& optional_input(std::string name, std::string doc) {
+    return add_input(std::move(name), TypeName<T>::value, std::move(doc), true);
+  }
+  NodeSpec& any_input(std::string name, std::string doc) {
+    return add_input(std::move(name), kAnyType, std::move(doc), false);
+  }
+  template <class T>
+  NodeSpec& output(std::string name, std::string doc) {
+    return add_output(std::move(name), TypeName<T>::value, std::move(doc));
+  }
+  NodeSpec& add_input(std::string name, std::string type, std::string doc, bool optional);
+  NodeSpec& add_output(std::string name, std::string type, std::string doc);
+
+  // Parameters; the type follows the default. range() and choices() refine the
+  // parameter declared last.
+  NodeSpec& param(std::string name, bool default_value, std::string doc);
+  NodeSpec& param(std::string name, int default_value, std::string doc);
+  NodeSpec& param(std::string name, std::int64_t default_value, std::string doc);
+  NodeSpec& param(std::string name, double default_value, std::string doc);
+  NodeSpec& param(std::string name, const char* default_value, std::string doc);
+  NodeSpec& param(std::string name, std::string default_value, std::string doc);
+  NodeSpec& param(std::string name, std::vector<double> default_value, std::string doc);
+  NodeSpec& required_param(std::string name, ParamType type, std::string doc);
+  NodeSpec& range(double minimum, double maximum);
+  NodeSpec& minimum(double minimum);
+  NodeSpec& choices(std::vector<std::string> allowed);
+
+  // process() is safe to call from several threads at once for different ticks.
+  NodeSpec& concurrent(bool yes = true) {
+    concurrent_ = yes;
+    return *this;
+  }
+  NodeSpec& factory(Factory make) {
+    factory_ = std::move(make);
+    return *this;
+  }
+
+  const std::string& type() const { return type_; }
+  const std::string& doc() const { return doc_; }
+  const std::vector<PortSpec>& inputs() const { return inputs_; }
+  const std::vector<PortSpec>& outputs() const { return outputs_; }
+  const std::vector<ParamSpec>& params() const { return params_; }
+  bool is_concurrent() const { return concurrent_; }
+  NodeKind kind() const;
+  const Factory& make() const { return factory_; }
+
+  const PortSpec* find_input(std::string_view name) const;
+  const PortSpec* find_output(std::string_view name) const;
+  const ParamSpec* find_param(std::string_view name) const;
+  int input_index(std::string_view name) const;   // -1 when absent
+  int output_index(std::string_view name) const;  // -1 when absent
+
+ private:
+  NodeSpec& add_param(std::string name, ParamType type, std::optional<ParamValue> def, std::string doc);
+
+  std::string type_;
+  std::string doc_;
+  std::vector<PortSpec> inputs_;
+  std::vector<PortSpec> outputs_;
+  std::vector<ParamSpec> params_;
+  bool concurrent_ = false;
+  Factory factory_;
+};
+
+}  // namespace visatec

@@ -1,0 +1,56 @@
+#include "visatec/engine/formats/camera_model.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace visatec {
+
+CameraModel CameraModel::from_fov(int width, int height, double horizontal_fov) {
+  CameraModel m;
+  m.width = width;
+  m.height = height;
+  const double f = (width / 2.0) / std::tan(horizontal_fov / 2.0);
+  m.camera_matrix = cv::Matx33d(f, 0, (width - 1) / 2.0, 0, f, (height - 1) / 2.0, 0, 0, 1);
+  return m;
+}
+
+cv::Point2d CameraModel::project(const Eigen::Vector3d& p) const {
+  return {fx() * p.x() / p.z() + cx(), fy() * p.y() / p.z() + cy()};
+}
+
+CameraModel CameraModel::read(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) throw std::runtime_error(file.string() + ": camera file does not exist");
+  cv::FileStorage fs;
+  try {
+    fs.open(file.string(), cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(file.string() + ": not an OpenCV calibration file: " + e.what());
+  }
+  if (!fs.isOpened()) throw std::runtime_error(file.string() + ": cannot open camera file");
+  CameraModel m;
+  cv::Mat K, D;
+  fs["camera_matrix"] >> K;
+  fs["distortion_coefficients"] >> D;
+  fs["image_width"] >> m.width;
+  fs["image_height"] >> m.height;
+  if (K.rows != 3 || K.cols != 3) throw std::runtime_error(file.string() + ": camera_matrix must be 3x3");
+  if (m.width <= 0 || m.height <= 0)
+    throw std::runtime_error(file.string() + ": image_width and image_height must be positive");
+  K.convertTo(K, CV_64F);
+  m.camera_matrix = cv::Matx33d(K);
+  if (!D.empty()) {
+    D.convertTo(D, CV_64F);
+    m.distortion.assign(D.begin<double>(), D.end<double>());
+  }
+  return m;
+}
+
+void CameraModel::write(const std::filesystem::path& file) const {
+  cv::FileStorage fs(file.string(), cv::FileStorage::WRITE);
+  if (!fs.isOpened()) throw std::runtime_error(file.string() + ": cannot write camera file");
+  fs << "image_width" << width << "image_height" << height;
+  fs << "camera_matrix" << cv::Mat(camera_matrix);
+  fs << "distortion_coefficients" << cv::Mat(distortion.empty() ? std::vector<double>(5, 0.0) : distortion).t();
+}
+
+}  // namespace visatec

@@ -1,0 +1,108 @@
+#include "visatec/engine/node_spec.hpp"
+
+#include <stdexcept>
+
+namespace visatec {
+
+const char* to_string(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::Source: return "source";
+    case NodeKind::Transform: return "transform";
+    case NodeKind::Sink: return "sink";
+  }
+  return "?";
+}
+
+NodeSpec& NodeSpec::add_input(std::string name, std::string type, std::string doc, bool optional) {
+  inputs_.push_back(PortSpec{std::move(name), std::move(type), std::move(doc), optional});
+  return *this;
+}
+
+NodeSpec& NodeSpec::add_output(std::string name, std::string type, std::string doc) {
+  outputs_.push_back(PortSpec{std::move(name), std::move(type), std::move(doc), false});
+  return *this;
+}
+
+NodeSpec& NodeSpec::add_param(std::string name, ParamType type, std::optional<ParamValue> def, std::string doc) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.type = type;
+  p.default_value = std::move(def);
+  p.doc = std::move(doc);
+  params_.push_back(std::move(p));
+  return *this;
+}
+
+NodeSpec& NodeSpec::param(std::string name, bool v, std::string doc) {
+  return add_param(std::move(name), ParamType::Bool, ParamValue(v), std::move(doc));
+}
+NodeSpec& NodeSpec::param(std::string name, int v, std::string doc) {
+  return add_param(std::move(name), ParamType::Int, ParamValue(std::int64_t(v)), std::move(doc));
+}
+NodeSpec& NodeSpec::param(std::string name, std::int64_t v, std::string doc) {
+  return add_param(std::move(name), ParamType::Int, ParamValue(v), std::move(doc));
+}
+NodeSpec& NodeSpec::param(std::string name, double v, std::string doc) {
+  return add_param(std::move(name), ParamType::Float, ParamValue(v), std::move(doc));
+}
+NodeSpec& NodeSpec::param(std::string name, const char* v, std::string doc) {
+  return add_param(std::move(name), ParamType::String, ParamValue(std::string(v)), std::move(doc));
+}
+NodeSpec& NodeSpec::param(std::string name, std::string v, std::string doc) {
+  return add_param(std::move(name), ParamType::String, ParamValue(std::move(v)), std::move(doc));
+}
+NodeSpec& NodeSpec::param(std::string name, std::vector<double> v, std::string doc) {
+  return add_param(std::move(name), ParamType::FloatList, ParamValue(std::move(v)), std::move(doc));
+}
+NodeSpec& NodeSpec::required_param(std::string name, ParamType type, std::string doc) {
+  return add_param(std::move(name), type, std::nullopt, std::move(doc));
+}
+
+NodeSpec& NodeSpec::range(double lo, double hi) {
+  if (params_.empty()) throw std::logic_error("NodeSpec::range() before any param()");
+  params_.back().minimum = lo;
+  params_.back().maximum = hi;
+  return *this;
+}
+NodeSpec& NodeSpec::minimum(double lo) {
+  if (params_.empty()) throw std::logic_error("NodeSpec::minimum() before any param()");
+  params_.back().minimum = lo;
+  return *this;
+}
+NodeSpec& NodeSpec::choices(std::vector<std::string> allowed) {
+  if (params_.empty()) throw std::logic_error("NodeSpec::choices() before any param()");
+  params_.back().choices = std::move(allowed);
+  return *this;
+}
+
+NodeKind NodeSpec::kind() const {
+  if (inputs_.empty()) return NodeKind::Source;
+  if (outputs_.empty()) return NodeKind::Sink;
+  return NodeKind::Transform;
+}
+
+const PortSpec* NodeSpec::find_input(std::string_view name) const {
+  int i = input_index(name);
+  return i < 0 ? nullptr : &inputs_[i];
+}
+const PortSpec* NodeSpec::find_output(std::string_view name) const {
+  int i = output_index(name);
+  return i < 0 ? nullptr : &outputs_[i];
+}
+const ParamSpec* NodeSpec::find_param(std::string_view name) const {
+  for (const auto& p : params_)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+int NodeSpec::input_index(std::string_view name) const {
+  for (std::size_t i = 0; i < inputs_.size(); ++i)
+    if (inputs_[i].name == name) return int(i);
+  return -1;
+}
+int NodeSpec::output_index(std::string_view name) const {
+  for (std::size_t i = 0; i < outputs_.size(); ++i)
+    if (outputs_[i].name == name) return int(i);
+  return -1;
+}
+
+}  // namespace visatec

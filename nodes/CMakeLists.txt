@@ -1,0 +1,15 @@
+# Node libraries. Each keeps its algorithms usable without the engine and adds a
+# register_<area>_nodes(Registry&) function; visatec_builtin_nodes calls them all.
+add_subdirectory(image)
+add_subdirectory(features)
+add_subdirectory(camera)
+add_subdirectory(calib)
+add_subdirectory(robot)
+add_subdirectory(sample_plugin)
+
+visatec_library(visatec_builtin_nodes SOURCES builtin_nodes.cpp
+  PUBLIC_DEPS visatec_engine
+  PRIVATE_DEPS visatec_nodes_image visatec_features visatec_nodes_camera visatec_nodes_calib visatec_nodes_robot)
+target_include_directories(visatec_builtin_nodes PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+install(FILES include/visatec/nodes/builtin_nodes.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/visatec/nodes)

@@ -1,0 +1,20 @@
+#include "visatec/nodes/builtin_nodes.hpp"
+
+#include "visatec/engine/registry.hpp"
+#include "visatec/features/feature_nodes.hpp"
+#include "visatec/nodes/calib_nodes.hpp"
+#include "visatec/nodes/camera_nodes.hpp"
+#include "visatec/nodes/image_nodes.hpp"
+#include "visatec/nodes/robot_nodes.hpp"
+
+namespace visatec {
+
+void register_builtin_nodes(Registry& registry) {
+  register_image_nodes(registry);
+  register_feature_nodes(registry);
+  register_camera_nodes(registry);
+  register_calib_nodes(registry);
+  register_robot_nodes(registry);
+}
+
+}  // namespace visatec

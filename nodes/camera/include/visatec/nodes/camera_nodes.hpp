@@ -1,0 +1,6 @@
+#pragma once
+// Camera nodes: camera.Sim (POV-Ray), camera.Capture (OpenCV VideoCapture).
+namespace visatec {
+class Registry;
+void register_camera_nodes(Registry& registry);
+}  // namespace visatec

@@ -1,0 +1,6 @@
+#include "visatec/engine/registry.hpp"
+#include "visatec/nodes/camera_nodes.hpp"
+
+namespace visatec {
+void register_camera_nodes(Registry& /*registry*/) {}
+}  // namespace visatec

@@ -1,0 +1,1 @@
+# sample plugin (built later)

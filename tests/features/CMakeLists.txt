@@ -1,0 +1,1 @@
+# Tests of the features area; owners add their files and libraries here.

@@ -1,0 +1,1 @@
+# Tests of the robot area; owners add their files and libraries here.

@@ -1,0 +1,24 @@
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"visatec: typed dataflow graphs for robot vision"};
+  app.set_version_flag("--version", std::string("visatec ") + VISATEC_VERSION);
+  app.require_subcommand(1);
+  visatec::cli::CommandResult result;
+  visatec::cli::add_graph_commands(app, result);
+  visatec::cli::add_nodes_command(app, result);
+  visatec::cli::add_trace_commands(app, result);
+  visatec::cli::add_sim_commands(app, result);
+  visatec::cli::add_robot_commands(app, result);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help or the usage error
+    return code == 0 ? 0 : 2;
+  }
+  return result.exit_code;
+}
