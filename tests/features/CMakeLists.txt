@@ -1,1 +1,5 @@
-# Tests of the features area; owners add their files and libraries here.
+file(GLOB FEATURE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(FEATURE_TEST_SOURCES)
+  visatec_test(visatec_features_tests SOURCES ${FEATURE_TEST_SOURCES}
+    LIBS visatec_features visatec_builtin_nodes opencv_imgproc opencv_imgcodecs opencv_calib3d)
+endif()

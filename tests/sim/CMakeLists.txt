@@ -1,1 +1,5 @@
-# Tests of the sim area; owners add their files and libraries here.
+file(GLOB SIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(SIM_TEST_SOURCES)
+  visatec_test(visatec_sim_tests SOURCES ${SIM_TEST_SOURCES}
+    LIBS visatec_sim visatec_nodes_camera visatec_nodes_calib visatec_builtin_nodes opencv_imgproc opencv_imgcodecs opencv_calib3d)
+endif()

@@ -1,1 +1,6 @@
-
+# visatec-bench: every speed goal as a Google Benchmark, each measured beside its
+# baseline in the same run. One file per topic (bench_<topic>.cpp).
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+add_executable(visatec-bench ${BENCH_SOURCES})
+target_link_libraries(visatec-bench PRIVATE benchmark::benchmark_main visatec_engine visatec_builtin_nodes
+  visatec_nodes_image visatec_features TBB::tbb opencv_imgproc opencv_imgcodecs)

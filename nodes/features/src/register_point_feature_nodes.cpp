@@ -1,0 +1,6 @@
+#include "visatec/engine/registry.hpp"
+#include "visatec/features/detail/registration.hpp"
+
+namespace visatec::detail {
+void register_point_feature_nodes(Registry& /*registry*/) {}
+}  // namespace visatec::detail
