@@ -203,6 +203,15 @@ RobotState LineProtocolRobot::state() {
   });
 }
 
+void LineProtocolRobot::ping() {
+  with_session(*this, &LineProtocolRobot::ensure_session, &LineProtocolRobot::close_link, [&] {
+    const auto id = send("PING", {});
+    const Message reply = wait_reply(id, deadline_after(timeouts_.reply_s), "PONG to PING");
+    if (reply.verb != "PONG") fail(ErrorCode::Protocol, "answered PING with " + reply.verb);
+    return last_state_;
+  });
+}
+
 RobotState LineProtocolRobot::stop() {
   return with_session(*this, &LineProtocolRobot::ensure_session, &LineProtocolRobot::close_link, [&] {
     const auto id = send("STOP", {});

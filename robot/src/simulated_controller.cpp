@@ -13,6 +13,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <utility>
 
 namespace visatec::robot {
 
@@ -200,6 +201,7 @@ bool SimulatedController::handle_input(Clock::time_point now) {
       if (!listen_fd_.valid()) deaf_until_hello_ = true;  // a pty cannot hang up: go silent instead
       return true;
     }
+    first_reply_pending_ = true;
     if (!handle_message(message)) return false;
     if (!channel_.is_open()) return true;
   }
@@ -312,15 +314,18 @@ bool SimulatedController::reply_error(std::uint64_t id, ErrorCode code, const st
 
 bool SimulatedController::reply(const Message& message) {
   const bool armed = faults_armed();
+  // Slow and garbage faults hit the first reply to each request (its ACK, say),
+  // so a request is delayed or corrupted once, not once per BEAT.
+  const bool first_reply = std::exchange(first_reply_pending_, false);
   const auto& faults = options_.faults;
   try {
-    if (armed && faults.slow_reply_s > 0) {
+    if (armed && first_reply && faults.slow_reply_s > 0) {
       // Sleep in slices so stop() stays prompt.
       const auto until = Clock::now() + seconds(faults.slow_reply_s);
       while (Clock::now() < until && !stop_requested_) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     if (!channel_.is_open()) return false;
-    if (armed && faults.garbage) {
+    if (armed && first_reply && faults.garbage) {
       // Alternate a binary burst and a plausible line with a wrong checksum.
       static constexpr const char* kGarbage[] = {"\x01\x7f\xfe@@ garbage \xff\n", "DONE 1 1 0 0 0 0 0 0*00\n"};
       channel_.write(kGarbage[garbage_sent_++ % 2], deadline_after(1.0));

@@ -43,6 +43,9 @@ class LineProtocolRobot : public Robot {
 
   // Opens the session now instead of on the first call.
   void connect();
+  // PING/PONG: throws RobotError(Timeout) when the controller does not answer
+  // within the reply timeout.
+  void ping();
   bool connected() const { return channel_.is_open(); }
   int sessions_opened() const { return sessions_opened_; }
   const std::string& link() const { return link_name_; }

@@ -29,8 +29,8 @@ struct ControllerFaults {
   int after_messages = 0;
   bool drop_link = false;        // drop the link on the next message, without executing it
   bool split_frames = false;     // write every reply in 1..3 byte pieces (must be harmless)
-  bool garbage = false;          // send a garbage line before every reply
-  double slow_reply_s = 0;       // wait this long before every reply
+  bool garbage = false;          // send a garbage line before the first reply to each request
+  double slow_reply_s = 0;       // wait this long before the first reply to each request
   bool miss_heartbeat = false;   // stop sending BEAT and PONG
   bool any() const { return drop_link || split_frames || garbage || slow_reply_s > 0 || miss_heartbeat; }
 };
@@ -94,6 +94,7 @@ class SimulatedController {
   bool session_ = false;
   bool deaf_until_hello_ = false;  // pty after a dropped link: ignore all but HELLO
   int garbage_sent_ = 0;
+  bool first_reply_pending_ = false;
   int session_messages_ = 0;
   Clock::time_point last_received_;
   std::unique_ptr<Motion> motion_;
