@@ -1,0 +1,126 @@
+#include <catch2/catch.hpp>
+
+#include "robot_test_support.hpp"
+#include "visatec/engine/registry.hpp"
+#include "visatec/engine/testing/node_harness.hpp"
+#include "visatec/nodes/robot_nodes.hpp"
+
+using namespace visatec;
+using namespace visatec::robot::testing;
+using visatec::testing::NodeHarness;
+
+namespace {
+
+std::map<std::string, ParamValue> sim_params() {
+  return {{"start_pose", std::vector<double>{0, 0, 0.45, 0, 0, 0}},
+          {"workspace_min", std::vector<double>{-0.5, -0.5, 0.1}},
+          {"workspace_max", std::vector<double>{0.5, 0.5, 0.8}},
+          {"max_step_translation", 0.1},
+          {"max_step_rotation", 0.3}};
+}
+
+}  // namespace
+
+TEST_CASE("robot.Robot: holds, moves and reports the state every tick (sim)", "[robot][node]") {
+  Registry registry;
+  register_robot_nodes(registry);
+  NodeHarness node(registry, "robot.Robot", sim_params());
+  node.set_input("command", RobotCommand::hold());  // the feedback seed at tick 0
+  node.process();
+  REQUIRE(node.output<RobotState>("state").wMt.to_array() == test_start().to_array());
+  REQUIRE(node.output<RobotState>("state").sequence == 0);
+
+  node.set_input("command", RobotCommand::move_by(step_x(0.05)));
+  node.process();
+  const auto& moved = node.output<RobotState>("state");
+  REQUIRE(moved.wMt.translation.x() == Approx(0.05));
+  REQUIRE(moved.sequence == 1);
+  REQUIRE_FALSE(moved.last_command_rejected);
+  REQUIRE_FALSE(moved.moving);
+}
+
+TEST_CASE("robot.Robot: a rejected command is reported in the state and the robot holds", "[robot][node][limits]") {
+  Registry registry;
+  register_robot_nodes(registry);
+  NodeHarness node(registry, "robot.Robot", sim_params());
+  node.set_input("command", RobotCommand::move_to(Pose::from_array({0, 0, 0.95, 0, 0, 0})));
+  node.process();
+  const auto& state = node.output<RobotState>("state");
+  REQUIRE(state.last_command_rejected);
+  REQUIRE_THAT(state.message, Catch::Contains("outside the workspace"));
+  REQUIRE(state.wMt.to_array() == test_start().to_array());
+  REQUIRE(state.sequence == 0);
+  // The next good command clears the flag.
+  node.set_input("command", RobotCommand::move_by(step_x(0.01)));
+  node.process();
+  REQUIRE_FALSE(node.output<RobotState>("state").last_command_rejected);
+  REQUIRE(node.output<RobotState>("state").message.empty());
+}
+
+TEST_CASE("robot.Robot: on_reject fail makes a rejected command fail the run", "[robot][node][limits]") {
+  Registry registry;
+  register_robot_nodes(registry);
+  auto params = sim_params();
+  params["on_reject"] = std::string("fail");
+  NodeHarness node(registry, "robot.Robot", params);
+  node.set_input("command", RobotCommand::move_by(step_x(0.5)));
+  REQUIRE_THROWS_WITH(node.process(), Catch::Contains("robot.Robot: move_by failed") && Catch::Contains("translation step"));
+}
+
+TEST_CASE("robot.Robot: bad parameters are clear errors at open", "[robot][node]") {
+  Registry registry;
+  register_robot_nodes(registry);
+  auto params = sim_params();
+  params["start_pose"] = std::vector<double>{0, 0, 0.45};
+  REQUIRE_THROWS_WITH(NodeHarness(registry, "robot.Robot", params), Catch::Contains("start_pose") && Catch::Contains("6"));
+  params = sim_params();
+  params["start_pose"] = std::vector<double>{0, 0, 2.0, 0, 0, 0};
+  REQUIRE_THROWS_WITH(NodeHarness(registry, "robot.Robot", params), Catch::Contains("outside the workspace"));
+  params = sim_params();
+  params["backend"] = std::string("tcp");
+  REQUIRE_THROWS_WITH(NodeHarness(registry, "robot.Robot", params), Catch::Contains("needs a connection"));
+  params = sim_params();
+  params["backend"] = std::string("carrier-pigeon");
+  REQUIRE_THROWS_AS(NodeHarness(registry, "robot.Robot", params), ParamError);
+}
+
+TEST_CASE("robot.Robot: the tcp and serial backends drive a controller", "[robot][node][link]") {
+  const Link link = GENERATE(Link::Tcp, Link::Pty);
+  INFO("link " << to_string(link));
+  ServedController served(link);
+  Registry registry;
+  register_robot_nodes(registry);
+  auto params = sim_params();
+  params["backend"] = std::string(link == Link::Tcp ? "tcp" : "serial");
+  params["connection"] = served.connection;
+  params["reply_timeout"] = 0.3;
+  NodeHarness node(registry, "robot.Robot", params);
+  node.set_input("command", RobotCommand::hold());
+  node.process();
+  REQUIRE(node.output<RobotState>("state").wMt.to_array() == test_start().to_array());
+  node.set_input("command", RobotCommand::move_by(step_x(0.04)));
+  node.process();
+  REQUIRE(node.output<RobotState>("state").wMt.to_array() == served.controller.state().wMt.to_array());
+  REQUIRE(served.controller.executed_motions().size() == 1);
+  // A controller-side rejection is reported like a client-side one.
+  node.set_input("command", RobotCommand::move_by(step_x(0.2)));
+  node.process();
+  REQUIRE(node.output<RobotState>("state").last_command_rejected);
+  REQUIRE(served.controller.executed_motions().size() == 1);
+}
+
+TEST_CASE("robot.Robot: a dead link fails the tick with the link named", "[robot][node][link]") {
+  int port = 0;
+  {
+    robot::SimulatedController probe(ServedController::default_options());
+    port = probe.listen_tcp();
+  }
+  Registry registry;
+  register_robot_nodes(registry);
+  auto params = sim_params();
+  params["backend"] = std::string("tcp");
+  params["connection"] = "127.0.0.1:" + std::to_string(port);
+  NodeHarness node(registry, "robot.Robot", params);
+  node.set_input("command", RobotCommand::hold());
+  REQUIRE_THROWS_WITH(node.process(), Catch::Contains("robot.Robot: hold failed") && Catch::Contains("127.0.0.1"));
+}
