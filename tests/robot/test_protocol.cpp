@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <fstream>
 #include <random>
 
 #include "visatec/robot/protocol.hpp"
@@ -112,4 +113,20 @@ TEST_CASE("protocol: error codes map to names and back", "[robot][protocol]") {
                     ErrorCode::Busy, ErrorCode::Version, ErrorCode::Config})
     REQUIRE(protocol::error_from_name(protocol::error_name(code)) == code);
   REQUIRE_FALSE(protocol::error_from_name("NOPE").has_value());
+}
+
+TEST_CASE("protocol: every example line in robot/PROTOCOL.md decodes", "[robot][protocol]") {
+  std::ifstream document(VISATEC_SOURCE_DIR "/robot/PROTOCOL.md");
+  REQUIRE(document.good());
+  std::string line;
+  int examples = 0;
+  while (std::getline(document, line)) {
+    if (line.rfind("    C: ", 0) != 0 && line.rfind("    R: ", 0) != 0) continue;
+    if (line.find('*') == std::string::npos || line.find(" id") != std::string::npos) continue;  // grammar lines
+    INFO(line);
+    const Message message = protocol::decode(line.substr(7));
+    REQUIRE(protocol::encode(message) == line.substr(7) + "\n");
+    ++examples;
+  }
+  REQUIRE(examples >= 9);
 }
