@@ -133,3 +133,48 @@ TEST_CASE("line protocol robot: a controller watchdog ends an idle session and t
   REQUIRE(robot->sessions_opened() == 2);
   REQUIRE(served.controller.executed_motions().size() == 2);
 }
+
+TEST_CASE("controller: a second motion while moving is BUSY, and STOP cancels the running one", "[robot][link]") {
+  const Link link = GENERATE(Link::Tcp, Link::Pty);
+  INFO("link " << to_string(link));
+  auto options = ServedController::default_options();
+  options.motion_duration_s = 0.3;
+  ServedController served(link, options);
+  auto transport = link == Link::Tcp ? make_tcp_transport(served.connection) : make_serial_transport(served.connection);
+  LineChannel channel(transport->open(deadline_after(0.5)), "raw");
+  auto send = [&](const protocol::Message& m) { channel.write(protocol::encode(m), deadline_after(0.5)); };
+  auto next = [&](const char* skip_verb = "BEAT") {
+    for (;;) {
+      const auto line = channel.read_line(deadline_after(0.5));
+      REQUIRE(line.has_value());
+      auto m = protocol::decode(*line);
+      if (m.verb != skip_verb) return m;
+    }
+  };
+  // CRLF line ends are accepted as well.
+  std::string hello = protocol::encode({"HELLO", 1, {"VISATEC-ROBOT", "1"}});
+  hello.insert(hello.size() - 1, "\r");
+  channel.write(hello, deadline_after(0.5));
+  REQUIRE(next().verb == "WELCOME");
+  send({"MOVE_BY", 2, {"0.05", "0", "0", "0", "0", "0"}});
+  REQUIRE(next().verb == "ACK");
+  send({"MOVE_BY", 3, {"0.05", "0", "0", "0", "0", "0"}});
+  const auto busy = next();
+  REQUIRE(busy.verb == "ERR");
+  REQUIRE(busy.id == 3);
+  REQUIRE(busy.fields[0] == "BUSY");
+  send({"STATE", 4, {}});
+  const auto moving = next();
+  REQUIRE(moving.verb == "STATE");
+  REQUIRE(moving.fields[1] == "1");  // moving
+  send({"STOP", 5, {}});
+  const auto cancelled = next();
+  REQUIRE(cancelled.verb == "ERR");
+  REQUIRE(cancelled.id == 2);
+  REQUIRE(cancelled.fields[0] == "STOPPED");
+  const auto stopped = next();
+  REQUIRE(stopped.verb == "STOPPED");
+  REQUIRE(stopped.fields[0] == "0");  // nothing executed
+  REQUIRE(protocol::parse_pose(stopped, 1).to_array() == test_start().to_array());
+  REQUIRE(served.controller.executed_motions().empty());
+}
