@@ -205,7 +205,9 @@ bool SimulatedController::handle_input(Clock::time_point now) {
     if (!handle_message(message)) return false;
     if (!channel_.is_open()) return true;
   }
-  if (session_ && options_.watchdog_s > 0 && now - last_received_ > seconds(options_.watchdog_s)) {
+  // A client waiting for DONE sends nothing: the watchdog counts from the end
+  // of the last motion, not during one.
+  if (session_ && !motion_ && options_.watchdog_s > 0 && now - last_received_ > seconds(options_.watchdog_s)) {
     spdlog::info("controller: watchdog: no message for {} s", options_.watchdog_s);
     end_session("watchdog expired");
   }
@@ -292,6 +294,7 @@ bool SimulatedController::advance_motion(Clock::time_point now) {
       std::lock_guard lock(mutex_);
       robot_.move_to(motion_->target);  // checked again inside: never moves outside the limits
       motion_.reset();
+      last_received_ = now;  // the watchdog restarts when the client's wait ends
       executed = robot_.executed_motions().back();
       fields = {std::to_string(robot_.sequence())};
       protocol::append_pose(fields, robot_.pose());

@@ -178,3 +178,16 @@ TEST_CASE("controller: a second motion while moving is BUSY, and STOP cancels th
   REQUIRE(protocol::parse_pose(stopped, 1).to_array() == test_start().to_array());
   REQUIRE(served.controller.executed_motions().empty());
 }
+
+TEST_CASE("controller: the watchdog does not fire while the client waits for a long motion", "[robot][link]") {
+  const Link link = GENERATE(Link::Tcp, Link::Pty);
+  INFO("link " << to_string(link));
+  auto options = ServedController::default_options();
+  options.watchdog_s = 0.15;
+  options.motion_duration_s = 0.4;  // the client is silent for longer than the watchdog
+  ServedController served(link, options);
+  auto robot = served.client();
+  REQUIRE(robot->move_by(step_x(0.02)).sequence == 1);
+  REQUIRE(robot->move_by(step_x(0.02)).sequence == 2);
+  REQUIRE(robot->sessions_opened() == 1);
+}
