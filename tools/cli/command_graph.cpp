@@ -1,5 +1,154 @@
+// visatec run | validate | graph
+#include <csignal>
+#include <iostream>
+#include <memory>
+
+#include <spdlog/spdlog.h>
+
 #include "commands.hpp"
+#include "registry_setup.hpp"
+#include "visatec/engine/executor.hpp"
+#include "visatec/engine/graph_loader.hpp"
 
 namespace visatec::cli {
-void add_graph_commands(CLI::App& /*app*/, CommandResult& /*result*/) {}
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};  // set by SIGINT; the tick generator polls it
+
+extern "C" void on_interrupt(int) {
+  if (g_interrupted.exchange(true)) std::_Exit(130);  // a second Ctrl-C: leave at once
+}
+
+struct GraphArguments {
+  std::string file;
+  std::vector<std::string> sets;
+  std::vector<std::string> plugins;
+};
+
+void add_graph_arguments(CLI::App* command, GraphArguments& args) {
+  command->add_option("graph", args.file, "the graph file (YAML)")->required();
+  command->add_option("--set", args.sets, "NAME=VALUE sets a graph parameter, NODE.PARAM=VALUE a node parameter")
+      ->take_all();
+  command->add_option("--plugin", args.plugins, "load a plugin library (repeatable)")->take_all();
+}
+
+// Loads and checks; prints every diagnostic. Empty optional on failure.
+std::optional<GraphDefinition> load(Registry& registry, const GraphArguments& args) {
+  if (!setup_registry(registry, {})) return std::nullopt;
+  LoadOptions options;
+  options.overrides = args.sets;
+  for (const auto& p : args.plugins) options.plugins.emplace_back(p);
+  LoadResult result = load_graph_file(args.file, registry, options);
+  if (!result.ok()) {
+    std::cerr << format_diagnostics(result.diagnostics);
+    std::cerr << result.diagnostics.size() << (result.diagnostics.size() == 1 ? " error" : " errors") << " in "
+              << args.file << "\n";
+    return std::nullopt;
+  }
+  return std::move(result.graph);
+}
+
+std::string dot_id(const std::string& s) { return "\"" + s + "\""; }
+
+}  // namespace
+
+void add_graph_commands(CLI::App& app, CommandResult& result) {
+  // ---- run ---------------------------------------------------------------------
+  auto run_args = std::make_shared<GraphArguments>();
+  auto run_options = std::make_shared<RunOptions>();
+  auto trace_file = std::make_shared<std::string>();
+  auto log_level = std::make_shared<std::string>("info");
+  CLI::App* run = app.add_subcommand("run", "check a graph, then run it");
+  add_graph_arguments(run, *run_args);
+  run->add_option("--threads", run_options->threads, "worker threads (default: all cores; 1 = one core)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--max-in-flight", run_options->max_in_flight, "ticks in flight at most (default 2 x threads)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--max-ticks", run_options->max_ticks, "stop after this many ticks")->check(CLI::NonNegativeNumber);
+  run->add_option("--trace", *trace_file, "write a Chrome trace-event JSON file (opens in Perfetto)");
+  run->add_option("--log-level", *log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  run->callback([&result, run_args, run_options, trace_file, log_level] {
+    spdlog::set_level(spdlog::level::from_str(*log_level));
+    Registry registry;
+    auto graph = load(registry, *run_args);
+    if (!graph) {
+      result.exit_code = 2;
+      return;
+    }
+    RunOptions options = merge_run_settings(*graph, *run_options);
+    options.trace_file = *trace_file;
+    options.interrupt = &g_interrupted;
+    g_interrupted.store(false);
+    auto previous = std::signal(SIGINT, on_interrupt);
+    RunReport report;
+    try {
+      report = run_graph(*graph, options);
+    } catch (const std::exception& e) {
+      std::signal(SIGINT, previous);
+      std::cerr << "visatec: error: " << e.what() << "\n";
+      result.exit_code = 1;
+      return;
+    }
+    std::signal(SIGINT, previous);
+    if (!report.ok) {
+      std::cerr << "visatec: error: " << report.error << "\n";
+      if (!trace_file->empty()) std::cerr << "trace written to " << *trace_file << "\n";
+      result.exit_code = 1;
+      return;
+    }
+    spdlog::info("{}: {} ticks in {:.3f} s{}", graph->name.empty() ? run_args->file : graph->name, report.ticks,
+                 report.wall_seconds, report.interrupted ? " (interrupted)" : "");
+    if (!trace_file->empty()) spdlog::info("trace written to {}", *trace_file);
+    result.exit_code = report.interrupted ? 130 : 0;
+  });
+
+  // ---- validate ----------------------------------------------------------------
+  auto validate_args = std::make_shared<GraphArguments>();
+  CLI::App* validate = app.add_subcommand("validate", "check a graph completely without running it");
+  add_graph_arguments(validate, *validate_args);
+  validate->callback([&result, validate_args] {
+    Registry registry;
+    auto graph = load(registry, *validate_args);
+    if (!graph) {
+      result.exit_code = 2;
+      return;
+    }
+    std::cout << validate_args->file << ": ok (" << graph->nodes.size() << " nodes, " << graph->edges.size()
+              << " edges)\n";
+  });
+
+  // ---- graph -------------------------------------------------------------------
+  auto graph_args = std::make_shared<GraphArguments>();
+  auto format = std::make_shared<std::string>("dot");
+  CLI::App* graph_command = app.add_subcommand("graph", "print a graph as Graphviz dot or Mermaid");
+  add_graph_arguments(graph_command, *graph_args);
+  graph_command->add_option("--format", *format, "dot or mermaid")->check(CLI::IsMember({"dot", "mermaid"}));
+  graph_command->callback([&result, graph_args, format] {
+    Registry registry;
+    auto graph = load(registry, *graph_args);
+    if (!graph) {
+      result.exit_code = 2;
+      return;
+    }
+    if (*format == "dot") {
+      std::cout << "digraph " << dot_id(graph->name.empty() ? "graph" : graph->name) << " {\n  rankdir=LR;\n"
+                << "  node [shape=record, fontname=\"Helvetica\"];\n";
+      for (const auto& n : graph->nodes)
+        std::cout << "  " << dot_id(n.id) << " [label=\"" << n.id << "\\n" << n.spec->type() << "\"];\n";
+      for (const auto& e : graph->edges)
+        std::cout << "  " << dot_id(e.from_node) << " -> " << dot_id(e.to_node) << " [label=\"" << e.from_port
+                  << " → " << e.to_port << "\"" << (e.feedback ? ", style=dashed, constraint=false" : "") << "];\n";
+      std::cout << "}\n";
+    } else {
+      std::cout << "flowchart LR\n";
+      for (const auto& n : graph->nodes) std::cout << "  " << n.id << "[\"" << n.id << "<br/>" << n.spec->type() << "\"]\n";
+      for (const auto& e : graph->edges)
+        std::cout << "  " << e.from_node << (e.feedback ? " -. " : " -- ") << "\"" << e.from_port << " → "
+                  << e.to_port << "\"" << (e.feedback ? " .-> " : " --> ") << e.to_node << "\n";
+    }
+  });
+}
+
 }  // namespace visatec::cli
