@@ -24,6 +24,7 @@ option(VISATEC_BUILD_BENCHMARKS "Build visatec-bench (Google Benchmark)" ON)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(VisatecDependencies)
 include(VisatecHelpers)
+include(VisatecPlugin)
 
 add_subdirectory(engine)
 add_subdirectory(robot)

@@ -1,3 +1,16 @@
+visatec_add_plugin(visatec_test_nodes plugin/test_nodes_plugin.cpp)
+
 file(GLOB VISATEC_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 visatec_test(visatec_engine_tests SOURCES ${VISATEC_ENGINE_TEST_SOURCES}
-  LIBS visatec_engine visatec_nodes_image TBB::tbb)
+  LIBS visatec_engine visatec_nodes_image visatec_builtin_nodes TBB::tbb nlohmann_json::nlohmann_json
+       opencv_imgcodecs)
+add_dependencies(visatec_engine_tests visatec visatec_test_nodes)
+target_compile_definitions(visatec_engine_tests PRIVATE
+  VISATEC_TEST_PLUGIN="$<TARGET_FILE:visatec_test_nodes>" VISATEC_CLI="$<TARGET_FILE:visatec>")
+
+# The out-of-tree plugin: install visatec to a scratch prefix, build the sample
+# plugin against it with find_package(visatec), and run it in a graph.
+add_test(NAME plugin_out_of_tree
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+          -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run_out_of_tree.cmake)
+set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 600)

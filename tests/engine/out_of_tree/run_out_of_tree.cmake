@@ -1,0 +1,27 @@
+# Installs visatec into a scratch prefix, builds nodes/sample_plugin against it
+# with find_package(visatec), and runs the plugin in a graph with the
+# installed CLI. Any failing step fails the test.
+set(work ${BINARY_DIR}/out_of_tree)
+file(REMOVE_RECURSE ${work})
+function(step)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "step failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(step_output "${out}${err}" PARENT_SCOPE)
+endfunction()
+step(${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${work}/prefix)
+step(${CMAKE_COMMAND} -S ${SOURCE_DIR}/nodes/sample_plugin -B ${work}/build -G ${GENERATOR}
+     -DCMAKE_PREFIX_PATH=${work}/prefix -DCMAKE_BUILD_TYPE=Release)
+step(${CMAKE_COMMAND} --build ${work}/build)
+set(plugin ${work}/build/libvisatec_sample_plugin.so)
+step(${work}/prefix/bin/visatec nodes sample.Invert --plugin ${plugin})
+if(NOT step_output MATCHES "sample.Invert")
+  message(FATAL_ERROR "the installed visatec does not list the plugin's node:\n${step_output}")
+endif()
+step(${work}/prefix/bin/visatec run ${SOURCE_DIR}/tests/engine/out_of_tree/sample_graph.yaml
+     --plugin ${plugin} --set output=${work}/images)
+if(NOT EXISTS ${work}/images/inverted_0.png)
+  message(FATAL_ERROR "the graph with the out-of-tree plugin wrote no image")
+endif()
+message(STATUS "out-of-tree plugin built, loaded and run")
