@@ -1,5 +1,6 @@
 #include "visatec/engine/executor.hpp"
 
+#include <array>
 #include <chrono>
 #include <limits>
 #include <map>
@@ -23,10 +24,50 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr std::int64_t kNoLastTick = std::numeric_limits<std::int64_t>::max();
 
+// The inputs of one job. oneTBB copies a job at every hop, so a copy must be
+// cheap: one value inline (most nodes), more in a shared block. A job is
+// filled by its creator before it is put and only read afterwards, so sharing
+// the block between copies is safe.
+class ValueArray {
+ public:
+  ValueArray() = default;
+  explicit ValueArray(std::size_t size) : size_(size) {
+    if (size > 1) many_ = std::make_shared<std::vector<Value>>(size);
+  }
+  Value* data() { return size_ > 1 ? many_->data() : &single_; }
+  const Value* data() const { return size_ > 1 ? many_->data() : &single_; }
+  Value& operator[](std::size_t i) { return data()[i]; }
+  const Value& operator[](std::size_t i) const { return data()[i]; }
+  std::size_t size() const { return size_; }
+
+ private:
+  Value single_;
+  std::shared_ptr<std::vector<Value>> many_;
+  std::size_t size_ = 0;
+};
+
+// A node's outputs for one call, on the stack for up to eight ports.
+class OutputBuffer {
+ public:
+  explicit OutputBuffer(std::size_t size) : size_(size) {
+    if (size > inline_.size()) heap_.resize(size);
+  }
+  Value* data() { return size_ > inline_.size() ? heap_.data() : inline_.data(); }
+  Value& operator[](std::size_t i) { return data()[i]; }
+  void clear() {
+    for (std::size_t i = 0; i < size_; ++i) data()[i] = Value();
+  }
+
+ private:
+  std::array<Value, 8> inline_;
+  std::vector<Value> heap_;
+  std::size_t size_;
+};
+
 // What a node's tbb body receives: a tick and its joined inputs.
 struct Job {
   std::int64_t tick = 0;
-  std::vector<Value> inputs;
+  ValueArray inputs;
 };
 
 struct Consumer {
@@ -52,13 +93,18 @@ struct RuntimeNode {
 
   // The join by tick (and the reordering for serial nodes).
   struct Pending {
-    std::vector<Value> inputs;
+    ValueArray inputs;
     int arrived = 0;
   };
   std::mutex mutex;
   std::map<std::int64_t, Pending> pending;
   std::int64_t next_release = 0;
-  std::unique_ptr<tbb::flow::function_node<Job>> body;
+  std::unique_ptr<tbb::flow::function_node<Job, Job>> body;
+  // The consumer fed through a real flow-graph edge: the body returns its job,
+  // which lets oneTBB run it next on the same thread (task bypass) instead of
+  // spawning a task. Other consumers are reached by explicit puts.
+  int primary = -1;
+  int primary_port = -1;
 };
 
 class GraphRun {
@@ -132,6 +178,13 @@ class GraphRun {
       if (n.triggered) roots_.push_back(int(i));
       if (n.terminal) terminals_ += 1;
     }
+    for (auto& n : nodes_)
+      for (const auto& consumers : n->consumers)
+        for (const Consumer& c : consumers)
+          if (n->primary < 0 && !c.feedback && nodes_[c.node]->direct) {
+            n->primary = c.node;
+            n->primary_port = c.port;
+          }
   }
 
   bool open_nodes() {
@@ -165,9 +218,11 @@ class GraphRun {
     for (auto& n : nodes_) {
       RuntimeNode* node = n.get();
       const std::size_t concurrency = node->serial ? tbb::flow::serial : tbb::flow::unlimited;
-      node->body = std::make_unique<tbb::flow::function_node<Job>>(
-          g, concurrency, [this, node](Job job) { process(*node, std::move(job)); });
+      node->body = std::make_unique<tbb::flow::function_node<Job, Job>>(
+          g, concurrency, [this, node](const Job& job) { return process(*node, job); });
     }
+    for (auto& n : nodes_)
+      if (n->primary >= 0) tbb::flow::make_edge(*n->body, *nodes_[n->primary]->body);
     for (const auto& seed : seeds_) arrive(seed.node, 0, seed.port, seed.value);
 
     std::int64_t next_tick = 0;
@@ -211,14 +266,14 @@ class GraphRun {
     RuntimeNode& n = *nodes_[to];
     const std::size_t inputs = n.spec->inputs().size();
     if (n.direct) {
-      Job job{tick, std::vector<Value>(inputs)};
+      Job job{tick, ValueArray(inputs)};
       if (port >= 0) job.inputs[port] = std::move(value);
       n.body->try_put(std::move(job));
       return;
     }
     std::lock_guard<std::mutex> lock(n.mutex);
     auto& slot = n.pending[tick];
-    if (slot.inputs.empty()) slot.inputs.resize(inputs);
+    if (slot.inputs.size() != inputs) slot.inputs = ValueArray(inputs);
     if (port >= 0) slot.inputs[port] = std::move(value);
     slot.arrived += 1;
     if (!n.serial) {
@@ -238,9 +293,9 @@ class GraphRun {
     }
   }
 
-  void process(RuntimeNode& n, Job job) {
+  Job process(RuntimeNode& n, const Job& job) {
     const std::size_t outputs = n.spec->outputs().size();
-    std::vector<Value> out(outputs);
+    OutputBuffer out(outputs);
     const bool skip = failed_.load(std::memory_order_relaxed) || n.finished.load(std::memory_order_relaxed) ||
                       job.tick > last_tick_.load(std::memory_order_relaxed) || !has_required(n, job);
     if (!skip) {
@@ -250,10 +305,10 @@ class GraphRun {
         n.instance->process(context);
       } catch (const std::exception& e) {
         fail(n, job.tick, e.what());
-        for (auto& v : out) v = Value();
+        out.clear();
       } catch (...) {
         fail(n, job.tick, "unknown exception");
-        for (auto& v : out) v = Value();
+        out.clear();
       }
       if (recorder_)
         recorder_->record(n.index, job.tick, tbb::this_task_arena::current_thread_index(), t0, Clock::now());
@@ -264,10 +319,16 @@ class GraphRun {
         }
       }
     }
+    Job next;
+    if (n.primary >= 0) next = Job{job.tick, ValueArray(nodes_[n.primary]->spec->inputs().size())};
     for (std::size_t o = 0; o < outputs; ++o) {
-      for (const Consumer& c : n.consumers[o]) arrive(c.node, c.feedback ? job.tick + 1 : job.tick, c.port, out[o]);
+      for (const Consumer& c : n.consumers[o]) {
+        if (c.node == n.primary && c.port == n.primary_port && !c.feedback) next.inputs[c.port] = out[o];
+        else arrive(c.node, c.feedback ? job.tick + 1 : job.tick, c.port, out[o]);
+      }
     }
     if (n.terminal) complete(job.tick);
+    return next;
   }
 
   bool has_required(const RuntimeNode& n, const Job& job) const {
