@@ -68,11 +68,12 @@ const char* kPage = R"HTML(<!DOCTYPE html>
     ctx.clearRect(0, 0, canvas.clientWidth, canvas.clientHeight);
     ctx.fillStyle = '#333'; ctx.font = '11px sans-serif';
     const span = view.end - view.start;
-    const step = Math.pow(10, Math.floor(Math.log10(span / 5)));
+    const raw = span / 8, magnitude = Math.pow(10, Math.floor(Math.log10(raw)));
+    const step = magnitude * (raw / magnitude < 2 ? 2 : raw / magnitude < 5 ? 5 : 10);
     for (let t = Math.ceil(view.start / step) * step; t <= view.end; t += step) {
       const x = xOf(t);
       ctx.fillRect(x, top - 6, 1, 4);
-      ctx.fillText((t / 1000).toFixed(step >= 1000 ? 0 : 3) + ' ms', x + 2, top - 8);
+      ctx.fillText((t / 1000).toFixed(Math.max(0, 3 - Math.floor(Math.log10(step)))) + ' ms', x + 2, top - 8);
     }
     threads.forEach((t, i) => ctx.fillText('worker ' + t, 4, top + i * laneHeight + 17));
     for (const e of events) {
