@@ -56,7 +56,7 @@ Message LineProtocolRobot::wait_reply(std::uint64_t id, Clock::time_point deadli
   for (;;) {
     const auto line = channel_.read_line(deadline);
     if (!line) fail(ErrorCode::Timeout, std::string("no ") + waiting_for + " before the timeout");
-    Message message = protocol::decode(*line);
+    Message message = decode_line(*line);
     // Replies to requests that already timed out arrive late: skip them.
     if (message.id != 0 && message.id < id) continue;
     if (message.id != id && !(message.id == 0 && message.verb == "ERR"))
@@ -75,13 +75,25 @@ Message LineProtocolRobot::wait_reply(std::uint64_t id, Clock::time_point deadli
   }
 }
 
+Message LineProtocolRobot::decode_line(const std::string& line) {
+  try {
+    return protocol::decode(line);
+  } catch (const RobotError& e) {
+    fail(ErrorCode::Protocol, e.what());  // names the link, closes it
+  }
+}
+
 RobotState LineProtocolRobot::state_from(const Message& message, std::size_t sequence_field, bool moving) {
   if (message.fields.size() <= sequence_field)
     fail(ErrorCode::Protocol, message.verb + " without a sequence number");
   RobotState state;
-  state.sequence = protocol::parse_integer(message.fields[sequence_field]);
+  try {
+    state.sequence = protocol::parse_integer(message.fields[sequence_field]);
+    state.wMt = protocol::parse_pose(message, message.verb == "STATE" ? sequence_field + 2 : sequence_field + 1);
+  } catch (const RobotError& e) {
+    fail(ErrorCode::Protocol, e.what());
+  }
   state.moving = moving;
-  state.wMt = protocol::parse_pose(message, message.verb == "STATE" ? sequence_field + 2 : sequence_field + 1);
   last_state_ = state;
   return state;
 }
@@ -168,7 +180,7 @@ RobotState LineProtocolRobot::motion(const std::string& verb, const Pose& argume
       fail(ErrorCode::Timeout, "no heartbeat from the controller for " + seconds(timeouts_.heartbeat_s) +
                                    " during a motion (watchdog)");
     }
-    const Message message = protocol::decode(*line);
+    const Message message = decode_line(*line);
     if (message.id != 0 && message.id < id) continue;
     if (message.verb == "BEAT" && message.id == id) continue;
     if (message.verb == "ERR") {

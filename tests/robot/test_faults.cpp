@@ -96,7 +96,7 @@ TEST_CASE("fault garbage: a garbage frame is a protocol error, then the client r
   first_good_move(*robot);
   const RobotError e = require_robot_error([&] { robot->move_by(step_x(0.02)); });
   REQUIRE(e.code() == ErrorCode::Protocol);
-  REQUIRE_THAT(e.what(), Catch::Contains("garbled message"));
+  REQUIRE_THAT(e.what(), Catch::Contains("garbled message") && Catch::Contains(served.connection));
   require_recovery(*robot, served);  // whether the garbled request ran, the new session knows
   require_log_within_limits(served.controller.executed_motions(), test_limits());
 }

@@ -44,7 +44,10 @@ TEST_CASE("line protocol robot: a motion with a duration sends heartbeats and co
 TEST_CASE("line protocol robot: the client rejects out-of-limit motions before sending them", "[robot][link][limits]") {
   const Link link = GENERATE(Link::Tcp, Link::Pty);
   INFO("link " << to_string(link));
-  ServedController served(link);
+  // The controller would allow it: only the client's check can stop this motion.
+  auto options = ServedController::default_options();
+  options.limits.max_step_translation = 1.0;
+  ServedController served(link, options);
   auto robot = served.client();
   const RobotError e = require_robot_error([&] { robot->move_by(step_x(0.15)); });
   REQUIRE(e.code() == ErrorCode::Rejected);

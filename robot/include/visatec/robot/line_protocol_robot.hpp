@@ -57,6 +57,7 @@ class LineProtocolRobot : public Robot {
   std::uint64_t send(const std::string& verb, std::vector<std::string> fields);
   // The next reply to `id` before the deadline; skips replies to older ids.
   protocol::Message wait_reply(std::uint64_t id, Clock::time_point deadline, const char* waiting_for);
+  protocol::Message decode_line(const std::string& line);
   RobotState motion(const std::string& verb, const Pose& argument, const Pose& target);
   [[noreturn]] void fail(ErrorCode code, const std::string& what);
   RobotState state_from(const protocol::Message& message, std::size_t sequence_field, bool moving);
