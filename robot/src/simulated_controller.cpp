@@ -110,8 +110,13 @@ RobotState SimulatedController::state() const {
 
 RobotState SimulatedController::state_locked() const {
   RobotState state = robot_.state();
-  state.moving = motion_ != nullptr;
+  state.moving = moving_.load();
   return state;
+}
+
+void SimulatedController::set_motion(std::unique_ptr<Motion> motion) {
+  motion_ = std::move(motion);
+  moving_ = motion_ != nullptr;  // state() reads this from other threads
 }
 
 bool SimulatedController::faults_armed() const {
@@ -119,7 +124,7 @@ bool SimulatedController::faults_armed() const {
 }
 
 void SimulatedController::begin_session() {
-  motion_.reset();
+  set_motion(nullptr);
   session_ = true;
   session_messages_ = 1;
   ++sessions_;
@@ -128,7 +133,7 @@ void SimulatedController::begin_session() {
 void SimulatedController::end_session(const char* why) {
   if (session_) spdlog::info("controller: session ended: {}", why);
   if (motion_) spdlog::info("controller: motion {} cancelled with the session", motion_->id);
-  motion_.reset();  // a robot halts when its link dies
+  set_motion(nullptr);  // a robot halts when its link dies
   session_ = false;
   session_messages_ = 0;
   if (listen_fd_.valid()) channel_.close();  // TCP: the link is the connection
@@ -156,7 +161,7 @@ void SimulatedController::serve_tcp() {
       }
     }
     if (!channel_.is_open()) continue;
-    if (!handle_input(now) || !advance_motion(Clock::now())) end_session("link failed");
+    if (!handle_input(now) || !advance_motion(Clock::now())) end_session("link closed");
   }
   end_session("controller stopped");
 }
@@ -165,7 +170,7 @@ void SimulatedController::serve_pty() {
   while (!stop_requested_) {
     pollfd fd{channel_.fd(), POLLIN, 0};
     ::poll(&fd, 1, 5);
-    if (!handle_input(Clock::now()) || !advance_motion(Clock::now())) end_session("link failed");
+    if (!handle_input(Clock::now()) || !advance_motion(Clock::now())) end_session("link closed");
   }
   end_session("controller stopped");
 }
@@ -244,7 +249,7 @@ bool SimulatedController::handle_message(const Message& message) {
   if (message.verb == "STOP") {
     if (motion_) {
       const auto cancelled = motion_->id;
-      motion_.reset();
+      set_motion(nullptr);
       if (!reply_error(cancelled, ErrorCode::Stopped, "motion cancelled by STOP " + std::to_string(id))) return false;
     }
     std::vector<std::string> fields;
@@ -277,8 +282,8 @@ bool SimulatedController::handle_message(const Message& message) {
     }
     if (!reply({"ACK", id, {}})) return false;
     const auto now = Clock::now();
-    motion_ = std::make_unique<Motion>(Motion{id, target, now + seconds(options_.motion_duration_s),
-                                              now + seconds(options_.heartbeat_interval_s)});
+    set_motion(std::make_unique<Motion>(Motion{id, target, now + seconds(options_.motion_duration_s),
+                                               now + seconds(options_.heartbeat_interval_s)}));
     return advance_motion(now);
   }
   return reply_error(id, ErrorCode::Protocol, "unknown request " + message.verb);
@@ -293,7 +298,7 @@ bool SimulatedController::advance_motion(Clock::time_point now) {
     {
       std::lock_guard lock(mutex_);
       robot_.move_to(motion_->target);  // checked again inside: never moves outside the limits
-      motion_.reset();
+      set_motion(nullptr);
       last_received_ = now;  // the watchdog restarts when the client's wait ends
       executed = robot_.executed_motions().back();
       fields = {std::to_string(robot_.sequence())};

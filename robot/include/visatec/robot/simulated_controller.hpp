@@ -11,6 +11,7 @@
 // motion that really happened.
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -82,6 +83,7 @@ class SimulatedController {
   void begin_session();
   void end_session(const char* why);
   RobotState state_locked() const;
+  void set_motion(std::unique_ptr<Motion> motion);
 
   ControllerOptions options_;
   mutable std::mutex mutex_;  // guards robot_ (read by tests while serving)
@@ -97,7 +99,8 @@ class SimulatedController {
   bool first_reply_pending_ = false;
   int session_messages_ = 0;
   Clock::time_point last_received_;
-  std::unique_ptr<Motion> motion_;
+  std::unique_ptr<Motion> motion_;  // serve thread only
+  std::atomic<bool> moving_{false};
   std::atomic<bool> stop_requested_{false};
   std::atomic<int> sessions_{0};
   std::atomic<int> garbled_{0};
