@@ -1,0 +1,198 @@
+#include "visatec/sim/render.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <spdlog/spdlog.h>
+
+#include "visatec/sim/process.hpp"
+#include "visatec/sim/scene_coordinates.hpp"
+#include "visatec/sim/sim_error.hpp"
+#include "visatec/sim/temporary_directory.hpp"
+
+namespace visatec::sim {
+namespace {
+
+std::string number(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+std::string vector_sdl(const Eigen::Vector3d& v) {
+  return "<" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + ">";
+}
+
+// POV-Ray strings treat backslash as an escape and end at a quote.
+std::string sdl_path(const std::filesystem::path& path) {
+  const std::string text = path.string();
+  if (text.find_first_of("\"\\\n") != std::string::npos)
+    throw SimError("path " + text + ": quotes, backslashes and newlines are not allowed in a POV-Ray path");
+  return text;
+}
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  if (!out) throw SimError("cannot write " + file.string());
+}
+
+std::string light_sdl(const char* name, const Light& light) {
+  std::ostringstream out;
+  out << "#declare " << name << " = " << (light.on ? 1 : 0) << ";\n";
+  out << "#if (" << name << ")\n  light_source { " << vector_sdl(world_to_scene(light.position)) << " color rgb "
+      << number(light.intensity) << " }\n#end\n";
+  return out.str();
+}
+
+void check_camera(const CameraModel& camera) {
+  if (camera.width <= 0 || camera.height <= 0 || camera.width > 20000 || camera.height > 20000)
+    throw SimError("render: image size " + std::to_string(camera.width) + "x" + std::to_string(camera.height) +
+                   " is out of range");
+}
+
+}  // namespace
+
+std::string view_include(const CameraModel& camera, const std::vector<Pose>& wMc, const RenderOptions& options) {
+  if (wMc.empty()) throw SimError("render: no camera poses");
+  std::ostringstream out;
+  out << "// Written by visatec::sim for this render: camera, lights, world transform.\n";
+  out << "// World (right-handed, z up) to scene (POV-Ray, left-handed, y up): swap y and z.\n";
+  out << "#declare VisatecWorld = transform { matrix <1, 0, 0,  0, 0, 1,  0, 1, 0,  0, 0, 0> };\n";
+  out << "global_settings { assumed_gamma 1.0 }\n";
+  static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
+  for (const auto& [name, value] : options.declarations) {
+    if (!std::regex_match(name, identifier)) throw SimError("render: declaration name '" + name + "' is not an SDL identifier");
+    out << "#declare " << name << " = " << number(value) << ";\n";
+  }
+  out << light_sdl("VisatecLightA", options.light_a) << light_sdl("VisatecLightB", options.light_b);
+
+  const std::size_t n = wMc.size();
+  std::vector<PovCamera> cameras;
+  for (const auto& pose : wMc) cameras.push_back(pov_camera(camera, pose));
+  auto table = [&](const char* name, auto member) {
+    out << "#declare " << name << " = array[" << n << "] {\n";
+    for (std::size_t i = 0; i < n; ++i) out << "  " << vector_sdl(cameras[i].*member) << (i + 1 < n ? ",\n" : "\n");
+    out << "};\n";
+  };
+  out << "#declare VisatecViewCount = " << n << ";\n";
+  table("VisatecLocations", &PovCamera::location);
+  table("VisatecDirections", &PovCamera::direction);
+  table("VisatecRights", &PovCamera::right);
+  table("VisatecUps", &PovCamera::up);
+  // A batch runs as animation frames 1..n; a single view is frame 0.
+  out << "#declare VisatecView = min(max(frame_number, 1), VisatecViewCount) - 1;\n";
+  out << "camera {\n  perspective\n  location VisatecLocations[VisatecView]\n"
+         "  direction VisatecDirections[VisatecView]\n  right VisatecRights[VisatecView]\n"
+         "  up VisatecUps[VisatecView]\n}\n";
+  return out.str();
+}
+
+std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const CameraModel& camera,
+                                  const std::vector<Pose>& wMc, const RenderOptions& options) {
+  check_camera(camera);
+  if (wMc.empty()) return {};
+  std::error_code error;
+  const auto scene_file = std::filesystem::absolute(scene, error);
+  if (error || !std::filesystem::is_regular_file(scene_file))
+    throw SimError("render: scene file " + scene.string() + " does not exist");
+  if (options.antialias_depth < 0 || options.antialias_depth > 9)
+    throw SimError("render: antialias_depth must be 0..9");
+
+  TemporaryDirectory folder;
+  if (options.keep_temporary_files) {
+    folder.keep();
+    spdlog::info("sim: render folder {} is kept", folder.path().string());
+  }
+  const auto& dir = folder.path();
+  const auto scene_dir = scene_file.parent_path();
+  // POV-Ray's file I/O security reads a user povray.conf under $HOME: permit
+  // the scene's folder (its includes and image maps) and this folder.
+  std::filesystem::create_directories(dir / ".povray/3.7");
+  write_text(dir / ".povray/3.7/povray.conf",
+             "[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n[Permitted Paths]\nread* = " +
+                 sdl_path(scene_dir) + "\nread+write* = " + sdl_path(dir) + "\n");
+  write_text(dir / "view.inc", view_include(camera, wMc, options));
+  write_text(dir / "main.pov", "#version 3.7;\n#include \"view.inc\"\n#include \"" + sdl_path(scene_file) + "\"\n");
+  std::filesystem::create_directories(dir / "frames");
+
+  std::vector<std::string> argv = {options.povray.string(),
+                                   "+I" + (dir / "main.pov").string(),
+                                   "+O" + (dir / "frames" / "view.png").string(),
+                                   "+W" + std::to_string(camera.width),
+                                   "+H" + std::to_string(camera.height),
+                                   "+FN8",
+                                   "File_Gamma=1.0",  // linear output: pixel value proportional to light
+                                   "-D",
+                                   "-P",
+                                   "-J",  // no jitter: identical renders
+                                   "+L" + sdl_path(scene_dir)};
+  if (options.antialias_depth > 0) {
+    argv.push_back("+A" + number(options.antialias_threshold));
+    argv.push_back("+AM1");
+    argv.push_back("+R" + std::to_string(options.antialias_depth));
+  } else {
+    argv.push_back("-A");
+  }
+  if (options.threads > 0) argv.push_back("+WT" + std::to_string(options.threads));
+  if (wMc.size() > 1) {
+    argv.push_back("+KFI1");
+    argv.push_back("+KFF" + std::to_string(wMc.size()));
+    argv.push_back("+KI1");
+    argv.push_back("+KF" + std::to_string(wMc.size()));
+  }
+  spdlog::debug("sim: {} views of {} in {}", wMc.size(), scene_file.string(), dir.string());
+
+  const auto log = dir / "povray.log";
+  const auto result = run_process(argv, dir, {"HOME=" + dir.string()}, log, options.timeout);
+  if (result.exit_status != 0)
+    throw SimError("povray (" + options.povray.string() + ") failed on " + scene_file.string() + " with exit status " +
+                   std::to_string(result.exit_status) + ":\n" + file_tail(log));
+
+  std::vector<std::filesystem::path> frames;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "frames"))
+    if (entry.path().extension() == ".png") frames.push_back(entry.path());
+  // POV-Ray pads frame numbers to a common width, so name order is frame order.
+  std::sort(frames.begin(), frames.end());
+  if (frames.size() != wMc.size())
+    throw SimError("povray (" + options.povray.string() + ") wrote " + std::to_string(frames.size()) + " images for " +
+                   std::to_string(wMc.size()) + " views of " + scene_file.string() + ":\n" + file_tail(log));
+  std::vector<cv::Mat> images;
+  for (const auto& frame : frames) {
+    cv::Mat image = cv::imread(frame.string(), cv::IMREAD_COLOR);
+    if (image.empty() || image.cols != camera.width || image.rows != camera.height)
+      throw SimError("povray wrote an unreadable or wrongly sized image " + frame.filename().string() + " for " +
+                     scene_file.string());
+    images.push_back(camera.distortion.empty() ? image : apply_distortion(image, camera));
+  }
+  return images;
+}
+
+cv::Mat render(const std::filesystem::path& scene, const CameraModel& camera, const Pose& wMc,
+               const RenderOptions& options) {
+  return render_batch(scene, camera, {wMc}, options).front();
+}
+
+cv::Mat apply_distortion(const cv::Mat& ideal, const CameraModel& camera) {
+  const bool none = std::all_of(camera.distortion.begin(), camera.distortion.end(), [](double d) { return d == 0.0; });
+  if (none) return ideal.clone();
+  std::vector<cv::Point2f> distorted;
+  distorted.reserve(std::size_t(ideal.rows) * ideal.cols);
+  for (int v = 0; v < ideal.rows; ++v)
+    for (int u = 0; u < ideal.cols; ++u) distorted.emplace_back(float(u), float(v));
+  std::vector<cv::Point2f> undistorted;
+  const cv::Mat K(camera.camera_matrix);
+  cv::undistortPoints(distorted, undistorted, K, camera.distortion, cv::noArray(), K);
+  cv::Mat map(ideal.rows, ideal.cols, CV_32FC2, undistorted.data());
+  cv::Mat result;
+  cv::remap(ideal, result, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  return result;
+}
+
+}  // namespace visatec::sim
