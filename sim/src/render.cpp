@@ -134,7 +134,9 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
                                    "-J",  // no jitter: identical renders
                                    "+L" + sdl_path(scene_dir)};
   if (options.antialias_depth > 0) {
-    argv.push_back("+A" + number(options.antialias_threshold));
+    char threshold[32];  // povray rejects "+A0": always give a decimal point
+    std::snprintf(threshold, sizeof threshold, "+A%.6f", options.antialias_threshold);
+    argv.push_back(threshold);
     argv.push_back("+AM1");
     argv.push_back("+R" + std::to_string(options.antialias_depth));
   } else {
