@@ -1,6 +1,6 @@
 file(GLOB_RECURSE SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 visatec_library(visatec_nodes_calib
   SOURCES ${SOURCES}
-  PUBLIC_DEPS visatec_engine opencv_calib3d
+  PUBLIC_DEPS visatec_engine opencv_calib3d opencv_imgproc
   PRIVATE_DEPS spdlog::spdlog)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
