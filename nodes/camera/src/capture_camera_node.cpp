@@ -34,9 +34,12 @@ void CaptureCameraNode::open(const OpenContext& context) {
     } else {
       const bool url = source_.find("://") != std::string::npos;
       const std::string location = url ? source_ : context.resolve_path(source_).string();
+      const bool pattern = source_.find('%') != std::string::npos;
+      if (!url && !pattern && !std::filesystem::exists(location))
+        throw std::runtime_error(context.node_id() + ": cannot open video source '" + source_ + "' (no such file)");
       opened = capture_.open(location);
     }
-  } catch (const cv::Exception& e) {
+  } catch (const cv::Exception& e) {  // some backends throw instead of failing
     throw std::runtime_error(context.node_id() + ": cannot open video source '" + source_ + "': " + e.what());
   }
   if (!opened || !capture_.isOpened())
