@@ -6,6 +6,8 @@
 #include "visatec/nodes/camera_nodes.hpp"
 #include "visatec/nodes/image_nodes.hpp"
 #include "visatec/nodes/robot_nodes.hpp"
+#include "visatec/pose/pose_nodes.hpp"
+#include "visatec/servo/servo_nodes.hpp"
 
 namespace visatec {
 
@@ -15,6 +17,8 @@ void register_builtin_nodes(Registry& registry) {
   register_camera_nodes(registry);
   register_calib_nodes(registry);
   register_robot_nodes(registry);
+  register_pose_nodes(registry);
+  register_servo_nodes(registry);
 }
 
 }  // namespace visatec

@@ -1,0 +1,6 @@
+#pragma once
+// Pose estimation nodes: pose.Moments2D.
+namespace visatec {
+class Registry;
+void register_pose_nodes(Registry& registry);
+}  // namespace visatec

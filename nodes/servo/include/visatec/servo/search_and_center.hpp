@@ -1,0 +1,67 @@
+#pragma once
+// The first demonstrator's supervisor (seed 6.1.3 and 6.2.1), states 1 and 2:
+//   1. search: bring the camera into the reference plane looking down, then
+//      make semi-random moves in that plane until an estimate has confidence
+//      above the threshold;
+//   2. centre: move in the reference plane until the object is centred to the
+//      tolerance; losing the object returns to state 1.
+// One call per iteration: the robot state after the last move, the estimate
+// from the image taken there, and the camera model of that image.
+#include <cstdint>
+#include <optional>
+
+#include "visatec/engine/formats/camera_model.hpp"
+#include "visatec/engine/formats/robot_state.hpp"
+#include "visatec/pose/object_estimate.hpp"
+#include "visatec/servo/semi_random_search.hpp"
+
+namespace visatec::servo {
+
+enum class ServoState { Search = 1, Center = 2, Done = 3 };
+
+struct ServoStatus {
+  std::int64_t iteration = 0;
+  ServoState state = ServoState::Search;
+  Pose wMt;  // where the image was taken from
+  pose::ObjectEstimate2D estimate;
+  double image_error = -1;  // pixels from the principal point; -1 without an object
+  bool converged = false;
+};
+
+struct SearchAndCenterOptions {
+  double reference_height = 0.45;  // metres above the base plane (seed 6.1.1)
+  double object_plane_z = 0.0;     // where objects lie
+  Eigen::Vector3d down_rotation{M_PI, 0.0, 0.0};  // tool orientation looking straight down (rotation vector)
+  SearchArea area;
+  int cells_x = 4, cells_y = 4;
+  std::uint64_t seed = 1;
+  double confidence_threshold = 0.5;
+  double tolerance_pixels = 1.0;
+  double gain = 1.0;  // fraction of the computed centring move to make
+};
+
+struct ServoDecision {
+  RobotCommand command;
+  ServoStatus status;
+};
+
+class SearchAndCenter {
+ public:
+  explicit SearchAndCenter(SearchAndCenterOptions options);
+  ServoDecision step(const RobotState& robot, const pose::ObjectEstimate2D& estimate, const CameraModel& camera);
+  ServoState state() const { return state_; }
+
+ private:
+  RobotCommand search_move(const RobotState& robot);
+
+  SearchAndCenterOptions options_;
+  SemiRandomSearch search_;
+  ServoState state_ = ServoState::Search;
+  std::int64_t iteration_ = 0;
+};
+
+const char* to_string(ServoState state);
+
+}  // namespace visatec::servo
+
+VISATEC_VALUE_TYPE(visatec::servo::ServoStatus, "servo_status")
