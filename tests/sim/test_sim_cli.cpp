@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "sim_test_support.hpp"
+#include "visatec/engine/formats/camera_model.hpp"
 #include "visatec/sim/process.hpp"
 #include "visatec/sim/temporary_directory.hpp"
 
@@ -41,4 +42,15 @@ TEST_CASE("visatec sim render writes one view and reports errors by exit status"
                     folder.path()) == 1);
   REQUIRE(visatec_cli({"sim", "render", "--help"}, folder.path()) == 0);
   CHECK_THAT(sim::file_tail(folder.path() / "cli.log", 100000), Catch::Contains("CAMERA in the WORLD (wMc)"));
+}
+
+TEST_CASE("pipelines/calibrate_camera.yaml calibrates OpenCV's sample boards through `visatec run`", "[calib][cli]") {
+  sim::TemporaryDirectory folder;
+  const auto output = folder.path() / "camera.yaml";
+  const auto graph = std::filesystem::path(VISATEC_SOURCE_DIR) / "pipelines" / "calibrate_camera.yaml";
+  REQUIRE(visatec_cli({"run", graph.string(), "--set", "output=" + output.string()}, folder.path()) == 0);
+  const auto camera = CameraModel::read(output);
+  CHECK(camera.width == 640);
+  CHECK(camera.fx() == Approx(533.4).epsilon(0.02));
+  CHECK(camera.fy() == Approx(533.4).epsilon(0.02));
 }
