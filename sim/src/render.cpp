@@ -94,9 +94,74 @@ std::string view_include(const CameraModel& camera, const std::vector<Pose>& wMc
   return out.str();
 }
 
+namespace {
+
+bool has_distortion(const CameraModel& camera) {
+  return std::any_of(camera.distortion.begin(), camera.distortion.end(), [](double d) { return d != 0.0; });
+}
+
+// Undistorted pixel positions (in `target`'s pixel frame) of distorted pixels.
+std::vector<cv::Point2f> undistorted_positions(const std::vector<cv::Point2f>& distorted, const CameraModel& camera,
+                                               const CameraModel& target) {
+  std::vector<cv::Point2f> undistorted;
+  cv::undistortPoints(distorted, undistorted, cv::Mat(camera.camera_matrix), camera.distortion, cv::noArray(),
+                      cv::Mat(target.camera_matrix));
+  return undistorted;
+}
+
+std::vector<cv::Point2f> pixel_grid(int width, int height) {
+  std::vector<cv::Point2f> pixels;
+  pixels.reserve(std::size_t(width) * height);
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) pixels.emplace_back(float(u), float(v));
+  return pixels;
+}
+
+}  // namespace
+
+CameraModel ideal_camera_for(const CameraModel& camera) {
+  if (!has_distortion(camera)) return camera;
+  std::vector<cv::Point2f> rim;
+  for (int u = 0; u < camera.width; ++u) {
+    rim.emplace_back(float(u), 0.0f);
+    rim.emplace_back(float(u), float(camera.height - 1));
+  }
+  for (int v = 0; v < camera.height; ++v) {
+    rim.emplace_back(0.0f, float(v));
+    rim.emplace_back(float(camera.width - 1), float(v));
+  }
+  const auto ideal_rim = undistorted_positions(rim, camera, camera);
+  double u_min = 0, u_max = camera.width - 1, v_min = 0, v_max = camera.height - 1;
+  for (const auto& p : ideal_rim) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+    u_min = std::min(u_min, double(p.x));
+    u_max = std::max(u_max, double(p.x));
+    v_min = std::min(v_min, double(p.y));
+    v_max = std::max(v_max, double(p.y));
+  }
+  // Two pixels of margin for bilinear sampling; at most 3x the size each way.
+  const double left = std::min(std::ceil(-u_min) + 2, double(camera.width));
+  const double top = std::min(std::ceil(-v_min) + 2, double(camera.height));
+  const double right = std::min(std::ceil(u_max - (camera.width - 1)) + 2, double(camera.width));
+  const double bottom = std::min(std::ceil(v_max - (camera.height - 1)) + 2, double(camera.height));
+  CameraModel ideal = camera;
+  ideal.distortion.clear();
+  ideal.width = camera.width + int(left + right);
+  ideal.height = camera.height + int(top + bottom);
+  ideal.camera_matrix(0, 2) += left;
+  ideal.camera_matrix(1, 2) += top;
+  return ideal;
+}
+
 std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const CameraModel& camera,
                                   const std::vector<Pose>& wMc, const RenderOptions& options) {
   check_camera(camera);
+  if (has_distortion(camera)) {
+    const CameraModel ideal = ideal_camera_for(camera);
+    auto images = render_batch(scene, ideal, wMc, options);
+    for (auto& image : images) image = apply_distortion(image, ideal, camera);
+    return images;
+  }
   if (wMc.empty()) return {};
   std::error_code error;
   const auto scene_file = std::filesystem::absolute(scene, error);
@@ -171,7 +236,7 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
     if (image.empty() || image.cols != camera.width || image.rows != camera.height)
       throw SimError("povray wrote an unreadable or wrongly sized image " + frame.filename().string() + " for " +
                      scene_file.string());
-    images.push_back(camera.distortion.empty() ? image : apply_distortion(image, camera));
+    images.push_back(image);
   }
   return images;
 }
@@ -181,20 +246,23 @@ cv::Mat render(const std::filesystem::path& scene, const CameraModel& camera, co
   return render_batch(scene, camera, {wMc}, options).front();
 }
 
-cv::Mat apply_distortion(const cv::Mat& ideal, const CameraModel& camera) {
-  const bool none = std::all_of(camera.distortion.begin(), camera.distortion.end(), [](double d) { return d == 0.0; });
-  if (none) return ideal.clone();
-  std::vector<cv::Point2f> distorted;
-  distorted.reserve(std::size_t(ideal.rows) * ideal.cols);
-  for (int v = 0; v < ideal.rows; ++v)
-    for (int u = 0; u < ideal.cols; ++u) distorted.emplace_back(float(u), float(v));
-  std::vector<cv::Point2f> undistorted;
-  const cv::Mat K(camera.camera_matrix);
-  cv::undistortPoints(distorted, undistorted, K, camera.distortion, cv::noArray(), K);
-  cv::Mat map(ideal.rows, ideal.cols, CV_32FC2, undistorted.data());
+cv::Mat apply_distortion(const cv::Mat& ideal, const CameraModel& ideal_camera, const CameraModel& camera) {
+  if (!has_distortion(camera) && ideal_camera.camera_matrix == camera.camera_matrix && ideal.cols == camera.width &&
+      ideal.rows == camera.height)
+    return ideal.clone();
+  const auto positions = undistorted_positions(pixel_grid(camera.width, camera.height), camera, ideal_camera);
+  const cv::Mat map(camera.height, camera.width, CV_32FC2, const_cast<cv::Point2f*>(positions.data()));
   cv::Mat result;
   cv::remap(ideal, result, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
   return result;
+}
+
+cv::Mat apply_distortion(const cv::Mat& ideal, const CameraModel& camera) {
+  CameraModel ideal_camera = camera;
+  ideal_camera.distortion.clear();
+  ideal_camera.width = ideal.cols;
+  ideal_camera.height = ideal.rows;
+  return apply_distortion(ideal, ideal_camera, camera);
 }
 
 }  // namespace visatec::sim

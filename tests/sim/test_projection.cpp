@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "sim_test_support.hpp"
@@ -82,4 +83,44 @@ TEST_CASE("a sphere renders within 0.2 px of its pin-hole projection over 20 ran
     worst = std::max(worst, error);
   }
   WARN("worst projection error over 20 views: " << worst << " px");
+}
+
+TEST_CASE("a distorted camera renders a point at its distorted projection, with no black rim", "[sim][projection]") {
+  CameraModel camera = CameraModel::from_fov(160, 120, 70.0 * M_PI / 180.0);
+  camera.distortion = {-0.3, 0.1, 0.002, -0.001, 0.0};
+  const CameraModel ideal = sim::ideal_camera_for(camera);
+  CHECK(ideal.width > camera.width);  // barrel distortion sees more than the ideal view
+  CHECK(ideal.fx() == camera.fx());
+  CHECK(ideal.distortion.empty());
+
+  const Eigen::Vector3d marker(0.0, 0.0, 0.0);
+  // The marker towards the image corner, where the distortion is strong.
+  const Pose wMc = look_at({0.0, 0.0, 0.3}, {0.15, 0.08, 0.0}, 0.0);
+  sim::RenderOptions options;
+  options.declarations = {{"MarkerRadius", 0.004}};
+  options.antialias_depth = 5;
+  options.antialias_threshold = 0.01;
+  const cv::Mat image = sim::render(scene_path("marker_sphere.pov"), camera, wMc, options);
+  REQUIRE(image.size() == cv::Size(160, 120));
+  const Eigen::Vector3d p = wMc.inverse().transform(marker);
+  std::vector<cv::Point2d> expected;
+  cv::projectPoints(std::vector<cv::Point3d>{{p.x(), p.y(), p.z()}}, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
+                    cv::Mat(camera.camera_matrix), camera.distortion, expected);
+  const cv::Point2d ideal_pixel = camera.project(p);
+  INFO("ideal " << ideal_pixel << ", distorted " << expected[0]);
+  CHECK(cv::norm(ideal_pixel - expected[0]) > 3);  // the test would notice a missing distortion
+  const double error = cv::norm(centroid(image) - expected[0]);
+  CHECK(error < 0.3);
+  WARN("distorted projection error: " << error << " px (distortion shift " << cv::norm(ideal_pixel - expected[0])
+                                      << " px)");
+
+  // The plate scene's grey floor fills every pixel: no black rim from the warp.
+  options = {};
+  options.antialias_depth = 0;
+  const cv::Mat plate = sim::render(scene_path("calibration_plate.pov"), camera, look_at({0, 0, 0.4}, {0, 0, 0}), options);
+  cv::Mat gray;
+  cv::cvtColor(plate, gray, cv::COLOR_BGR2GRAY);
+  double darkest = 0;
+  cv::minMaxLoc(gray, &darkest);
+  CHECK(darkest > 3);
 }

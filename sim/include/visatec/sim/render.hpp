@@ -19,8 +19,9 @@
 
 namespace visatec::sim {
 
-// One view; an 8-bit BGR image of camera.width x camera.height. Distortion in
-// `camera` is applied after rendering (apply_distortion). Throws SimError.
+// One view; an 8-bit BGR image of camera.width x camera.height. With
+// distortion in `camera`, the view is rendered with ideal_camera_for(camera)
+// and warped by apply_distortion. Throws SimError.
 cv::Mat render(const std::filesystem::path& scene, const CameraModel& camera, const Pose& wMc,
                const RenderOptions& options = {});
 
@@ -34,9 +35,17 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
 // the camera. Exposed so tests and users can read what the renderer gets.
 std::string view_include(const CameraModel& camera, const std::vector<Pose>& wMc, const RenderOptions& options);
 
-// Warps an ideal pin-hole image into one with camera.distortion (OpenCV model):
-// each output pixel takes the ideal image at its undistorted position. A copy
-// of `ideal` when the camera has no distortion.
+// The distortion-free camera a distorted view is rendered with: the same
+// focal lengths and skew, the image grown and the principal point shifted so
+// that every pixel of the distorted image has its undistorted ray inside it
+// (growth capped at 3x the size). `camera` itself when it has no distortion.
+CameraModel ideal_camera_for(const CameraModel& camera);
+
+// Warps an ideal pin-hole image, rendered with `ideal_camera`, into the view
+// of `camera` with its distortion (OpenCV model): each output pixel takes the
+// ideal image at its undistorted position. The one-camera form assumes the
+// ideal image has camera's own intrinsics and size (its rim may turn black).
+cv::Mat apply_distortion(const cv::Mat& ideal, const CameraModel& ideal_camera, const CameraModel& camera);
 cv::Mat apply_distortion(const cv::Mat& ideal, const CameraModel& camera);
 
 }  // namespace visatec::sim
