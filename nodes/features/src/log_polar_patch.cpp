@@ -22,6 +22,33 @@ std::mutex& fftw_planner_mutex() {
   static std::mutex mutex;
   return mutex;
 }
+
+// Keys' cubic convolution weights with a = -0.5 (Catmull-Rom), third-order
+// accurate. Done here rather than by cv::remap, which rounds positions to 1/32
+// pixel and would break the exact rotation invariance.
+void cubic_weights(double t, double w[4]) {
+  const double t2 = t * t, t3 = t2 * t;
+  w[0] = -0.5 * t3 + t2 - 0.5 * t;
+  w[1] = 1.5 * t3 - 2.5 * t2 + 1.0;
+  w[2] = -1.5 * t3 + 2.0 * t2 + 0.5 * t;
+  w[3] = 0.5 * t3 - 0.5 * t2;
+}
+
+double cubic_sample(const cv::Mat& image, double x, double y) {
+  const double fx = std::floor(x), fy = std::floor(y);
+  double wx[4], wy[4];
+  cubic_weights(x - fx, wx);
+  cubic_weights(y - fy, wy);
+  const int x0 = static_cast<int>(fx) - 1, y0 = static_cast<int>(fy) - 1;
+  int columns[4];
+  for (int i = 0; i < 4; ++i) columns[i] = cv::borderInterpolate(x0 + i, image.cols, cv::BORDER_REFLECT_101);
+  double sum = 0.0;
+  for (int j = 0; j < 4; ++j) {
+    const double* row = image.ptr<double>(cv::borderInterpolate(y0 + j, image.rows, cv::BORDER_REFLECT_101));
+    sum += wy[j] * (wx[0] * row[columns[0]] + wx[1] * row[columns[1]] + wx[2] * row[columns[2]] + wx[3] * row[columns[3]]);
+  }
+  return sum;
+}
 }  // namespace
 
 double LogPolarGrid::radius(int row) const {
@@ -43,13 +70,13 @@ LogPolarSampler::LogPolarSampler(LogPolarGrid grid) : grid_(grid), plans_(std::m
     throw std::invalid_argument("LogPolarSampler: need at least 2 radial and 4 angular samples");
   if (!(grid_.min_radius > 0.0) || !(grid_.max_radius > grid_.min_radius))
     throw std::invalid_argument("LogPolarSampler: need 0 < min_radius < max_radius");
-  unit_x_.create(grid_.radial_samples, grid_.angular_samples, CV_32F);
-  unit_y_.create(grid_.radial_samples, grid_.angular_samples, CV_32F);
+  unit_x_.create(grid_.radial_samples, grid_.angular_samples, CV_64F);
+  unit_y_.create(grid_.radial_samples, grid_.angular_samples, CV_64F);
   for (int i = 0; i < grid_.radial_samples; ++i)
     for (int j = 0; j < grid_.angular_samples; ++j) {
       const double theta = 2.0 * std::numbers::pi * j / grid_.angular_samples;
-      unit_x_.at<float>(i, j) = static_cast<float>(grid_.radius(i) * std::cos(theta));
-      unit_y_.at<float>(i, j) = static_cast<float>(grid_.radius(i) * std::sin(theta));
+      unit_x_.at<double>(i, j) = grid_.radius(i) * std::cos(theta);
+      unit_y_.at<double>(i, j) = grid_.radius(i) * std::sin(theta);
     }
   const int rows = grid_.radial_samples, cols = grid_.angular_samples;
   std::lock_guard lock(fftw_planner_mutex());
@@ -84,11 +111,13 @@ cv::Mat LogPolarSampler::source_image(const cv::Mat& image, LogPolarSource sourc
 
 LogPolarPatch LogPolarSampler::sample(const cv::Mat& source, const Keypoint& keypoint) const {
   if (source.type() != CV_64FC1) throw std::invalid_argument("log-polar patch: source must be CV_64FC1");
-  cv::Mat map_x = unit_x_ + static_cast<float>(keypoint.position.x);
-  cv::Mat map_y = unit_y_ + static_cast<float>(keypoint.position.y);
   LogPolarPatch patch;
   patch.keypoint = keypoint;
-  cv::remap(source, patch.samples, map_x, map_y, cv::INTER_CUBIC, cv::BORDER_REFLECT_101);
+  patch.samples.create(unit_x_.size(), CV_64F);
+  for (int i = 0; i < unit_x_.rows; ++i)
+    for (int j = 0; j < unit_x_.cols; ++j)
+      patch.samples.at<double>(i, j) = cubic_sample(source, keypoint.position.x + unit_x_.at<double>(i, j),
+                                                    keypoint.position.y + unit_y_.at<double>(i, j));
   cv::Mat complex_samples;
   cv::Mat planes[] = {patch.samples, cv::Mat::zeros(patch.samples.size(), CV_64F)};
   cv::merge(planes, 2, complex_samples);
@@ -118,9 +147,15 @@ LogPolarRotationScale LogPolarSampler::rotation_scale(const LogPolarPatch& query
   if (query.spectrum.size() != size || prototype.spectrum.size() != size ||
       query.spectrum.type() != CV_64FC2 || prototype.spectrum.type() != CV_64FC2)
     throw std::invalid_argument("log-polar rotation_scale: patches do not come from this grid");
-  // Cross-power spectrum Q conj(P) / |Q conj(P)|: its inverse transform is a
-  // peak at the shift a with q(x) = p(x - a) (phase correlation).
+  // Cross-power spectrum Q conj(P), whitened by |Q conj(P)|^(1/2): its
+  // inverse transform peaks at the shift a with q(x) = p(x - a). Full
+  // whitening (phase correlation) gives the sharpest peak but lets the
+  // non-periodic radial axis and interpolation noise dominate; plain
+  // correlation is blurred by the patches' low frequencies. The half-way
+  // weighting is this implementation's "modified circular correlation" (4.3).
+  // The DC term is dropped so a brightness offset does not matter.
   cv::Mat cross(size, CV_64FC2);
+  double total = 0.0;
   for (int i = 0; i < size.height; ++i)
     for (int j = 0; j < size.width; ++j) {
       const auto q = query.spectrum.at<cv::Vec2d>(i, j);
@@ -128,14 +163,17 @@ LogPolarRotationScale LogPolarSampler::rotation_scale(const LogPolarPatch& query
       const double re = q[0] * p[0] + q[1] * p[1];
       const double im = q[1] * p[0] - q[0] * p[1];
       const double norm = std::hypot(re, im);
-      cross.at<cv::Vec2d>(i, j) = norm > 1e-12 ? cv::Vec2d(re / norm, im / norm) : cv::Vec2d(0, 0);
+      const double weight = (i == 0 && j == 0) || norm < 1e-300 ? 0.0 : 1.0 / std::sqrt(norm);
+      cross.at<cv::Vec2d>(i, j) = cv::Vec2d(re * weight, im * weight);
+      total += norm * weight;
     }
   cv::Mat correlation(size, CV_64FC2);
   fftw_execute_dft(plans_->inverse, reinterpret_cast<fftw_complex*>(cross.ptr<double>()),
                    reinterpret_cast<fftw_complex*>(correlation.ptr<double>()));
   cv::Mat parts[2];
   cv::split(correlation, parts);
-  cv::Mat real = parts[0] / double(size.area());
+  // Normalised so that identical patches give a peak of 1.
+  cv::Mat real = parts[0] / std::max(total, 1e-300);
   cv::Point peak;
   double peak_value = 0.0;
   cv::minMaxLoc(real, nullptr, &peak_value, nullptr, &peak);

@@ -1,6 +1,6 @@
 #pragma once
 // The log-polar single patch feature (seed 2.3, used by the pose step of 4.3):
-// a log-polar grid around a keypoint, resampled with cubic interpolation from
+// a log-polar grid around a keypoint, resampled with cubic (Catmull-Rom) interpolation from
 // the grey or the edge image. Rows are log-radius, columns angle, so a rotation
 // of the image about the keypoint shifts the patch circularly along the
 // columns and a scaling shifts it along the rows. The magnitude of the patch's
@@ -54,7 +54,7 @@ struct LogPolarPatches {
 struct LogPolarRotationScale {
   double rotation = 0.0;
   double scale = 1.0;
-  double peak = 0.0;  // height of the phase-correlation peak (1: identical up to the shift)
+  double peak = 0.0;  // height of the correlation peak (1: identical up to the shift)
 };
 
 class LogPolarSampler {
@@ -77,7 +77,7 @@ class LogPolarSampler {
   LogPolarPatches sample_all(const cv::Mat& image, const Keypoints& keypoints, LogPolarSource source,
                              double edge_sigma) const;
 
-  // Circular phase correlation of the two spectra: the peak's column gives the
+  // Circular correlation of the two spectra (half-whitened, see the source): the peak's column gives the
   // rotation, its row the log-scale (seed 4.3: "a modified circular
   // correlation ... yields a response where we can find the votes on scale and
   // rotation by locating the peak"). Both patches must come from this grid.
@@ -86,7 +86,7 @@ class LogPolarSampler {
  private:
   struct Plans;
   LogPolarGrid grid_;
-  cv::Mat unit_x_, unit_y_;  // CV_32F grid offsets r cos(theta), r sin(theta)
+  cv::Mat unit_x_, unit_y_;  // CV_64F grid offsets r cos(theta), r sin(theta)
   std::unique_ptr<Plans> plans_;
 };
 
