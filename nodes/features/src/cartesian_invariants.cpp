@@ -14,37 +14,42 @@ namespace visatec::features {
 GaussianJet gaussian_jet(const cv::Mat& grey, cv::Point2d point, double sigma) {
   if (grey.type() != CV_64FC1 || grey.empty()) throw std::invalid_argument("gaussian_jet: need a CV_64FC1 image");
   if (!(sigma > 0.0)) throw std::invalid_argument("gaussian_jet: sigma must be positive");
-  // 5 sigma: the truncated tail then biases second moments by < 1e-5.
-  const int radius = gaussian_kernel_radius(sigma, 5.0);
-  const int cx = static_cast<int>(std::lround(point.x));
-  const int cy = static_cast<int>(std::lround(point.y));
-  const int n = 2 * radius + 1;
-  // kx[order][t]: g^(order)(x0 - i) for column i = cx - radius + t; likewise ky.
-  std::vector<double> kx(4 * n), ky(4 * n);
-  for (int order = 0; order < 4; ++order)
-    for (int t = 0; t < n; ++t) {
-      kx[order * n + t] = gaussian_derivative(sigma, order, point.x - (cx - radius + t));
-      ky[order * n + t] = gaussian_derivative(sigma, order, point.y - (cy - radius + t));
-    }
+  // 6 sigma: third derivatives weight the image by up to t^3 times the third
+  // Gaussian derivative, whose tail beyond 4-5 sigma is not negligible.
+  const int radius = gaussian_kernel_radius(sigma, 6.0);
+  // The window is every pixel within `radius` of the point, so it is symmetric
+  // about the point: a rotated image then sees exactly the rotated window.
+  const int x_start = static_cast<int>(std::ceil(point.x - radius));
+  const int y_start = static_cast<int>(std::ceil(point.y - radius));
+  const int nx = static_cast<int>(std::floor(point.x + radius)) - x_start + 1;
+  const int ny = static_cast<int>(std::floor(point.y + radius)) - y_start + 1;
+  // kx[order][t]: g^(order)(x0 - i) for column i = x_start + t; likewise ky.
+  std::vector<double> kx(4 * nx), ky(4 * ny);
+  for (int order = 0; order < 4; ++order) {
+    for (int t = 0; t < nx; ++t) kx[order * nx + t] = gaussian_derivative(sigma, order, point.x - (x_start + t));
+    for (int t = 0; t < ny; ++t) ky[order * ny + t] = gaussian_derivative(sigma, order, point.y - (y_start + t));
+  }
   // Renormalise order 0 so a constant image gives L = constant exactly.
   double sum_x = 0, sum_y = 0;
-  for (int t = 0; t < n; ++t) sum_x += kx[t], sum_y += ky[t];
-  for (int t = 0; t < n; ++t) kx[t] /= sum_x, ky[t] /= sum_y;
-  std::vector<int> columns(n);
-  for (int t = 0; t < n; ++t) columns[t] = cv::borderInterpolate(cx - radius + t, grey.cols, cv::BORDER_REFLECT_101);
+  for (int t = 0; t < nx; ++t) sum_x += kx[t];
+  for (int t = 0; t < ny; ++t) sum_y += ky[t];
+  for (int t = 0; t < nx; ++t) kx[t] /= sum_x;
+  for (int t = 0; t < ny; ++t) ky[t] /= sum_y;
+  std::vector<int> columns(nx);
+  for (int t = 0; t < nx; ++t) columns[t] = cv::borderInterpolate(x_start + t, grey.cols, cv::BORDER_REFLECT_101);
   // Rows first: h[order][row] = sum_i f(row, i) kx[order][i].
   std::array<std::vector<double>, 4> h;
-  for (auto& v : h) v.assign(n, 0.0);
-  for (int s = 0; s < n; ++s) {
-    const double* row = grey.ptr<double>(cv::borderInterpolate(cy - radius + s, grey.rows, cv::BORDER_REFLECT_101));
-    for (int t = 0; t < n; ++t) {
+  for (auto& v : h) v.assign(ny, 0.0);
+  for (int s = 0; s < ny; ++s) {
+    const double* row = grey.ptr<double>(cv::borderInterpolate(y_start + s, grey.rows, cv::BORDER_REFLECT_101));
+    for (int t = 0; t < nx; ++t) {
       const double f = row[columns[t]];
-      for (int order = 0; order < 4; ++order) h[order][s] += f * kx[order * n + t];
+      for (int order = 0; order < 4; ++order) h[order][s] += f * kx[order * nx + t];
     }
   }
   auto d = [&](int order_x, int order_y) {
     double sum = 0.0;
-    for (int s = 0; s < n; ++s) sum += h[order_x][s] * ky[order_y * n + s];
+    for (int s = 0; s < ny; ++s) sum += h[order_x][s] * ky[order_y * ny + s];
     return sum * std::pow(sigma, order_x + order_y);
   };
   GaussianJet jet;

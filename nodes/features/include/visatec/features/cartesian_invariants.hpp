@@ -22,7 +22,7 @@ struct GaussianJet {
 
 // The jet of a CV_64F grey image at a sub-pixel point, sigma-normalised,
 // evaluated directly (no full-image convolution): kernels g^(n)(x0 - i) over
-// +-ceil(5 sigma), image mirrored at its border (BORDER_REFLECT_101).
+// +-6 sigma, image mirrored at its border (BORDER_REFLECT_101).
 GaussianJet gaussian_jet(const cv::Mat& grey, cv::Point2d point, double sigma);
 
 // IR1..IR9 of table 2.4, from the manifest (x, y) column with the Einstein
