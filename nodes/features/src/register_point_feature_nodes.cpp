@@ -152,7 +152,9 @@ class StructureMultivectorNode : public Node {
         .param("fine_scale", 1.0, "fine Poisson scale f, pixels").range(0.1, 50)
         .param("coarse_scale", 2.0, "coarse Poisson scale c > f, pixels").range(0.2, 100)
         .param("orientation_sigma", 1.0, "smoothing of the orientation field, pixels; 0: none").range(0, 20)
-        .param("epsilon", 1e-4, "minimum minor energy (grey in [0, 1]) of a corner").minimum(0)
+        .param("epsilon", 5e-4, "minimum minor energy (grey in [0, 1]) of a corner").minimum(0)
+        .param("energy_sigma", 2.0, "smoothing of the minor energy before peak picking, pixels; 0: none")
+        .range(0, 20)
         .param("nms_radius", 3, "non-maximum suppression radius, pixels").range(1, 100)
         .param("subpixel", true, "Gauss-fit sub-pixel positions")
         .param("max_keypoints", 0, "keep the strongest N; 0: all").range(0, 1000000)
@@ -166,6 +168,7 @@ class StructureMultivectorNode : public Node {
       throw ParamError(ctx.node_id() + ": coarse_scale must exceed fine_scale");
     parameters_.orientation_sigma = p.get_float("orientation_sigma");
     parameters_.epsilon = p.get_float("epsilon");
+    parameters_.energy_sigma = p.get_float("energy_sigma");
     parameters_.nms_radius = static_cast<int>(p.get_int("nms_radius"));
     parameters_.subpixel = p.get_bool("subpixel");
     parameters_.max_keypoints = static_cast<int>(p.get_int("max_keypoints"));

@@ -22,6 +22,7 @@ void check(const StructureMultivectorParameters& p) {
   if (!(p.fine_scale > 0.0) || !(p.coarse_scale > p.fine_scale))
     throw std::invalid_argument("structure multivector: need 0 < fine_scale < coarse_scale");
   if (p.orientation_sigma < 0.0) throw std::invalid_argument("structure multivector: orientation_sigma must be >= 0");
+  if (p.energy_sigma < 0.0) throw std::invalid_argument("structure multivector: energy_sigma must be >= 0");
 }
 
 // Inverse transform of spectrum * (ha + i hb) for two real filters whose
@@ -150,7 +151,8 @@ Keypoints structure_multivector_corners(const StructureMultivectorFields& fields
   check(p);
   if (fields.minor_amplitude.empty() || fields.minor_amplitude.type() != CV_64FC1)
     throw std::invalid_argument("structure multivector corners: fields are empty or not CV_64F");
-  const cv::Mat energy = fields.minor_amplitude.mul(fields.minor_amplitude);
+  cv::Mat energy = fields.minor_amplitude.mul(fields.minor_amplitude);
+  if (p.energy_sigma > 0.0) cv::GaussianBlur(energy, energy, {0, 0}, p.energy_sigma, p.energy_sigma, cv::BORDER_REFLECT_101);
   const auto peaks = find_response_peaks(energy, p.epsilon, p.nms_radius, std::max(1, p.nms_radius), p.max_keypoints);
   Keypoints keypoints;
   keypoints.reserve(peaks.size());

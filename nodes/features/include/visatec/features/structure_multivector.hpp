@@ -33,7 +33,14 @@ struct StructureMultivectorParameters {
   double fine_scale = 1.0;        // Poisson scale f, pixels
   double coarse_scale = 2.0;      // Poisson scale c > f, pixels
   double orientation_sigma = 1.0; // Gaussian smoothing of the 4-theta vector field; 0: none
-  double epsilon = 1e-4;          // minimum minor energy (grey in [0, 1]) for a corner
+  double epsilon = 5e-4;          // minimum minor energy (grey in [0, 1]) for a corner
+  // Gaussian smoothing of the minor energy before peak picking, pixels; 0:
+  // none. Where the orientation is ill-defined (at the apex itself) the steered
+  // minor amplitude is ragged, with several close maxima; smoothing makes the
+  // peak (and its Gauss fit) stable under sub-pixel shifts, at the price of a
+  // consistent offset of about 2.4 px along the bisector into the corner's
+  // inside (measured on rendered squares, see the tests).
+  double energy_sigma = 2.0;
   int nms_radius = 3;
   bool subpixel = true;           // Gauss fit; false: pixel positions
   int max_keypoints = 0;          // strongest first; <= 0: all
@@ -50,7 +57,7 @@ struct StructureMultivectorFields {
 // The five fields of a grey image (any depth to_grey_double accepts).
 StructureMultivectorFields structure_multivector(const cv::Mat& image, const StructureMultivectorParameters& parameters);
 
-// Corners from the fields: response = minor energy; attributes "orientation",
+// Corners from the fields: response = (smoothed) minor energy; attributes "orientation",
 // "major_amplitude", "major_phase", "minor_amplitude", "minor_phase".
 Keypoints structure_multivector_corners(const StructureMultivectorFields& fields,
                                         const StructureMultivectorParameters& parameters);
