@@ -1,4 +1,5 @@
 add_subdirectory(cli)
+add_subdirectory(repeatability)
 if(VISATEC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

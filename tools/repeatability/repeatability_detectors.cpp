@@ -1,0 +1,25 @@
+#include "repeatability_detectors.hpp"
+
+#include "visatec/features/harris.hpp"
+#include "visatec/features/structure_multivector.hpp"
+
+namespace visatec::tools {
+
+std::vector<features::RepeatabilityDetector> repeatability_detectors(int max_keypoints) {
+  using namespace features;
+  HarrisParameters harris;  // derivative sigma 1, integration sigma 2, k 0.04
+  harris.threshold = 0.001;
+  harris.max_keypoints = max_keypoints;
+  HarrisParameters harris_subpix = harris;
+  harris_subpix.subpixel = true;
+  StructureMultivectorParameters smv;  // Poisson scales 1 and 2 (seed 2.5.3)
+  smv.epsilon = 1e-5;
+  smv.max_keypoints = max_keypoints;
+  return {
+      {"harris, nms", [harris](const cv::Mat& grey) { return harris_corners(grey, harris); }},
+      {"harris, subpix", [harris_subpix](const cv::Mat& grey) { return harris_corners(grey, harris_subpix); }},
+      {"structure multivector", [smv](const cv::Mat& grey) { return structure_multivector_corners(grey, smv); }},
+  };
+}
+
+}  // namespace visatec::tools
