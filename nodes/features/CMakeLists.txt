@@ -1,6 +1,6 @@
 file(GLOB_RECURSE SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 visatec_library(visatec_features
   SOURCES ${SOURCES}
-  PUBLIC_DEPS visatec_engine opencv_imgproc PkgConfig::FFTW3
-  PRIVATE_DEPS spdlog::spdlog)
+  PUBLIC_DEPS visatec_engine opencv_imgproc PkgConfig::FFTW3 Eigen3::Eigen
+  PRIVATE_DEPS spdlog::spdlog nlohmann_json::nlohmann_json)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,161 @@
+#pragma once
+// 2D scene tensor S22 (seed 2.1, Nordberg): per pixel p
+//   S22(p) = sum_x g(x) S20(x) (x) S02(x),  S20 = xH xH^T, xH = (x0, x1, x2),
+//   S02(x) = K(x) T(p + x) K(x)^T, K(x) = (-x^T ; l0 I)      (eq. 2.8-2.12)
+// with x the offset from p (x1 to the right, x2 down) and T the orientation tensor.
+// Every element is a sum of Gaussian-weighted monomials x1^i x2^j (i + j <= 4) of a,
+// b or c (table 2.2), so S22 at all pixels follows from 37 moment images computed
+// with 47 separable 1D correlations (fig. 2.4, eq. 2.13-2.15).
+//
+// Matrix forms: `scene_tensor_*` return the 9x9 reshaping of table 2.2, row
+// 3i + j from S20(i, j), column 3k + l from S02(k, l) (0-based). The compact 6x6
+// form uses the orthonormal basis of symmetric 3x3 matrices (off-diagonal
+// entries times sqrt 2): it has the same singular values as the 9x9 form.
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+
+#include "visatec/engine/value.hpp"
+#include "visatec/features/orientation_tensor.hpp"
+
+namespace visatec::features {
+
+using SceneTensorMatrix = Eigen::Matrix<double, 9, 9>;
+using CompactSceneTensor = Eigen::Matrix<double, 6, 6>;
+
+struct SceneTensorWindow {
+  double sigma = 2.0;  // pixels, g(x) of eq. 2.12 (seed 4.2.1)
+  double x0 = 1.0;     // homogeneous scale of positions (seed 4.2.1)
+  double l0 = 50.0;    // homogeneous scale of line normals (seed 4.2.1)
+  // g is truncated at radius ceil(4 sigma): the fourth-order moments weight the
+  // tails more than a plain blur, so 3 sigma would cut noticeably.
+  int radius() const;
+};
+
+// The 37 moment images m_{ch,i,j}(p) = sum_x g(x) x1^i x2^j ch(p + x), ch in {a, b, c},
+// zero outside the image (structure ends at the border; reflection would invent lines).
+class SceneTensorMoments {
+ public:
+  static constexpr int kCount = 37;
+  SceneTensorMoments() = default;
+  // `orientation_tensor` is CV_32FC3 (a, b, c). 47 1D correlations.
+  SceneTensorMoments(const cv::Mat& orientation_tensor, const SceneTensorWindow& window);
+
+  const SceneTensorWindow& window() const { return window_; }
+  cv::Size size() const { return size_; }
+  const cv::Mat& image(int index) const { return images_[std::size_t(index)]; }
+  // Index of the moment of channel (0 a, 1 b, 2 c) with powers i (x1) and j (x2), -1 if unused.
+  static int index(int channel, int i, int j);
+  // The 1D correlations performed by the constructor (47).
+  int correlation_count() const { return correlations_; }
+
+  // S22 at pixel (x, y) from the moments (table 2.2).
+  CompactSceneTensor compact_at(int x, int y) const;
+  SceneTensorMatrix at(int x, int y) const;
+  // The same from the 37 values of the moments at one pixel (for dense loops).
+  CompactSceneTensor compact_from(const float* moments) const;
+
+  // compact(row, column) += coefficient * moment: the 60 products of table 2.2.
+  struct AssemblyTerm {
+    int row, column, moment;
+    double coefficient;
+  };
+
+ private:
+  SceneTensorWindow window_;
+  std::vector<AssemblyTerm> terms_;
+  cv::Size size_;
+  std::array<cv::Mat, kCount> images_;
+  int correlations_ = 0;
+};
+
+// Direct evaluation of eq. 2.12 at one pixel: slow, the oracle for the separable form.
+SceneTensorMatrix scene_tensor_direct(const cv::Mat& orientation_tensor, cv::Point pixel,
+                                      const SceneTensorWindow& window);
+CompactSceneTensor compact_scene_tensor(const SceneTensorMatrix& tensor);
+SceneTensorMatrix full_scene_tensor(const CompactSceneTensor& compact);
+
+// Rank measure of eq. 2.16 from the three largest singular values s1 >= s2 >= s3 >= 0.
+// c1 + c2 + c3 = 1; the denominator 3d - 3qt + t^3 equals s1^3 + s2^3 + s3^3.
+// All zero (no structure): (0, 0, 0).
+struct RankMeasure {
+  double c1 = 0.0, c2 = 0.0, c3 = 0.0;
+};
+RankMeasure rank_measure(double s1, double s2, double s3);
+
+// One line segment of a second-level feature (seed 2.1.5), absolute image coordinates.
+struct SceneTensorLine {
+  cv::Vec2d normal;        // unit normal n; points x on the line satisfy n . x = distance
+  double distance = 0.0;   // pixels
+  cv::Vec2d direction;     // unit vector along the line, from the crossing toward the segment
+  cv::Point2d centre;      // centre of gravity m of the segment (eq. 2.7)
+  cv::Matx22d covariance;  // covariance C of the segment (eq. 2.7), pixels^2
+  double weight = 0.0;     // k of eq. 2.7 (gradient energy of the segment in the window)
+  double direction_angle() const;  // atan2 of `direction`, radians (image axes: x right, y down)
+};
+
+// A second-level feature: two line segments and their crossing (seed 2.1.4).
+struct SceneTensorFeature {
+  cv::Point2d position;    // crossing of the two lines: the sub-pixel feature position
+  cv::Point peak;          // pixel of the response peak (c2 times tensor norm)
+  double response = 0.0;   // c2 * |S22|
+  RankMeasure rank;
+  double norm = 0.0;       // Frobenius norm of S22 at the peak
+  std::array<SceneTensorLine, 2> lines;
+  double opening_angle() const;  // angle between the two segment directions, [0, pi]
+};
+
+using SceneTensorFeatures = std::vector<SceneTensorFeature>;
+
+struct SceneTensorParams {
+  // Seed 4.2.1 names one sigma = 1 for the orientation tensor; read here as the
+  // derivative scale, with no separate integration, because the S22 window g(x)
+  // integrates already (and an extra blur mixes the orientations of the two lines
+  // near a corner: at 30 degrees it loses the feature).
+  OrientationTensorParams orientation{1.0, 0.0};
+  SceneTensorWindow window;             // sigma 2, x0 = 1, l0 = 50 (seed 4.2.1)
+  double threshold = 0.05;              // keep peaks with response >= threshold * max response
+  double max_crossing_distance = 8.0;   // pixels from the peak; farther: lines do not meet here
+  double min_line_angle = 0.25;         // radians between the lines; below: parallel, rejected
+  double min_separation = 1.5;          // pixels; weaker features with a closer crossing are merged
+  int max_features = 0;                 // strongest first; 0: all
+  // Refit each line to the orientation tensor along its segment, leaving out the
+  // blurred neighbourhood of the crossing (an addition to the seed's method: the
+  // window around a corner mixes orientations there and biases the S22 lines by
+  // several degrees). 0 iterations: the lines of S22 as they are.
+  int refine_iterations = 3;
+};
+
+// Dense maps of the detection, optional output.
+struct SceneTensorMaps {
+  cv::Mat rank;      // CV_32FC3 (c1, c2, c3); zero where S22 was not analysed
+  cv::Mat response;  // CV_32F, c2 * |S22|
+  cv::Mat norm;      // CV_32F, |S22| (Frobenius)
+};
+
+// Full pipeline: orientation tensor, S22 by the separable correlator, rank measure,
+// peaks of c2 * |S22|, line extraction and crossing. Features sorted by response.
+SceneTensorFeatures detect_scene_tensor_features(const cv::Mat& image, const SceneTensorParams& params = {},
+                                                 SceneTensorMaps* maps = nullptr);
+SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& orientation_tensor,
+                                                             const SceneTensorParams& params = {},
+                                                             SceneTensorMaps* maps = nullptr);
+
+// The two lines (and their crossing) of one S22 (seed 2.1.5). `offset` is the
+// absolute position of the window centre. False when S22 does not hold two
+// non-parallel lines.
+bool extract_lines(const CompactSceneTensor& tensor, const SceneTensorWindow& window, cv::Point2d offset,
+                   std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing);
+
+// Refits the two lines to the orientation tensor (see refine_iterations) and updates
+// the crossing, centres, covariances and directions from `tensor` (S22 at `offset`).
+// False when a line loses its support.
+bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& tensor,
+                  const SceneTensorWindow& window, cv::Point2d offset, int iterations,
+                  std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing);
+
+}  // namespace visatec::features
+
+VISATEC_VALUE_TYPE(visatec::features::SceneTensorFeatures, "scene_tensor_features")

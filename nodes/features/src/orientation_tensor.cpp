@@ -1,0 +1,76 @@
+#include "visatec/features/orientation_tensor.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+namespace visatec::features {
+
+int gaussian_radius(double sigma, double truncation) {
+  return std::max(1, int(std::ceil(truncation * sigma)));
+}
+
+cv::Mat gaussian_kernel(double sigma, int radius) {
+  cv::Mat kernel(2 * radius + 1, 1, CV_32F);
+  double sum = 0.0;
+  for (int i = -radius; i <= radius; ++i) sum += std::exp(-0.5 * i * i / (sigma * sigma));
+  for (int i = -radius; i <= radius; ++i)
+    kernel.at<float>(i + radius) = float(std::exp(-0.5 * i * i / (sigma * sigma)) / sum);
+  return kernel;
+}
+
+cv::Mat grey_float_image(const cv::Mat& image) {
+  if (image.empty()) throw std::invalid_argument("grey_float_image: empty image");
+  cv::Mat grey;
+  if (image.channels() == 3)
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  else if (image.channels() == 4)
+    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+  else if (image.channels() == 1)
+    grey = image;
+  else
+    throw std::invalid_argument("grey_float_image: " + std::to_string(image.channels()) +
+                                "-channel image (expected 1, 3 or 4 channels)");
+  double scale = 1.0;
+  if (grey.depth() == CV_8U) scale = 1.0 / 255.0;
+  if (grey.depth() == CV_16U) scale = 1.0 / 65535.0;
+  cv::Mat out;
+  grey.convertTo(out, CV_32F, scale);
+  return out;
+}
+
+cv::Mat orientation_tensor(const cv::Mat& image, const OrientationTensorParams& params) {
+  if (!(params.sigma_derivative > 0.0) || !(params.sigma_integration >= 0.0))
+    throw std::invalid_argument("orientation_tensor: sigma_derivative must be positive, sigma_integration >= 0");
+  const cv::Mat grey = grey_float_image(image);
+
+  // Derivative of Gaussian as a correlation kernel: k(x) = x g(x), scaled so that
+  // a unit ramp gives derivative one.
+  const int radius = gaussian_radius(params.sigma_derivative);
+  const cv::Mat smooth = gaussian_kernel(params.sigma_derivative, radius);
+  cv::Mat derivative(2 * radius + 1, 1, CV_32F);
+  double moment = 0.0;
+  for (int i = -radius; i <= radius; ++i) moment += double(i) * i * smooth.at<float>(i + radius);
+  for (int i = -radius; i <= radius; ++i)
+    derivative.at<float>(i + radius) = float(i * smooth.at<float>(i + radius) / moment);
+
+  cv::Mat ix, iy;
+  cv::sepFilter2D(grey, ix, CV_32F, derivative, smooth, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT_101);
+  cv::sepFilter2D(grey, iy, CV_32F, smooth, derivative, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT_101);
+
+  cv::Mat products[3];
+  cv::multiply(ix, ix, products[0]);
+  cv::multiply(ix, iy, products[1]);
+  cv::multiply(iy, iy, products[2]);
+  cv::Mat tensor;
+  cv::merge(products, 3, tensor);
+  if (params.sigma_integration == 0.0) return tensor;  // the S22 window integrates anyway
+  const int integration_radius = gaussian_radius(params.sigma_integration);
+  const cv::Mat window = gaussian_kernel(params.sigma_integration, integration_radius);
+  cv::sepFilter2D(tensor, tensor, CV_32F, window, window, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT_101);
+  return tensor;
+}
+
+}  // namespace visatec::features

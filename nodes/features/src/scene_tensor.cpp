@@ -1,0 +1,267 @@
+// S22 by the separable correlator (seed 2.1.3) and by the direct sum (eq. 2.12).
+#include "visatec/features/scene_tensor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace visatec::features {
+namespace {
+
+// Compact (symmetric) index r of a 3x3 symmetric matrix: (0,0) (0,1) (0,2) (1,1) (1,2) (2,2).
+constexpr int kCompactRow[6] = {0, 0, 0, 1, 1, 2};
+constexpr int kCompactColumn[6] = {0, 1, 2, 1, 2, 2};
+const double kSqrt2 = std::sqrt(2.0);
+double compact_weight(int r) { return kCompactRow[r] == kCompactColumn[r] ? 1.0 : kSqrt2; }
+
+// S20(x) entry r = x0^x0_power * x1^i * x2^j (eq. 2.1).
+struct S20Monomial {
+  int x0_power, i, j;
+};
+constexpr S20Monomial kS20[6] = {{2, 0, 0}, {1, 1, 0}, {1, 0, 1}, {0, 2, 0}, {0, 1, 1}, {0, 0, 2}};
+
+// S02(x) = K T K^T entry s as terms coefficient * l0^l0_power * channel * x1^i * x2^j
+// (eq. 2.8-2.10; the factors in the last column of table 2.2).
+struct S02Term {
+  double coefficient;
+  int l0_power, channel, i, j;
+};
+const std::vector<S02Term>& s02_terms(int s) {
+  static const std::vector<S02Term> terms[6] = {
+      {{1, 0, 0, 2, 0}, {2, 0, 1, 1, 1}, {1, 0, 2, 0, 2}},  // x^T T x
+      {{-1, 1, 0, 1, 0}, {-1, 1, 1, 0, 1}},                 // -l0 (a x1 + b x2)
+      {{-1, 1, 1, 1, 0}, {-1, 1, 2, 0, 1}},                 // -l0 (b x1 + c x2)
+      {{1, 2, 0, 0, 0}},                                    // l0^2 a
+      {{1, 2, 1, 0, 0}},                                    // l0^2 b
+      {{1, 2, 2, 0, 0}},                                    // l0^2 c
+  };
+  return terms[s];
+}
+
+// The moments the table needs, ordered by channel, then x2 power j, then x1 power i:
+// each (channel, j) group shares one vertical correlation (fig. 2.4).
+struct MomentKey {
+  int channel, i, j;
+  bool operator<(const MomentKey& o) const {
+    return std::tie(channel, j, i) < std::tie(o.channel, o.j, o.i);
+  }
+  bool operator==(const MomentKey& o) const { return channel == o.channel && i == o.i && j == o.j; }
+};
+const std::vector<MomentKey>& moment_keys() {
+  static const std::vector<MomentKey> keys = [] {
+    std::vector<MomentKey> all;
+    for (int r = 0; r < 6; ++r)
+      for (int s = 0; s < 6; ++s)
+        for (const S02Term& t : s02_terms(s)) all.push_back({t.channel, kS20[r].i + t.i, kS20[r].j + t.j});
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    return all;
+  }();
+  return keys;
+}
+
+std::vector<SceneTensorMoments::AssemblyTerm> assembly_terms(double x0, double l0) {
+  std::vector<SceneTensorMoments::AssemblyTerm> terms;
+  for (int r = 0; r < 6; ++r)
+    for (int s = 0; s < 6; ++s)
+      for (const S02Term& t : s02_terms(s)) {
+        const double coefficient = compact_weight(r) * compact_weight(s) * std::pow(x0, kS20[r].x0_power) *
+                                   std::pow(l0, t.l0_power) * t.coefficient;
+        terms.push_back({r, s, SceneTensorMoments::index(t.channel, kS20[r].i + t.i, kS20[r].j + t.j),
+                         coefficient});
+      }
+  return terms;
+}
+
+// Correlation kernel g(x) x^power on [-radius, radius].
+std::vector<float> moment_kernel(const cv::Mat& gauss, int power) {
+  const int radius = gauss.rows / 2;
+  std::vector<float> kernel(std::size_t(gauss.rows));
+  for (int k = -radius; k <= radius; ++k)
+    kernel[std::size_t(k + radius)] = float(gauss.at<float>(k + radius) * std::pow(double(k), power));
+  return kernel;
+}
+
+// out(y, x) = sum_k w[k] in(y + k, x), zero outside. Even or odd kernels pair taps.
+void correlate_vertical(const cv::Mat& in, const std::vector<float>& w, bool odd, cv::Mat& out) {
+  const int radius = int(w.size()) / 2;
+  const int rows = in.rows, cols = in.cols;
+  out.create(rows, cols, CV_32F);
+  for (int y = 0; y < rows; ++y) {
+    float* o = out.ptr<float>(y);
+    const float* centre = in.ptr<float>(y);
+    const float w0 = w[std::size_t(radius)];
+    for (int x = 0; x < cols; ++x) o[x] = w0 * centre[x];
+    for (int k = 1; k <= radius; ++k) {
+      const float wk = w[std::size_t(radius + k)];
+      const float* below = y + k < rows ? in.ptr<float>(y + k) : nullptr;
+      const float* above = y - k >= 0 ? in.ptr<float>(y - k) : nullptr;
+      if (below && above) {
+        if (odd)
+          for (int x = 0; x < cols; ++x) o[x] += wk * (below[x] - above[x]);
+        else
+          for (int x = 0; x < cols; ++x) o[x] += wk * (below[x] + above[x]);
+      } else if (below) {
+        for (int x = 0; x < cols; ++x) o[x] += wk * below[x];
+      } else if (above) {
+        const float wm = odd ? -wk : wk;
+        for (int x = 0; x < cols; ++x) o[x] += wm * above[x];
+      }
+    }
+  }
+}
+
+// For each row: pad with zeros once, then every horizontal kernel of the group.
+void correlate_horizontal(const cv::Mat& in, const std::vector<std::vector<float>>& kernels,
+                          const std::vector<bool>& odd, const std::vector<cv::Mat*>& outs) {
+  const int radius = int(kernels.front().size()) / 2;
+  const int rows = in.rows, cols = in.cols;
+  for (cv::Mat* out : outs) out->create(rows, cols, CV_32F);
+  std::vector<float> padded(std::size_t(cols + 2 * radius), 0.0f);
+  for (int y = 0; y < rows; ++y) {
+    std::copy_n(in.ptr<float>(y), cols, padded.begin() + radius);
+    const float* c = padded.data() + radius;
+    for (std::size_t n = 0; n < kernels.size(); ++n) {
+      const std::vector<float>& w = kernels[n];
+      float* o = outs[n]->ptr<float>(y);
+      const float w0 = w[std::size_t(radius)];
+      for (int x = 0; x < cols; ++x) o[x] = w0 * c[x];
+      for (int k = 1; k <= radius; ++k) {
+        const float wk = w[std::size_t(radius + k)];
+        if (odd[n])
+          for (int x = 0; x < cols; ++x) o[x] += wk * (c[x + k] - c[x - k]);
+        else
+          for (int x = 0; x < cols; ++x) o[x] += wk * (c[x + k] + c[x - k]);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+int SceneTensorWindow::radius() const { return gaussian_radius(sigma, 4.0); }
+
+int SceneTensorMoments::index(int channel, int i, int j) {
+  const auto& keys = moment_keys();
+  const MomentKey key{channel, i, j};
+  const auto it = std::lower_bound(keys.begin(), keys.end(), key);
+  return it != keys.end() && *it == key ? int(it - keys.begin()) : -1;
+}
+
+SceneTensorMoments::SceneTensorMoments(const cv::Mat& orientation_tensor, const SceneTensorWindow& window)
+    : window_(window), terms_(assembly_terms(window.x0, window.l0)), size_(orientation_tensor.size()) {
+  if (orientation_tensor.empty() || orientation_tensor.type() != CV_32FC3)
+    throw std::invalid_argument("SceneTensorMoments: the orientation tensor must be a non-empty CV_32FC3 image");
+  if (!(window.sigma > 0.0)) throw std::invalid_argument("SceneTensorMoments: window sigma must be positive");
+  if (int(moment_keys().size()) != kCount) throw std::logic_error("SceneTensorMoments: table 2.2 has 37 moments");
+
+  const cv::Mat gauss = gaussian_kernel(window.sigma, window.radius());
+  cv::Mat planes[3];
+  cv::split(orientation_tensor, planes);
+  const auto& keys = moment_keys();
+  cv::Mat vertical;
+  for (std::size_t first = 0; first < keys.size();) {
+    std::size_t last = first;
+    while (last < keys.size() && keys[last].channel == keys[first].channel && keys[last].j == keys[first].j) ++last;
+    correlate_vertical(planes[keys[first].channel], moment_kernel(gauss, keys[first].j), keys[first].j % 2 == 1,
+                       vertical);
+    ++correlations_;
+    std::vector<std::vector<float>> kernels;
+    std::vector<bool> odd;
+    std::vector<cv::Mat*> outs;
+    for (std::size_t n = first; n < last; ++n) {
+      kernels.push_back(moment_kernel(gauss, keys[n].i));
+      odd.push_back(keys[n].i % 2 == 1);
+      outs.push_back(&images_[n]);
+    }
+    correlate_horizontal(vertical, kernels, odd, outs);
+    correlations_ += int(kernels.size());
+    first = last;
+  }
+}
+
+CompactSceneTensor SceneTensorMoments::compact_at(int x, int y) const {
+  float values[kCount];
+  for (int n = 0; n < kCount; ++n) values[n] = images_[std::size_t(n)].at<float>(y, x);
+  return compact_from(values);
+}
+
+CompactSceneTensor SceneTensorMoments::compact_from(const float* moments) const {
+  CompactSceneTensor m = CompactSceneTensor::Zero();
+  for (const AssemblyTerm& t : terms_) m(t.row, t.column) += t.coefficient * double(moments[t.moment]);
+  return m;
+}
+
+SceneTensorMatrix SceneTensorMoments::at(int x, int y) const { return full_scene_tensor(compact_at(x, y)); }
+
+SceneTensorMatrix scene_tensor_direct(const cv::Mat& orientation_tensor, cv::Point pixel,
+                                      const SceneTensorWindow& window) {
+  if (orientation_tensor.empty() || orientation_tensor.type() != CV_32FC3)
+    throw std::invalid_argument("scene_tensor_direct: the orientation tensor must be a non-empty CV_32FC3 image");
+  const int radius = window.radius();
+  const cv::Mat gauss = gaussian_kernel(window.sigma, radius);
+  SceneTensorMatrix s22 = SceneTensorMatrix::Zero();
+  for (int dy = -radius; dy <= radius; ++dy)
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const cv::Point q(pixel.x + dx, pixel.y + dy);
+      if (q.x < 0 || q.y < 0 || q.x >= orientation_tensor.cols || q.y >= orientation_tensor.rows) continue;
+      const double g = double(gauss.at<float>(dy + radius)) * double(gauss.at<float>(dx + radius));
+      const cv::Vec3f abc = orientation_tensor.at<cv::Vec3f>(q);
+      Eigen::Matrix2d t;
+      t << abc[0], abc[1], abc[1], abc[2];
+      const Eigen::Vector3d xh(window.x0, dx, dy);
+      Eigen::Matrix<double, 3, 2> k;
+      k << -dx, -dy, window.l0, 0, 0, window.l0;
+      const Eigen::Matrix3d s20 = xh * xh.transpose();
+      const Eigen::Matrix3d s02 = k * t * k.transpose();
+      Eigen::Matrix<double, 9, 1> v20, v02;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          v20(3 * i + j) = s20(i, j);
+          v02(3 * i + j) = s02(i, j);
+        }
+      s22 += g * v20 * v02.transpose();
+    }
+  return s22;
+}
+
+CompactSceneTensor compact_scene_tensor(const SceneTensorMatrix& tensor) {
+  CompactSceneTensor compact;
+  for (int r = 0; r < 6; ++r)
+    for (int s = 0; s < 6; ++s)
+      compact(r, s) = compact_weight(r) * compact_weight(s) *
+                      tensor(3 * kCompactRow[r] + kCompactColumn[r], 3 * kCompactRow[s] + kCompactColumn[s]);
+  return compact;
+}
+
+SceneTensorMatrix full_scene_tensor(const CompactSceneTensor& compact) {
+  SceneTensorMatrix full;
+  for (int r = 0; r < 6; ++r)
+    for (int s = 0; s < 6; ++s) {
+      const double value = compact(r, s) / (compact_weight(r) * compact_weight(s));
+      const int i = kCompactRow[r], j = kCompactColumn[r], k = kCompactRow[s], l = kCompactColumn[s];
+      full(3 * i + j, 3 * k + l) = value;
+      full(3 * j + i, 3 * k + l) = value;
+      full(3 * i + j, 3 * l + k) = value;
+      full(3 * j + i, 3 * l + k) = value;
+    }
+  return full;
+}
+
+RankMeasure rank_measure(double s1, double s2, double s3) {
+  const double t = s1 + s2 + s3, d = s1 * s2 * s3, q = s1 * s2 + s2 * s3 + s3 * s1;
+  const double denominator = 3 * d - 3 * q * t + t * t * t;  // = s1^3 + s2^3 + s3^3
+  if (!(denominator > 0.0)) return {};
+  RankMeasure c;
+  c.c2 = (-9 * d + q * t) / denominator;
+  c.c3 = 3 * d / denominator;
+  c.c1 = (9 * d - 4 * q * t + t * t * t) / denominator;
+  return c;
+}
+
+}  // namespace visatec::features
