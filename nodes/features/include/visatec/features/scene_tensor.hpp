@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
+#include "visatec/engine/formats/keypoints.hpp"
 #include "visatec/engine/value.hpp"
 #include "visatec/features/orientation_tensor.hpp"
 
@@ -142,6 +143,13 @@ SceneTensorFeatures detect_scene_tensor_features(const cv::Mat& image, const Sce
 SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& orientation_tensor,
                                                              const SceneTensorParams& params = {},
                                                              SceneTensorMaps* maps = nullptr);
+
+// Plain keypoints for the features: position = crossing, response = c2 |S22|, and
+// the attributes peak_x, peak_y, c1, c2, c3, tensor_norm, opening_angle and per line
+// k in {0, 1}: line<k>_normal_x, line<k>_normal_y, line<k>_distance (n . x = distance),
+// line<k>_direction (radians, from the crossing toward the segment), line<k>_centre_x,
+// line<k>_centre_y, line<k>_covariance_xx, _xy, _yy, line<k>_weight.
+Keypoints to_keypoints(const SceneTensorFeatures& features);
 
 // The two lines (and their crossing) of one S22 (seed 2.1.5). `offset` is the
 // absolute position of the window centre. False when S22 does not hold two
