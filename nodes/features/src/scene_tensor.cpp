@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <set>
 #include <tuple>
 #include <vector>
 
@@ -163,25 +164,43 @@ SceneTensorMoments::SceneTensorMoments(const cv::Mat& orientation_tensor, const 
   const cv::Mat gauss = gaussian_kernel(window.sigma, window.radius());
   cv::Mat planes[3];
   cv::split(orientation_tensor, planes);
+  // Per channel, the first pass runs along the axis whose powers are fewer, and its
+  // results are shared by the second pass: a and b first vertically, c first
+  // horizontally, 15 + 17 + 15 = 47 correlations (fig. 2.4).
   const auto& keys = moment_keys();
-  cv::Mat vertical;
-  for (std::size_t first = 0; first < keys.size();) {
-    std::size_t last = first;
-    while (last < keys.size() && keys[last].channel == keys[first].channel && keys[last].j == keys[first].j) ++last;
-    correlate_vertical(planes[keys[first].channel], moment_kernel(gauss, keys[first].j), keys[first].j % 2 == 1,
-                       vertical);
-    ++correlations_;
-    std::vector<std::vector<float>> kernels;
-    std::vector<bool> odd;
-    std::vector<cv::Mat*> outs;
-    for (std::size_t n = first; n < last; ++n) {
-      kernels.push_back(moment_kernel(gauss, keys[n].i));
-      odd.push_back(keys[n].i % 2 == 1);
-      outs.push_back(&images_[n]);
+  for (int channel = 0; channel < 3; ++channel) {
+    std::vector<std::size_t> members;
+    std::set<int> powers_i, powers_j;
+    for (std::size_t n = 0; n < keys.size(); ++n)
+      if (keys[n].channel == channel) {
+        members.push_back(n);
+        powers_i.insert(keys[n].i);
+        powers_j.insert(keys[n].j);
+      }
+    const bool vertical_first = powers_j.size() <= powers_i.size();
+    cv::Mat first_pass;
+    for (const int power : vertical_first ? powers_j : powers_i) {
+      std::vector<std::size_t> group;
+      for (std::size_t n : members)
+        if ((vertical_first ? keys[n].j : keys[n].i) == power) group.push_back(n);
+      if (vertical_first) {
+        correlate_vertical(planes[channel], moment_kernel(gauss, power), power % 2 == 1, first_pass);
+        std::vector<std::vector<float>> kernels;
+        std::vector<bool> odd;
+        std::vector<cv::Mat*> outs;
+        for (std::size_t n : group) {
+          kernels.push_back(moment_kernel(gauss, keys[n].i));
+          odd.push_back(keys[n].i % 2 == 1);
+          outs.push_back(&images_[n]);
+        }
+        correlate_horizontal(first_pass, kernels, odd, outs);
+      } else {
+        correlate_horizontal(planes[channel], {moment_kernel(gauss, power)}, {power % 2 == 1}, {&first_pass});
+        for (std::size_t n : group)
+          correlate_vertical(first_pass, moment_kernel(gauss, keys[n].j), keys[n].j % 2 == 1, images_[n]);
+      }
+      correlations_ += 1 + int(group.size());
     }
-    correlate_horizontal(vertical, kernels, odd, outs);
-    correlations_ += int(kernels.size());
-    first = last;
   }
 }
 

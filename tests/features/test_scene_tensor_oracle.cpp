@@ -1,0 +1,93 @@
+// The separable correlator against the direct sum of eq. 2.12, and the rank measure.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "test_tensor_scenes.hpp"
+#include "visatec/features/scene_tensor.hpp"
+
+using namespace visatec::features;
+namespace scenes = visatec::features::test_scenes;
+
+TEST_CASE("separable S22 uses 47 1D correlations into 37 moments and equals the direct form to 1e-4") {
+  cv::Mat image = scenes::render({40, 36}, 0.3,
+                                 {{{{5.2, 4.1}, {33.7, 9.3}, {21.4, 30.8}}, 0.9},
+                                  {{{18.0, 15.0}, {38.0, 20.0}, {36.0, 35.0}, {14.0, 33.0}}, 0.1}},
+                                 4);
+  cv::Mat noise(image.size(), CV_32F);
+  cv::randn(noise, 0.0, 0.02);  // fixed seed of OpenCV's default RNG: deterministic
+  image += noise;
+  const cv::Mat tensor = orientation_tensor(image, {1.0, 1.0});
+  for (const SceneTensorWindow window : {SceneTensorWindow{}, SceneTensorWindow{1.3, 2.0, 10.0}}) {
+    const SceneTensorMoments moments(tensor, window);
+    CHECK(moments.correlation_count() == 47);
+    CHECK(SceneTensorMoments::kCount == 37);
+    for (cv::Point p : {cv::Point(0, 0), cv::Point(3, 30), cv::Point(20, 17), cv::Point(39, 35), cv::Point(12, 8),
+                        cv::Point(30, 25)}) {
+      const SceneTensorMatrix direct = scene_tensor_direct(tensor, p, window);
+      const SceneTensorMatrix separable = moments.at(p.x, p.y);
+      INFO("pixel " << p << " sigma " << window.sigma);
+      REQUIRE(direct.norm() > 0.0);
+      CHECK((separable - direct).norm() / direct.norm() < 1e-4);
+      // Symmetries of table 2.2 and the compact form round trip.
+      CHECK((full_scene_tensor(compact_scene_tensor(direct)) - direct).norm() < 1e-9 * direct.norm());
+    }
+  }
+}
+
+TEST_CASE("S22 of eq. 2.12 matches table 2.2 element by element") {
+  // One pixel of tensor (a, b, c) at offset (x1, x2) from the window centre.
+  cv::Mat tensor(17, 17, CV_32FC3, cv::Scalar::all(0));
+  const float a = 0.7f, b = -0.2f, c = 0.4f;
+  const int x1 = 2, x2 = -1;
+  tensor.at<cv::Vec3f>(8 + x2, 8 + x1) = cv::Vec3f(a, b, c);
+  const SceneTensorWindow window{2.0, 1.5, 50.0};
+  const SceneTensorMatrix s = scene_tensor_direct(tensor, {8, 8}, window);
+  const double g = s(0, 0) / (window.x0 * window.x0 * (a * x1 * x1 + 2 * b * x1 * x2 + c * x2 * x2));
+  const double x0 = window.x0, l0 = window.l0;
+  // Rows and columns 1-based as in the table: S22{6,2} = l0 (-a x1^2 x2 - b x1 x2^2).
+  CHECK(s(5, 1) == Approx(g * l0 * (-a * x1 * x1 * x2 - b * x1 * x2 * x2)).epsilon(1e-6));
+  CHECK(s(1, 2) == Approx(g * l0 * x0 * (-b * x1 * x1 - c * x1 * x2)).epsilon(1e-6));
+  CHECK(s(4, 8) == Approx(g * l0 * l0 * c * x1 * x1).epsilon(1e-6));
+  CHECK(s(8, 0) == Approx(g * (a * x1 * x1 * x2 * x2 + 2 * b * x1 * x2 * x2 * x2 + c * x2 * x2 * x2 * x2)).epsilon(1e-6));
+  CHECK(s(2, 4) == Approx(g * l0 * l0 * a * x0 * x2).epsilon(1e-6));
+}
+
+TEST_CASE("rank measure sums to one and follows table 2.3") {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(0.0, 10.0);
+  for (int n = 0; n < 1000; ++n) {
+    double s[3] = {uniform(random), uniform(random), uniform(random)};
+    std::sort(s, s + 3, std::greater<>());
+    const RankMeasure c = rank_measure(s[0], s[1], s[2]);
+    CHECK(c.c1 + c.c2 + c.c3 == Approx(1.0).epsilon(1e-12));
+    CHECK(c.c1 >= -1e-12);
+    CHECK(c.c2 >= -1e-12);
+    CHECK(c.c3 >= -1e-12);
+  }
+  const RankMeasure one = rank_measure(3, 0, 0), two = rank_measure(2, 2, 0), three = rank_measure(1, 1, 1);
+  CHECK(one.c1 == Approx(1.0));
+  CHECK(two.c2 == Approx(1.0));
+  CHECK(three.c3 == Approx(1.0));
+  CHECK(one.c2 == Approx(0.0).margin(1e-12));
+  CHECK(two.c3 == Approx(0.0).margin(1e-12));
+  const RankMeasure none = rank_measure(0, 0, 0);
+  CHECK(none.c1 + none.c2 + none.c3 == 0.0);
+}
+
+TEST_CASE("the rank map sums to one wherever S22 was analysed") {
+  const cv::Mat image = scenes::render({40, 40}, 0.2, {{{{6.5, 7.2}, {33.1, 11.4}, {18.3, 34.9}}, 0.8}}, 4);
+  SceneTensorMaps maps;
+  detect_scene_tensor_features(image, {}, &maps);
+  int analysed = 0;
+  for (int y = 0; y < maps.rank.rows; ++y)
+    for (int x = 0; x < maps.rank.cols; ++x) {
+      const cv::Vec3f c = maps.rank.at<cv::Vec3f>(y, x);
+      const float sum = c[0] + c[1] + c[2];
+      if (sum == 0.0f) continue;
+      ++analysed;
+      CHECK(sum == Approx(1.0).epsilon(1e-5));
+      CHECK(maps.response.at<float>(y, x) == Approx(c[1] * maps.norm.at<float>(y, x)).epsilon(1e-5));
+    }
+  CHECK(analysed > 200);
+}
