@@ -25,24 +25,15 @@ void check(const StructureMultivectorParameters& p) {
   if (p.energy_sigma < 0.0) throw std::invalid_argument("structure multivector: energy_sigma must be >= 0");
 }
 
-// Inverse transform of spectrum * (ha + i hb) for two real filters whose
-// outputs are real: one complex inverse DFT gives both (real part a, imaginary b).
-void filter_pair(const cv::Mat& spectrum, const cv::Mat& response_a, const cv::Mat& response_b, cv::Mat& a,
-                 cv::Mat& b) {
-  cv::Mat product(spectrum.size(), CV_64FC2);
-  for (int y = 0; y < spectrum.rows; ++y) {
-    const auto* s = spectrum.ptr<Complex>(y);
-    const auto* ha = response_a.ptr<Complex>(y);
-    const auto* hb = response_b.ptr<Complex>(y);
-    auto* out = product.ptr<Complex>(y);
-    for (int x = 0; x < spectrum.cols; ++x) out[x] = s[x] * (ha[x] + Complex(0, 1) * hb[x]);
-  }
+// Two real filter outputs a, b from one complex inverse DFT of the spectrum
+// times (Ha + i Hb): real part a, imaginary part b.
+void inverse_pair(const cv::Mat& product, cv::Mat& a, cv::Mat& b) {
   cv::Mat result;
   cv::dft(product, result, cv::DFT_INVERSE | cv::DFT_SCALE);
   cv::Mat parts[2];
   cv::split(result, parts);
-  a = parts[0];
-  b = parts[1];
+  parts[0].convertTo(a, CV_64F);
+  parts[1].convertTo(b, CV_64F);
 }
 }  // namespace
 
@@ -57,41 +48,54 @@ StructureMultivectorFields structure_multivector(const cv::Mat& image, const Str
   cv::Mat padded;
   cv::copyMakeBorder(grey, padded, margin, height - grey.rows - margin, margin, width - grey.cols - margin,
                      cv::BORDER_REFLECT_101);
-  cv::Mat spectrum;
-  cv::dft(padded, spectrum, cv::DFT_COMPLEX_OUTPUT);
+  // Single precision DFTs: twice as fast as double, and 1e-6 relative error
+  // is far below what the fields are used for.
+  cv::Mat padded_float, spectrum;
+  padded.convertTo(padded_float, CV_32F);
+  cv::dft(padded_float, spectrum, cv::DFT_COMPLEX_OUTPUT);
 
-  // The seven filters' frequency responses, as complex images.
-  cv::Mat h0(spectrum.size(), CV_64FC2), h1x(spectrum.size(), CV_64FC2), h1y(spectrum.size(), CV_64FC2),
-      h2c(spectrum.size(), CV_64FC2), h2s(spectrum.size(), CV_64FC2), h3c(spectrum.size(), CV_64FC2),
-      h3s(spectrum.size(), CV_64FC2);
-  const Complex minus_i(0, -1);
+  // The four filtered spectra in one pass over the frequencies, each pair of
+  // real filters (a, b) combined as a + i b (see filter_pair); cos/sin of
+  // multiples of phi from u / rho and v / rho, without trigonometric calls.
+  cv::Mat odd1(spectrum.size(), CV_32FC2), even2(spectrum.size(), CV_32FC2), odd3(spectrum.size(), CV_32FC2),
+      even0(spectrum.size(), CV_32FC2);
+  const Complex i_unit(0, 1), minus_i(0, -1);
+  using ComplexFloat = std::complex<float>;
   for (int y = 0; y < height; ++y) {
     const double v = (y <= height / 2 ? y : y - height) / double(height);
+    // Nyquist row/column (even sizes): a real output needs a real response
+    // there; the odd filters are imaginary, so they are zeroed at those frequencies.
+    const bool nyquist_row = height % 2 == 0 && y == height / 2;
+    const auto* s = spectrum.ptr<ComplexFloat>(y);
+    auto* o1 = odd1.ptr<ComplexFloat>(y);
+    auto* e2 = even2.ptr<ComplexFloat>(y);
+    auto* o3 = odd3.ptr<ComplexFloat>(y);
+    auto* e0 = even0.ptr<ComplexFloat>(y);
     for (int x = 0; x < width; ++x) {
       const double u = (x <= width / 2 ? x : x - width) / double(width);
-      const double rho = std::hypot(u, v);
+      const double rho = std::sqrt(u * u + v * v);
+      if (rho == 0.0) {
+        o1[x] = e2[x] = o3[x] = e0[x] = 0.0f;  // the band-pass is zero at DC
+        continue;
+      }
       const double band = std::exp(-2 * kPi * p.fine_scale * rho) - std::exp(-2 * kPi * p.coarse_scale * rho);
-      const double phi = std::atan2(v, u);
-      h0.at<Complex>(y, x) = band;
-      h1x.at<Complex>(y, x) = minus_i * std::cos(phi) * band;
-      h1y.at<Complex>(y, x) = minus_i * std::sin(phi) * band;
-      h2c.at<Complex>(y, x) = std::cos(2 * phi) * band;
-      h2s.at<Complex>(y, x) = std::sin(2 * phi) * band;
-      h3c.at<Complex>(y, x) = minus_i * std::cos(3 * phi) * band;
-      h3s.at<Complex>(y, x) = minus_i * std::sin(3 * phi) * band;
+      const double c1 = u / rho, s1 = v / rho;
+      const double c2 = c1 * c1 - s1 * s1, s2 = 2 * c1 * s1;
+      const double c3 = c1 * c2 - s1 * s2, s3 = s1 * c2 + c1 * s2;
+      const Complex sb = Complex(s[x]) * band;
+      const bool odd_zero = nyquist_row || (width % 2 == 0 && x == width / 2);
+      // order 1: -i (cos, sin) B; order 3: -i (cos 3, sin 3) B; order 2: (cos 2, sin 2) B.
+      o1[x] = odd_zero ? ComplexFloat(0) : ComplexFloat(sb * minus_i * (c1 + i_unit * s1));
+      o3[x] = odd_zero ? ComplexFloat(0) : ComplexFloat(sb * minus_i * (c3 + i_unit * s3));
+      e2[x] = ComplexFloat(sb * (c2 + i_unit * s2));
+      e0[x] = ComplexFloat(sb);
     }
   }
-  // Nyquist row/column (even sizes): a real output needs a real response there;
-  // the odd filters are imaginary, so zero them at those frequencies.
-  for (auto* h : {&h1x, &h1y, &h3c, &h3s}) {
-    if (width % 2 == 0) h->col(width / 2).setTo(cv::Scalar(0, 0));
-    if (height % 2 == 0) h->row(height / 2).setTo(cv::Scalar(0, 0));
-  }
   cv::Mat f0, f1x, f1y, f2c, f2s, f3c, f3s, unused;
-  filter_pair(spectrum, h1x, h1y, f1x, f1y);
-  filter_pair(spectrum, h2c, h2s, f2c, f2s);
-  filter_pair(spectrum, h3c, h3s, f3c, f3s);
-  filter_pair(spectrum, h0, cv::Mat::zeros(spectrum.size(), CV_64FC2), f0, unused);
+  inverse_pair(odd1, f1x, f1y);
+  inverse_pair(even2, f2c, f2s);
+  inverse_pair(odd3, f3c, f3s);
+  inverse_pair(even0, f0, unused);
 
   // e^{4i theta} up to a positive factor; smoothing it averages orientation
   // with the model's pi/2 symmetry built in.
@@ -127,20 +131,22 @@ StructureMultivectorFields structure_multivector(const cv::Mat& image, const Str
         double theta, pM, qM, pm, qm;
       };
       auto steer = [&](double theta) {
-        const Complex a = std::polar(1.0, -theta) * c1;
-        const Complex b = std::polar(1.0, -3 * theta) * c3;
-        const Complex c = std::polar(1.0, -2 * theta) * c2;
+        const Complex r1 = std::polar(1.0, -theta), r2 = r1 * r1, r3 = r2 * r1;
+        const Complex a = r1 * c1;
+        const Complex b = r3 * c3;
+        const Complex c = r2 * c2;
         return Parts{theta, 0.5 * (e0 + c.real()), 0.5 * (a.real() + b.real()), 0.5 * (e0 - c.real()),
                      0.5 * (a.imag() - b.imag())};
       };
       Parts parts = steer(theta0);
-      if (std::hypot(parts.pm, parts.qm) > std::hypot(parts.pM, parts.qM)) parts = steer(theta0 + 0.5 * kPi);
+      if (parts.pm * parts.pm + parts.qm * parts.qm > parts.pM * parts.pM + parts.qM * parts.qM)
+        parts = steer(theta0 + 0.5 * kPi);
       double theta = std::fmod(parts.theta, kPi);
       if (theta < 0) theta += kPi;
       fields.orientation.at<double>(y, x) = theta;
-      fields.major_amplitude.at<double>(y, x) = std::hypot(parts.pM, parts.qM);
+      fields.major_amplitude.at<double>(y, x) = std::sqrt(parts.pM * parts.pM + parts.qM * parts.qM);
       fields.major_phase.at<double>(y, x) = std::atan2(parts.qM, parts.pM);
-      fields.minor_amplitude.at<double>(y, x) = std::hypot(parts.pm, parts.qm);
+      fields.minor_amplitude.at<double>(y, x) = std::sqrt(parts.pm * parts.pm + parts.qm * parts.qm);
       fields.minor_phase.at<double>(y, x) = std::atan2(parts.qm, parts.pm);
     }
   return fields;
