@@ -61,6 +61,10 @@ TEST_CASE("Moments2D: a quarter turn of the image turns the estimate with it") {
 
 TEST_CASE("Moments2D: nothing found, border contact, bad input") {
   CHECK_FALSE(pose::estimate_object_moments(cv::Mat::zeros(100, 100, CV_8U)).found);
+  cv::Mat texture(100, 100, CV_8U);
+  cv::RNG random(3);
+  random.fill(texture, cv::RNG::UNIFORM, 0, 12);  // dark velvet: Otsu alone would find "objects" in it
+  CHECK_FALSE(pose::estimate_object_moments(texture).found);
   const auto edge = pose::estimate_object_moments(ellipse_image({100, 100}, {5, 50}, {30, 20}, 0));
   CHECK(edge.found);
   CHECK(edge.confidence == Approx(0.3));

@@ -1,5 +1,6 @@
 #include "visatec/pose/moments_2d.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,8 +18,12 @@ ObjectEstimate2D estimate_object_moments(const cv::Mat& image, const Moments2DOp
   if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U);
 
   cv::Mat binary;
-  if (options.threshold < 0) cv::threshold(grey, binary, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
-  else cv::threshold(grey, binary, options.threshold, 255, cv::THRESH_BINARY);
+  double level = options.threshold;
+  if (level < 0) {
+    cv::Mat ignored;
+    level = std::max(options.minimum_threshold, cv::threshold(grey, ignored, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU));
+  }
+  cv::threshold(grey, binary, level, 255, cv::THRESH_BINARY);
 
   cv::Mat labels, stats, centroids;
   const int count = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);

@@ -18,6 +18,9 @@ class Moments2DNode : public Node {
         .output<pose::ObjectEstimate2D>("estimate", "the object estimate (found = false when none)")
         .param("threshold", -1.0, "grey level separating object and background; < 0: Otsu's method")
         .range(-1, 255)
+        .param("minimum_threshold", 30.0, "with Otsu's method: the lowest threshold used, so that a dark image's "
+                                          "texture is not taken for an object")
+        .range(0, 255)
         .param("minimum_area", 50.0, "pixels; smaller blobs are ignored")
         .minimum(0)
         .param("maximum_area_fraction", 0.5, "blobs covering more of the image are background")
@@ -26,6 +29,7 @@ class Moments2DNode : public Node {
   }
   void open(const OpenContext& c) override {
     options_.threshold = c.params().get_float("threshold");
+    options_.minimum_threshold = c.params().get_float("minimum_threshold");
     options_.minimum_area = c.params().get_float("minimum_area");
     options_.maximum_area_fraction = c.params().get_float("maximum_area_fraction");
   }

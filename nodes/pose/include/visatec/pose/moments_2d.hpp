@@ -10,6 +10,9 @@ namespace visatec::pose {
 
 struct Moments2DOptions {
   double threshold = -1;         // grey level; < 0: Otsu's threshold
+  // Otsu's method always splits, even a dark image into its texture: an
+  // object must stand at least this far above black.
+  double minimum_threshold = 30;
   double minimum_area = 50;      // pixels: smaller blobs are noise
   double maximum_area_fraction = 0.5;  // of the image: larger means background, not an object
 };
