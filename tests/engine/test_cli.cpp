@@ -110,7 +110,7 @@ nodes:
   CHECK(fs::exists(dir / "trace.json"));
 }
 
-TEST_CASE("--threads 1 runs on one core: CPU time / wall time <= 1.1") {
+TEST_CASE("visatec run --threads 1 uses one core: CPU time / wall time <= 1.1") {
   const fs::path dir = scratch("one_core");
   // Two independent CPU-bound branches: with more threads they would overlap.
   const fs::path graph = write_file(dir / "spin.yaml", R"(
