@@ -5,7 +5,8 @@
 # found, then centres it by moves in that plane.
 #
 #   visatec run pipelines/servo_center.yaml                       # the sim backend
-#   visatec robotd --port 5000 --start 0.2,-0.15,0.45,3.14159265358979,0,0 &
+#   visatec robotd --port 5000 --start 0.2,-0.15,0.45,3.14159265358979,0,0 --max-step-translation 0.7 \
+#     --workspace-min -0.4,-0.4,0.2 --workspace-max 0.4,0.4,0.8 &
 #   visatec run pipelines/servo_center.yaml --set backend=tcp --set connection=127.0.0.1:5000
 #
 # Writes OUTPUT/servo.csv (one row per iteration) and OUTPUT/servo_error.png.

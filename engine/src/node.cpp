@@ -7,7 +7,7 @@ namespace visatec {
 std::filesystem::path OpenContext::resolve_path(const std::string& path) const {
   std::filesystem::path p(path);
   if (p.is_absolute() || graph_dir_.empty()) return p;
-  return graph_dir_ / p;
+  return (graph_dir_ / p).lexically_normal();
 }
 
 const Value& ProcessContext::input_value(std::string_view name) const {

@@ -9,7 +9,7 @@
 #include <regex>
 #include <sstream>
 
-#include "process_helpers.hpp"
+#include "support/process_helpers.hpp"
 #include "visatec/engine/graph_loader.hpp"
 #include "visatec/nodes/builtin_nodes.hpp"
 

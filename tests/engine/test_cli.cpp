@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "process_helpers.hpp"
+#include "support/process_helpers.hpp"
 
 namespace fs = std::filesystem;
 using visatec::test::run_process;

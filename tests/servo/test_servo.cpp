@@ -157,3 +157,22 @@ TEST_CASE("servo nodes adapt the functions") {
   CHECK_THROWS_AS(testing::NodeHarness(registry, "servo.SearchAndCenter", {{"cells", ParamValue(std::int64_t(0))}}),
                   ParamError);
 }
+
+TEST_CASE("search: a weak estimate is followed, not answered with a random jump") {
+  servo::SearchAndCenterOptions options;
+  servo::SearchAndCenter supervisor(options);
+  RobotState robot;
+  robot.wMt = Pose::from_array({0.0, 0.0, 0.45, M_PI, 0, 0});
+  CameraModel camera = CameraModel::from_fov(320, 240, 60.0 * M_PI / 180.0);
+  camera.wMc = robot.wMt;
+  const Eigen::Vector3d object(0.2, 0.0, 0.0);  // cut by the right border
+  pose::ObjectEstimate2D weak;
+  weak.found = true;
+  weak.confidence = 0.3;
+  weak.position = camera.project(camera.wMc->inverse().transform(object));
+  servo::ServoDecision d = supervisor.step(robot, weak, camera);
+  CHECK(d.status.state == servo::ServoState::Search);
+  REQUIRE(d.command.kind == RobotCommand::Kind::MoveAbsolute);
+  CHECK(d.command.target.translation.x() == Approx(0.2).margin(1e-9));
+  CHECK(d.command.target.translation.y() == Approx(0.0).margin(1e-9));
+}

@@ -1,5 +1,6 @@
 #include "visatec/servo/search_and_center.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "visatec/servo/centering.hpp"
@@ -62,6 +63,23 @@ ServoDecision SearchAndCenter::step(const RobotState& robot, const pose::ObjectE
   }
   if (!usable) {
     status.state = state_ = ServoState::Search;
+    // A weak estimate (an object cut by the image border, say) still says
+    // where to look: step towards it, inside the search area, instead of
+    // jumping at random. Only nothing at all leads to a random move.
+    if (estimate.found && options_.follow_weak_estimates) {
+      try {
+        const Eigen::Vector3d move = centering_translation(camera, estimate.position, options_.object_plane_z);
+        Pose target = robot.wMt;
+        target.translation.x() = std::clamp(target.translation.x() + move.x(), options_.area.x_min, options_.area.x_max);
+        target.translation.y() = std::clamp(target.translation.y() + move.y(), options_.area.y_min, options_.area.y_max);
+        if ((target.translation - robot.wMt.translation).norm() > 1e-4) {
+          decision.command = RobotCommand::move_to(target);
+          return decision;
+        }
+      } catch (const std::invalid_argument&) {
+        // no usable geometry: fall back to the random search
+      }
+    }
     decision.command = search_move(robot);
     return decision;
   }

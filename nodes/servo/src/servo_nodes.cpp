@@ -41,7 +41,10 @@ class SearchAndCenterNode : public Node {
         .range(0.01, 2)
         .param("max_iterations", int(50), "end the run after this many iterations (0: no limit)")
         .minimum(0)
-        .param("stop_when_centered", true, "end the run once centred");
+        .param("stop_when_centered", true, "end the run once centred")
+        .param("follow_weak_estimates", true,
+               "in the search, step towards an object seen with low confidence (cut by the border) instead of "
+               "moving at random");
   }
   void open(const OpenContext& c) override {
     const auto& p = c.params();
@@ -59,6 +62,7 @@ class SearchAndCenterNode : public Node {
     o.confidence_threshold = p.get_float("confidence_threshold");
     o.tolerance_pixels = p.get_float("tolerance_pixels");
     o.gain = p.get_float("gain");
+    o.follow_weak_estimates = p.get_bool("follow_weak_estimates");
     controller_.emplace(o);
     max_iterations_ = p.get_int("max_iterations");
     stop_when_centered_ = p.get_bool("stop_when_centered");

@@ -2,7 +2,8 @@
 // The first demonstrator's supervisor (seed 6.1.3 and 6.2.1), states 1 and 2:
 //   1. search: bring the camera into the reference plane looking down, then
 //      make semi-random moves in that plane until an estimate has confidence
-//      above the threshold;
+//      above the threshold (a weak estimate, e.g. an object cut by the border,
+//      is followed instead of moving at random);
 //   2. centre: move in the reference plane until the object is centred to the
 //      tolerance; losing the object returns to state 1.
 // One call per iteration: the robot state after the last move, the estimate
@@ -38,6 +39,9 @@ struct SearchAndCenterOptions {
   double confidence_threshold = 0.5;
   double tolerance_pixels = 1.0;
   double gain = 1.0;  // fraction of the computed centring move to make
+  // Step towards a found but weak estimate instead of moving at random (our
+  // addition to the seed's state 1: a half-seen object is a strong hint).
+  bool follow_weak_estimates = true;
 };
 
 struct ServoDecision {
