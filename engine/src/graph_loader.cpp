@@ -5,9 +5,12 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <regex>
+#include <charconv>
+#include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include <yaml-cpp/yaml.h>
 
@@ -19,8 +22,15 @@ const std::vector<std::string> kTopLevelKeys{"graph", "description", "params", "
 const std::vector<std::string> kNodeKeys{"type", "params", "inputs", "doc"};
 const std::vector<std::string> kEdgeKeys{"from", "feedback", "seed"};
 const std::vector<std::string> kRunKeys{"max_ticks", "threads", "max_in_flight"};
+// Bounds for the run settings: beyond them `2 x threads` and the in-flight
+// limit would overflow an int, and nobody has a million cores.
+constexpr std::int64_t kMaxThreads = 1024;
+constexpr std::int64_t kMaxInFlight = 1 << 20;
 
-std::string quote(const std::string& s) { return "'" + s + "'"; }
+// A long value (a pasted blob, say) is cut so the message stays readable.
+std::string quote(const std::string& s) {
+  return "'" + (s.size() > 80 ? s.substr(0, 77) + "..." : s) + "'";
+}
 
 std::string suggestion(const std::string& name, const std::vector<std::string>& candidates) {
   std::string near = nearest_name(name, candidates);
@@ -49,42 +59,115 @@ const char* yaml_kind(const YAML::Node& n) {
   }
 }
 
-bool looks_like_int(const std::string& s) { return std::regex_match(s, std::regex(R"([-+]?[0-9]+)")); }
-bool looks_like_float(const std::string& s) {
-  return std::regex_match(s, std::regex(R"([-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?|[-+]?\.(inf|Inf|INF)|\.(nan|NaN|NAN))"));
+// Numbers are read by hand, in base 10, with overflow detected: yaml-cpp's
+// stream conversions read "010" as octal, throw on "1e999", and std::regex
+// recurses once per character (a long scalar overflowed the stack).
+bool all_digits(std::string_view s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+bool looks_like_int(std::string_view s) {
+  if (!s.empty() && (s[0] == '-' || s[0] == '+')) s.remove_prefix(1);
+  return all_digits(s);
+}
+bool is_special_float(std::string_view s) {
+  if (!s.empty() && (s[0] == '-' || s[0] == '+')) s.remove_prefix(1);
+  return s == ".inf" || s == ".Inf" || s == ".INF" || s == ".nan" || s == ".NaN" || s == ".NAN";
+}
+// [-+]? (digits [. digits?] | . digits) ([eE] [-+]? digits)?, or .inf / .nan
+bool looks_like_float(std::string_view s) {
+  if (is_special_float(s)) return true;
+  if (!s.empty() && (s[0] == '-' || s[0] == '+')) s.remove_prefix(1);
+  std::size_t i = 0, digits = 0;
+  while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i, ++digits;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
+    if (!all_digits(s.substr(i))) return false;
+    i = s.size();
+  }
+  return i == s.size();
+}
+// A whole number in base 10; nullopt when it does not fit 64 bits.
+std::optional<std::int64_t> parse_int(std::string_view s) {
+  if (!looks_like_int(s)) return std::nullopt;
+  if (s[0] == '+') s.remove_prefix(1);
+  std::int64_t value = 0;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value, 10);
+  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return value;
+}
+// A float (looks_like_float); nullopt when it overflows a double.
+std::optional<double> parse_float(std::string_view s) {
+  if (!looks_like_float(s)) return std::nullopt;
+  const bool negative = s[0] == '-';
+  if (s[0] == '-' || s[0] == '+') s.remove_prefix(1);
+  if (is_special_float(s))
+    return s[1] == 'n' || s[1] == 'N' ? std::numeric_limits<double>::quiet_NaN()
+                                       : (negative ? -1 : 1) * std::numeric_limits<double>::infinity();
+  double value = 0;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value, std::chars_format::general);
+  if (ec == std::errc::result_out_of_range) {
+    // Underflow to zero is fine; overflow is not a number we can use.
+    const auto e = s.find_first_of("eE");
+    if (e != std::string_view::npos && s.size() > e + 1 && s[e + 1] == '-') return negative ? -0.0 : 0.0;
+    return std::nullopt;
+  }
+  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return negative ? -value : value;
 }
 
+bool is_true(const std::string& s) { return s == "true" || s == "True" || s == "TRUE"; }
+bool is_false(const std::string& s) { return s == "false" || s == "False" || s == "FALSE"; }
+// Quoted scalars and explicit !!str scalars are text, whatever they look like.
+bool is_text_scalar(const YAML::Node& n) { return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str"; }
+
 // A graph parameter or --set value: typed by its YAML form, quoted scalars stay strings.
-std::optional<ParamValue> infer_value(const YAML::Node& n) {
+// `why` says what is wrong when the result is empty.
+std::optional<ParamValue> infer_value(const YAML::Node& n, std::string* why = nullptr) {
+  auto fail = [&](std::string reason) -> std::optional<ParamValue> {
+    if (why) *why = std::move(reason);
+    return std::nullopt;
+  };
   if (n.IsScalar()) {
     const std::string s = n.Scalar();
-    if (n.Tag() == "!") return ParamValue(s);
-    if (s == "true" || s == "True" || s == "TRUE") return ParamValue(true);
-    if (s == "false" || s == "False" || s == "FALSE") return ParamValue(false);
+    if (is_text_scalar(n)) return ParamValue(s);
+    if (is_true(s)) return ParamValue(true);
+    if (is_false(s)) return ParamValue(false);
     if (looks_like_int(s)) {
-      try {
-        return ParamValue(n.as<std::int64_t>());
-      } catch (const YAML::Exception&) {
-      }
+      if (auto i = parse_int(s)) return ParamValue(*i);
+      return fail("the whole number " + s + " does not fit 64 bits");
     }
-    if (looks_like_float(s)) return ParamValue(n.as<double>());
+    if (looks_like_float(s)) {
+      if (auto d = parse_float(s)) return ParamValue(*d);
+      return fail("the number " + s + " is out of range");
+    }
     return ParamValue(s);
   }
   if (n.IsSequence()) {
     std::vector<double> values;
     for (const auto& item : n) {
-      if (!item.IsScalar() || !looks_like_float(item.Scalar())) return std::nullopt;
-      values.push_back(item.as<double>());
+      if (!item.IsScalar() || !looks_like_float(item.Scalar()))
+        return fail("a list may hold only numbers, not " + (item.IsScalar() ? "'" + item.Scalar() + "'"
+                                                                              : std::string(yaml_kind(item))));
+      auto d = parse_float(item.Scalar());
+      if (!d) return fail("the number " + item.Scalar() + " is out of range");
+      values.push_back(*d);
     }
     return ParamValue(std::move(values));
   }
-  return std::nullopt;
+  return fail(std::string("must be a scalar or a list of numbers, not ") + yaml_kind(n));
 }
 
 struct PendingEdge {
   EdgeDefinition edge;
   YAML::Node seed;          // the seed literal, when has_seed
   bool has_seed = false;
+  SourceLocation seed_where;
   SourceLocation from_where;  // where the NODE.PORT reference stands
 };
 
@@ -94,31 +177,46 @@ class Loader {
       : registry_(registry), options_(options), file_(std::move(file_name)), base_(std::move(base)) {}
 
   LoadResult load(const std::string& text) {
+    index_lines(text);
+    try {
+      load_checked(text);
+    } catch (const YAML::Exception& e) {
+      // A conversion this loader does not guard: still a diagnostic, never a crash.
+      error(e.mark, "cannot read this value: " + e.msg);
+    } catch (const std::exception& e) {
+      fail_file(std::string("cannot load the graph: ") + e.what());
+    }
+    return finish();
+  }
+
+ private:
+  void load_checked(const std::string& text) {
     YAML::Node root;
     try {
       root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
       error(e.mark, "YAML syntax error: " + e.msg);
-      return finish();
+      return;
     } catch (const YAML::Exception& e) {
       error(e.mark, "YAML error: " + e.msg);
-      return finish();
+      return;
     }
     if (!root.IsMap()) {
       error(root, root.IsNull() ? "the graph file is empty: expected a map with a 'nodes:' section"
                                 : std::string("the graph file must be a map with a 'nodes:' section, not ") +
                                       yaml_kind(root));
-      return finish();
+      return;
     }
     root_ = root;
+    check_duplicate_keys(root, "top-level key ");
     for (auto it = root.begin(); it != root.end(); ++it) {
       const std::string key = it->first.Scalar();
       if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) == kTopLevelKeys.end())
         error(it->first, "unknown top-level key " + quote(key) + suggestion(key, kTopLevelKeys) +
                              " (allowed: " + list_names(kTopLevelKeys) + ")");
     }
-    if (root["graph"]) graph_.name = scalar_or_error(root["graph"], "'graph' (the graph's name)");
-    if (root["description"]) graph_.description = scalar_or_error(root["description"], "'description'");
+    if (root["graph"]) graph_.name = scalar_or_error(root, "graph", "'graph' (the graph's name)");
+    if (root["description"]) graph_.description = scalar_or_error(root, "description", "'description'");
     read_params(root["params"]);
     apply_graph_overrides();
     load_plugins(root["plugins"]);
@@ -128,9 +226,11 @@ class Loader {
     resolve_edges();
     check_required_inputs();
     check_cycles();
-    return finish();
+    return;
   }
 
+
+ public:
   void fail_file(const std::string& message) {
     diagnostics_.push_back(Diagnostic{SourceLocation{file_, 1, 1}, message, {}});
   }
@@ -143,11 +243,42 @@ class Loader {
   GraphDefinition& graph() { return graph_; }
 
  private:
+  // yaml-cpp counts lines at \n (a lone \r is no break for it) and columns
+  // in bytes; diagnostics count characters, as editors and GCC do.
+  void index_lines(const std::string& text) {
+    text_ = &text;
+    line_starts_.assign(1, 0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') line_starts_.push_back(i + 1);
+    // yaml-cpp drops a UTF-8 byte order mark before counting.
+    if (text.rfind("\xEF\xBB\xBF", 0) == 0) line_starts_[0] = 3;
+  }
+  int character_column(const YAML::Mark& m) const {
+    if (!text_ || m.line < 0 || std::size_t(m.line) >= line_starts_.size() || m.column < 0) return m.column + 1;
+    const std::size_t start = line_starts_[std::size_t(m.line)];
+    const std::size_t end = std::min(text_->size(), start + std::size_t(m.column));
+    int characters = 0;
+    for (std::size_t i = start; i < end; ++i)
+      if ((static_cast<unsigned char>((*text_)[i]) & 0xC0) != 0x80) ++characters;  // not a continuation byte
+    return characters + 1;
+  }
   SourceLocation where(const YAML::Mark& m) const {
     if (m.is_null()) return SourceLocation{file_, 1, 1};
-    return SourceLocation{file_, m.line + 1, m.column + 1};
+    return SourceLocation{file_, m.line + 1, character_column(m)};
   }
   SourceLocation where(const YAML::Node& n) const { return where(n.Mark()); }
+  // An empty value (`sigma:`) carries the mark of the next token, often on a
+  // later line: point at its key instead.
+  SourceLocation value_location(const YAML::Node& key, const YAML::Node& value) const {
+    return !value || value.IsNull() ? where(key) : where(value);
+  }
+  // The key node of `name` in a map (for positions), or the map itself.
+  static YAML::Node key_node(const YAML::Node& map, const std::string& name) {
+    if (map.IsMap())
+      for (auto it = map.begin(); it != map.end(); ++it)
+        if (it->first.IsScalar() && it->first.Scalar() == name) return it->first;
+    return map;
+  }
   void error(const SourceLocation& at, std::string message, std::vector<std::string> notes = {}) {
     diagnostics_.push_back(Diagnostic{at, std::move(message), std::move(notes)});
   }
@@ -163,9 +294,26 @@ class Loader {
     return root_["params"] ? where(root_["params"]) : SourceLocation{file_, 1, 1};
   }
 
-  std::string scalar_or_error(const YAML::Node& n, const std::string& what) {
+  // yaml-cpp keeps both entries of a repeated key and `map[key]` finds only the
+  // first, so a second `nodes:` or `sigma:` would be silently ignored.
+  void check_duplicate_keys(const YAML::Node& map, const std::string& what) {
+    if (!map.IsMap()) return;
+    std::map<std::string, SourceLocation> seen;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (!it->first.IsScalar()) continue;
+      const std::string key = it->first.Scalar();
+      auto [first, inserted] = seen.emplace(key, where(it->first));
+      if (!inserted)
+        error(it->first, what + quote(key) + " is given twice",
+              {"first given at " + first->second.file + ":" + std::to_string(first->second.line) + ":" +
+               std::to_string(first->second.column)});
+    }
+  }
+
+  std::string scalar_or_error(const YAML::Node& map, const std::string& key, const std::string& what) {
+    const YAML::Node n = map[key];
     if (!n.IsScalar()) {
-      error(n, what + " must be a scalar, not " + yaml_kind(n));
+      error(value_location(key_node(map, key), n), what + " must be a scalar, not " + yaml_kind(n));
       return {};
     }
     return n.Scalar();
@@ -175,7 +323,8 @@ class Loader {
   void read_params(const YAML::Node& params) {
     if (!params) return;
     if (!params.IsMap()) {
-      error(params, std::string("'params' must be a map of name: value, not ") + yaml_kind(params));
+      error(value_location(key_node(root_, "params"), params),
+            std::string("'params' must be a map of name: value, not ") + yaml_kind(params));
       return;
     }
     for (auto it = params.begin(); it != params.end(); ++it) {
@@ -188,10 +337,10 @@ class Loader {
         error(it->first, "graph parameter " + quote(name) + " is defined twice");
         continue;
       }
-      auto value = infer_value(it->second);
+      std::string why;
+      auto value = infer_value(it->second, &why);
       if (!value) {
-        error(it->second, "graph parameter " + quote(name) + " must be a scalar or a list of numbers, not " +
-                              yaml_kind(it->second));
+        error(value_location(it->first, it->second), "graph parameter " + quote(name) + ": " + why);
         continue;
       }
       graph_.params[name] = *value;
@@ -247,34 +396,45 @@ class Loader {
     substituted = false;
     const std::string text = scalar.Scalar();
     if (text.find("${") == std::string::npos) return std::nullopt;
-    static const std::regex reference(R"(\$\{([^}]*)\})");
-    std::smatch m;
-    if (std::regex_match(text, m, reference)) {
-      substituted = true;
-      auto it = graph_.params.find(m[1].str());
+    // The references "${name}" in order, as (start, length, name); a "${" without
+    // its "}" is left as text.
+    struct Reference {
+      std::size_t start, length;
+      std::string name;
+    };
+    std::vector<Reference> references;
+    for (std::size_t at = text.find("${"); at != std::string::npos; at = text.find("${", at)) {
+      const std::size_t close = text.find('}', at + 2);
+      if (close == std::string::npos) break;
+      references.push_back({at, close + 1 - at, text.substr(at + 2, close - at - 2)});
+      at = close + 1;
+    }
+    if (references.empty()) return std::nullopt;
+    substituted = true;
+    if (references.size() == 1 && references[0].start == 0 && references[0].length == text.size()) {
+      auto it = graph_.params.find(references[0].name);
       if (it == graph_.params.end()) {
-        unresolved(scalar, m[1].str());
+        unresolved(scalar, references[0].name);
         return std::nullopt;
       }
       return it->second;
     }
     std::string out;
-    auto begin = text.cbegin();
+    std::size_t begin = 0;
     bool ok = true;
-    for (std::sregex_iterator i(text.begin(), text.end(), reference), end; i != end; ++i) {
-      out.append(begin, text.cbegin() + i->position());
-      auto it = graph_.params.find((*i)[1].str());
+    for (const auto& r : references) {
+      out.append(text, begin, r.start - begin);
+      auto it = graph_.params.find(r.name);
       if (it == graph_.params.end()) {
-        unresolved(scalar, (*i)[1].str());
+        unresolved(scalar, r.name);
         ok = false;
       } else {
         const auto& v = it->second;
         out += std::holds_alternative<std::string>(v) ? std::get<std::string>(v) : format_param(v);
       }
-      begin = text.cbegin() + i->position() + i->length();
+      begin = r.start + r.length;
     }
-    out.append(begin, text.cend());
-    substituted = true;
+    out.append(text, begin, std::string::npos);
     if (!ok) return std::nullopt;
     return ParamValue(out);
   }
@@ -298,7 +458,7 @@ class Loader {
     }
     if (!plugins) return;
     if (!plugins.IsSequence()) {
-      error(plugins, std::string("'plugins' must be a list of library paths, not ") + yaml_kind(plugins));
+      error(value_location(key_node(root_, "plugins"), plugins), std::string("'plugins' must be a list of library paths, not ") + yaml_kind(plugins));
       return;
     }
     for (const auto& entry : plugins) {
@@ -314,7 +474,8 @@ class Loader {
                                : entry.Scalar();
       std::filesystem::path path(text);
       if (path.is_relative()) path = base_ / path;  // relative to the graph file
-      if (!std::filesystem::exists(path)) {
+      std::error_code exists_error;
+      if (!std::filesystem::exists(path, exists_error)) {
         error(entry, "plugin file " + quote(text) + " does not exist (looked for " + path.lexically_normal().string() +
                          "; plugin paths are relative to the graph file)");
         continue;
@@ -332,9 +493,10 @@ class Loader {
   void read_run(const YAML::Node& run) {
     if (!run) return;
     if (!run.IsMap()) {
-      error(run, std::string("'run' must be a map (max_ticks, threads, max_in_flight), not ") + yaml_kind(run));
+      error(value_location(key_node(root_, "run"), run), std::string("'run' must be a map (max_ticks, threads, max_in_flight), not ") + yaml_kind(run));
       return;
     }
+    check_duplicate_keys(run, "run setting ");
     for (auto it = run.begin(); it != run.end(); ++it) {
       const std::string key = it->first.Scalar();
       if (std::find(kRunKeys.begin(), kRunKeys.end(), key) == kRunKeys.end()) {
@@ -343,14 +505,22 @@ class Loader {
         continue;
       }
       const YAML::Node& v = it->second;
-      if (!v.IsScalar() || !looks_like_int(v.Scalar())) {
-        error(v, "run setting " + quote(key) + " must be a whole number");
+      const auto at = value_location(it->first, v);
+      const std::optional<std::int64_t> parsed = v.IsScalar() ? parse_int(v.Scalar()) : std::nullopt;
+      if (!parsed) {
+        error(at, "run setting " + quote(key) + " must be a whole number" +
+                      (v.IsScalar() && looks_like_int(v.Scalar()) ? " that fits 64 bits" : ""));
         continue;
       }
-      const auto n = v.as<std::int64_t>();
+      const std::int64_t n = *parsed;
       const std::int64_t minimum = key == "max_ticks" ? 0 : 1;
-      if (n < minimum) {
-        error(v, "run setting " + quote(key) + " must be at least " + std::to_string(minimum));
+      // Bounds that keep int arithmetic (2 x threads, the in-flight limit) exact.
+      const std::int64_t maximum = key == "threads"        ? kMaxThreads
+                                   : key == "max_in_flight" ? kMaxInFlight
+                                                            : std::numeric_limits<std::int64_t>::max();
+      if (n < minimum || n > maximum) {
+        error(at, "run setting " + quote(key) + " must be " +
+                      (n < minimum ? "at least " + std::to_string(minimum) : "at most " + std::to_string(maximum)));
         continue;
       }
       if (key == "max_ticks") graph_.run.max_ticks = n;
@@ -366,7 +536,7 @@ class Loader {
       return;
     }
     if (!nodes.IsMap()) {
-      error(nodes, std::string("'nodes' must be a map of node id: {type, params, inputs}, not ") + yaml_kind(nodes));
+      error(value_location(key_node(root_, "nodes"), nodes), std::string("'nodes' must be a map of node id: {type, params, inputs}, not ") + yaml_kind(nodes));
       return;
     }
     if (nodes.size() == 0) error(nodes, "the graph has no nodes");
@@ -399,18 +569,20 @@ class Loader {
       graph_.nodes.push_back(std::move(node));
       return;
     }
+    check_duplicate_keys(body, "node " + quote(id) + ": key ");
     for (auto it = body.begin(); it != body.end(); ++it) {
       const std::string k = it->first.Scalar();
       if (std::find(kNodeKeys.begin(), kNodeKeys.end(), k) == kNodeKeys.end())
         error(it->first, "node " + quote(id) + ": unknown key " + quote(k) + suggestion(k, kNodeKeys) +
-                             " (allowed: " + list_names(kNodeKeys) + ")");
+                             " (allowed: " + list_names(kNodeKeys) + ")" +
+                             (k == "<<" ? "; YAML merge keys (<<) are not supported, repeat the keys" : ""));
     }
     known_ids_.push_back(id);
     const YAML::Node type = body["type"];
     if (!type) {
       error(key, "node " + quote(id) + " has no 'type:'");
     } else if (!type.IsScalar()) {
-      error(type, "node " + quote(id) + ": 'type' must be a node type name");
+      error(value_location(key_node(body, "type"), type), "node " + quote(id) + ": 'type' must be a node type name");
     } else {
       node.spec = registry_.find_node(type.Scalar());
       if (!node.spec)
@@ -418,16 +590,18 @@ class Loader {
                         suggestion(type.Scalar(), registry_.node_type_names()),
               {"`visatec nodes` lists the node types; a plugin's types need `plugins:` or --plugin"});
     }
-    if (node.spec) read_node_params(node, key, body["params"]);
-    read_node_inputs(node, body["inputs"]);
+    if (node.spec) read_node_params(node, key, body["params"], key_node(body, "params"));
+    read_node_inputs(node, body["inputs"], key_node(body, "inputs"));
     graph_.nodes.push_back(std::move(node));
   }
 
   // Converts a YAML value to the declared parameter type, or reports why not.
-  std::optional<ParamValue> convert_param(const ParamSpec& spec, const YAML::Node& n, const std::string& node_id) {
+  // `at` is where a mismatch is reported (the value, or its key when empty).
+  std::optional<ParamValue> convert_param(const ParamSpec& spec, const YAML::Node& n, const std::string& node_id,
+                                          const SourceLocation& at) {
     const std::string what = "node " + quote(node_id) + ": parameter " + quote(spec.name);
     auto mismatch = [&](const std::string& got) {
-      error(n, what + " expects " + to_string(spec.type) + ", got " + got);
+      error(at, what + " expects " + to_string(spec.type) + ", got " + got);
       return std::nullopt;
     };
     if (spec.type == ParamType::FloatList) {
@@ -451,7 +625,9 @@ class Loader {
         }
         if (!item.IsScalar() || !looks_like_float(item.Scalar()))
           return mismatch(std::string("a list element ") + (item.IsScalar() ? quote(item.Scalar()) : yaml_kind(item)));
-        values.push_back(item.as<double>());
+        auto d = parse_float(item.Scalar());
+        if (!d) return mismatch("the list element " + item.Scalar() + " (out of range)");
+        values.push_back(*d);
       }
       return ParamValue(std::move(values));
     }
@@ -462,9 +638,13 @@ class Loader {
       if (!sub) return std::nullopt;
       // A string from substitution is parsed as the declared type.
       if (auto* s = std::get_if<std::string>(&*sub); s && spec.type != ParamType::String) {
-        YAML::Node reparsed = YAML::Load(*s);
-        auto inferred = infer_value(reparsed);
-        if (inferred) sub = *inferred;
+        try {
+          YAML::Node reparsed = YAML::Load(*s);
+          auto inferred = infer_value(reparsed);
+          if (inferred) sub = *inferred;
+        } catch (const YAML::Exception&) {
+          // Not YAML ("[1," say): it stays a string and check() names the mismatch.
+        }
       }
       if (spec.type == ParamType::String && !std::holds_alternative<std::string>(*sub))
         return ParamValue(format_param(*sub));  // e.g. a numeric graph parameter used as text
@@ -473,32 +653,33 @@ class Loader {
     const std::string s = n.Scalar();
     switch (spec.type) {
       case ParamType::Bool:
-        if (s == "true" || s == "True" || s == "false" || s == "False") return ParamValue(s[0] == 't' || s[0] == 'T');
+        if (is_true(s) || is_false(s)) return ParamValue(is_true(s));
         return mismatch(quote(s));
       case ParamType::Int:
         if (!looks_like_int(s)) return mismatch(quote(s));
-        try {
-          return ParamValue(n.as<std::int64_t>());
-        } catch (const YAML::Exception&) {
-          return mismatch(quote(s) + " (too large)");
-        }
+        if (auto i = parse_int(s)) return ParamValue(*i);
+        return mismatch(quote(s) + " (too large for 64 bits)");
       case ParamType::Float:
         if (!looks_like_float(s)) return mismatch(quote(s));
-        return ParamValue(n.as<double>());
+        if (auto d = parse_float(s)) return ParamValue(*d);
+        return mismatch(quote(s) + " (out of range)");
       case ParamType::String: return ParamValue(s);
       case ParamType::FloatList: break;
     }
     return std::nullopt;
   }
 
-  void read_node_params(NodeDefinition& node, const YAML::Node& key, const YAML::Node& params) {
+  void read_node_params(NodeDefinition& node, const YAML::Node& key, const YAML::Node& params,
+                        const YAML::Node& params_key) {
     const NodeSpec& spec = *node.spec;
     std::vector<std::string> names;
     for (const auto& p : spec.params()) names.push_back(p.name);
     std::set<std::string> given;
     if (params && !params.IsMap()) {
-      error(params, "node " + quote(node.id) + ": 'params' must be a map, not " + yaml_kind(params));
+      error(value_location(params_key, params), "node " + quote(node.id) + ": 'params' must be a map, not " +
+                                                    yaml_kind(params));
     } else if (params) {
+      check_duplicate_keys(params, "node " + quote(node.id) + ": parameter ");
       for (auto it = params.begin(); it != params.end(); ++it) {
         const std::string name = it->first.Scalar();
         const ParamSpec* p = spec.find_param(name);
@@ -507,10 +688,10 @@ class Loader {
                                suggestion(name, names) + " (parameters: " + list_names(names) + ")");
           continue;
         }
-        auto value = convert_param(*p, it->second, node.id);
+        auto value = convert_param(*p, it->second, node.id, value_location(it->first, it->second));
         if (!value) continue;
         if (std::string why = p->check(*value); !why.empty()) {
-          error(it->second, "node " + quote(node.id) + ": " + why);
+          error(value_location(it->first, it->second), "node " + quote(node.id) + ": " + why);
           continue;
         }
         given.insert(name);
@@ -523,7 +704,7 @@ class Loader {
       if (p.default_value) {
         node.params.set(p.name, *p.default_value);
       } else if (!has_node_override(node.id, p.name)) {
-        error(params ? params : key, "node " + quote(node.id) + " (" + spec.type() + ") needs parameter " +
+        error(params && params.IsMap() ? where(params) : where(key), "node " + quote(node.id) + " (" + spec.type() + ") needs parameter " +
                                          quote(p.name) + " (" + to_string(p.type) + "): " + p.doc);
       }
     }
@@ -570,7 +751,7 @@ class Loader {
       }
       if (n.IsNull()) n = YAML::Node(std::string());
       const std::size_t before = diagnostics_.size();
-      auto converted = convert_param(*p, n, node_id);
+      auto converted = convert_param(*p, n, node_id, command_line_location());
       if (diagnostics_.size() > before) {
         // Re-home the message on the command line, where the value came from.
         for (std::size_t i = before; i < diagnostics_.size(); ++i) {
@@ -589,10 +770,10 @@ class Loader {
   }
 
   // ---- inputs and edges --------------------------------------------------------------
-  void read_node_inputs(NodeDefinition& node, const YAML::Node& inputs) {
+  void read_node_inputs(NodeDefinition& node, const YAML::Node& inputs, const YAML::Node& inputs_key) {
     if (!inputs) return;
     if (!inputs.IsMap()) {
-      error(inputs, "node " + quote(node.id) + ": 'inputs' must be a map of input: NODE.PORT, not " +
+      error(value_location(inputs_key, inputs), "node " + quote(node.id) + ": 'inputs' must be a map of input: NODE.PORT, not " +
                         yaml_kind(inputs));
       return;
     }
@@ -618,6 +799,7 @@ class Loader {
       pending.edge.where = where(it->first);
       YAML::Node ref = it->second;
       if (ref.IsMap()) {
+        check_duplicate_keys(ref, "input " + quote(node.id + "." + port) + ": key ");
         for (auto k = ref.begin(); k != ref.end(); ++k) {
           const std::string key = k->first.Scalar();
           if (std::find(kEdgeKeys.begin(), kEdgeKeys.end(), key) == kEdgeKeys.end())
@@ -627,7 +809,8 @@ class Loader {
         if (ref["feedback"]) {
           const auto& f = ref["feedback"];
           if (!f.IsScalar() || (f.Scalar() != "true" && f.Scalar() != "false")) {
-            error(f, "input " + quote(node.id + "." + port) + ": 'feedback' must be true or false");
+            error(value_location(key_node(ref, "feedback"), f),
+                  "input " + quote(node.id + "." + port) + ": 'feedback' must be true or false");
           } else {
             pending.edge.feedback = f.Scalar() == "true";
           }
@@ -635,6 +818,7 @@ class Loader {
         if (ref["seed"]) {
           pending.seed = ref["seed"];
           pending.has_seed = true;
+          pending.seed_where = value_location(key_node(ref, "seed"), pending.seed);
         }
         if (!ref["from"]) {
           error(ref, "input " + quote(node.id + "." + port) + " has no 'from: NODE.PORT'");
@@ -643,7 +827,8 @@ class Loader {
         ref = ref["from"];
       }
       if (!ref.IsScalar()) {
-        error(ref, "input " + quote(node.id + "." + port) + " must name an output as NODE.PORT, not " + yaml_kind(ref));
+        error(value_location(it->first, ref),
+              "input " + quote(node.id + "." + port) + " must name an output as NODE.PORT, not " + yaml_kind(ref));
         continue;
       }
       const std::string text = ref.Scalar();
@@ -695,23 +880,23 @@ class Loader {
         const std::string& type = in->type == kAnyType ? out->type : in->type;
         const TypeInfo* info = registry_.find_type(type);
         if (!info || !info->from_yaml) {
-          error(p.seed, "feedback edge into " + e.to_node + "." + e.to_port + ": type '" + type +
+          error(p.seed_where, "feedback edge into " + e.to_node + "." + e.to_port + ": type '" + type +
                             "' has no YAML form for a seed");
           continue;
         }
         try {
           e.seed = info->from_yaml(p.seed);
         } catch (const YAML::Exception& ex) {
-          error(p.seed, "feedback seed for " + e.to_node + "." + e.to_port + " is not a valid '" + type +
+          error(p.seed_where, "feedback seed for " + e.to_node + "." + e.to_port + " is not a valid '" + type +
                             "': " + ex.msg);
           continue;
         } catch (const std::exception& ex) {
-          error(p.seed, "feedback seed for " + e.to_node + "." + e.to_port + " is not a valid '" + type +
+          error(p.seed_where, "feedback seed for " + e.to_node + "." + e.to_port + " is not a valid '" + type +
                             "': " + ex.what());
           continue;
         }
       } else if (p.has_seed) {
-        error(p.seed, "input " + quote(e.to_node + "." + e.to_port) + " has a 'seed:' but is not a feedback edge "
+        error(p.seed_where, "input " + quote(e.to_node + "." + e.to_port) + " has a 'seed:' but is not a feedback edge "
                                                                         "(add 'feedback: true')");
         continue;
       }
@@ -787,6 +972,8 @@ class Loader {
   std::map<std::string, YAML::Node> node_keys_;
   std::map<std::string, YAML::Node> param_locations_;
   std::vector<PendingEdge> pending_;
+  const std::string* text_ = nullptr;  // the YAML text, for character columns
+  std::vector<std::size_t> line_starts_;
 };
 
 }  // namespace
@@ -805,7 +992,7 @@ LoadResult load_graph_file(const std::filesystem::path& file, Registry& registry
   if (!in || std::filesystem::is_directory(file, ec)) {
     LoadResult r;
     r.diagnostics.push_back(Diagnostic{SourceLocation{file.string(), 1, 1},
-                                       std::filesystem::exists(file) ? "cannot read the graph file"
+                                       std::filesystem::exists(file, ec) ? "cannot read the graph file"
                                                                      : "graph file does not exist",
                                        {}});
     return r;

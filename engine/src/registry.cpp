@@ -3,6 +3,8 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <iterator>
+#include <set>
 
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/formats/camera_model.hpp"
@@ -114,7 +116,7 @@ void Registry::load_plugin(const std::filesystem::path& library) {
   auto canonical = std::filesystem::weakly_canonical(library, ec);
   if (ec) canonical = library;
   if (std::find(plugin_paths_.begin(), plugin_paths_.end(), canonical) != plugin_paths_.end()) return;
-  if (!std::filesystem::exists(canonical))
+  if (!std::filesystem::exists(canonical, ec))
     throw RegistryError("plugin '" + library.string() + "' does not exist");
   void* handle = ::dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw RegistryError("cannot load plugin '" + library.string() + "': " + ::dlerror());
@@ -124,15 +126,32 @@ void Registry::load_plugin(const std::filesystem::path& library) {
   if (!entry)
     throw RegistryError("'" + library.string() + "' is not a visatec plugin: it exports no " +
                         VISATEC_PLUGIN_ENTRY_NAME + " (write it with VISATEC_PLUGIN)");
+  // A plugin that fails half-way has registered some types already; their
+  // factories and parsers are code in the library, so they are taken out again
+  // before the library is closed (a registry pointing into an unloaded library
+  // crashes on the next lookup, or in its destructor).
+  std::set<std::string, std::less<>> nodes_before, types_before;
+  for (const auto& [name, spec] : nodes_) nodes_before.insert(name);
+  for (const auto& [name, info] : types_) types_before.insert(name);
+  auto roll_back = [&] {
+    for (auto it = nodes_.begin(); it != nodes_.end();) it = nodes_before.count(it->first) ? std::next(it) : nodes_.erase(it);
+    for (auto it = types_.begin(); it != types_.end();) it = types_before.count(it->first) ? std::next(it) : types_.erase(it);
+  };
   int result = 0;
   try {
     result = entry(this, VISATEC_PLUGIN_ABI_VERSION);
   } catch (const std::exception& e) {
+    roll_back();
     throw RegistryError("plugin '" + library.string() + "' failed to register: " + e.what());
+  } catch (...) {
+    roll_back();
+    throw RegistryError("plugin '" + library.string() + "' failed to register: an unknown exception");
   }
-  if (result != 0)
+  if (result != 0) {
+    roll_back();
     throw RegistryError("plugin '" + library.string() + "' was built for plugin ABI " + std::to_string(result) +
                         ", this visatec has ABI " + std::to_string(VISATEC_PLUGIN_ABI_VERSION) + ": rebuild it");
+  }
   plugin_paths_.push_back(canonical);
   plugin_handles_.push_back(std::move(owner));
 }
