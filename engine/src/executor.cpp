@@ -1,6 +1,8 @@
 #include "visatec/engine/executor.hpp"
 
+#include <algorithm>
 #include <array>
+#include <stdexcept>
 #include <chrono>
 #include <limits>
 #include <map>
@@ -89,7 +91,6 @@ struct RuntimeNode {
   bool direct = false;        // one in-order arrival: no join needed
   bool terminal = false;      // no ordinary consumers: its completion ends the tick
   bool opened = false;
-  std::atomic<bool> finished{false};  // ended its stream
 
   // The join by tick (and the reordering for serial nodes).
   struct Pending {
@@ -191,10 +192,14 @@ class GraphRun {
     for (auto& n : nodes_) {
       try {
         n->instance = n->spec->make()();
+        if (!n->instance) throw std::runtime_error("its factory made no node");
         n->instance->open(OpenContext(*n->spec, n->definition->id, n->definition->params, graph_.directory()));
         n->opened = true;
       } catch (const std::exception& e) {
         fail(*n, -1, std::string("failed to open: ") + e.what());
+        return false;
+      } catch (...) {  // plugin code may throw anything; it must not end the program
+        fail(*n, -1, "failed to open: an unknown exception");
         return false;
       }
     }
@@ -208,6 +213,8 @@ class GraphRun {
         n->instance->close();
       } catch (const std::exception& e) {
         if (report_.ok) fail(*n, -1, std::string("failed to close: ") + e.what());
+      } catch (...) {
+        if (report_.ok) fail(*n, -1, "failed to close: an unknown exception");
       }
     }
   }
@@ -296,7 +303,9 @@ class GraphRun {
   Job process(RuntimeNode& n, const Job& job) {
     const std::size_t outputs = n.spec->outputs().size();
     OutputBuffer out(outputs);
-    const bool skip = failed_.load(std::memory_order_relaxed) || n.finished.load(std::memory_order_relaxed) ||
+    // Ticks after the last one are skipped, but not a node's earlier ticks:
+    // a concurrent node may see tick 5 (and stop) before ticks 3 and 4.
+    const bool skip = failed_.load(std::memory_order_relaxed) ||
                       job.tick > last_tick_.load(std::memory_order_relaxed) || !has_required(n, job);
     if (!skip) {
       ProcessContext context(*n.spec, job.tick, job.inputs.data(), out.data());
@@ -313,7 +322,6 @@ class GraphRun {
       if (recorder_)
         recorder_->record(n.index, job.tick, tbb::this_task_arena::current_thread_index(), t0, Clock::now());
       if (context.stop_requested()) {
-        n.finished.store(true);
         std::int64_t last = last_tick_.load();
         while (job.tick < last && !last_tick_.compare_exchange_weak(last, job.tick)) {
         }
@@ -358,7 +366,13 @@ class GraphRun {
     report_.error = "node '" + n.definition->id + "' (" + n.spec->type() + ")" +
                     (tick >= 0 ? " failed at tick " + std::to_string(tick) + ": " : " ") + what;
     failed_.store(true);
-    last_tick_.store(std::min<std::int64_t>(last_tick_.load(), std::max<std::int64_t>(tick, 0)));
+    // open() and close() failures (tick -1) happen outside the run: they do
+    // not change how many ticks ran.
+    if (tick >= 0) {
+      std::int64_t last = last_tick_.load();
+      while (tick < last && !last_tick_.compare_exchange_weak(last, tick)) {
+      }
+    }
     spdlog::error("{}", report_.error);
   }
 
@@ -409,8 +423,10 @@ RunOptions merge_run_settings(const GraphDefinition& graph, RunOptions options) 
 }
 
 RunReport run_graph(const GraphDefinition& graph, const RunOptions& options) {
-  int threads = options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-  int in_flight = options.max_in_flight > 0 ? options.max_in_flight : 2 * threads;
+  // Bounded so that 2 x threads cannot overflow (the loader allows at most 1024).
+  const int threads = std::clamp(options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency())),
+                                 1, 4096);
+  const int in_flight = options.max_in_flight > 0 ? options.max_in_flight : 2 * threads;
   // One pool for the graph and for OpenCV's own parallel loops (OpenCV runs on
   // oneTBB here): global_control caps the workers, so --threads 1 is one core.
   tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
