@@ -2,6 +2,7 @@
 
 #include <spawn.h>
 #include <fcntl.h>
+#include <cerrno>
 #include <sys/wait.h>
 
 #include <fstream>
@@ -12,10 +13,15 @@ extern char** environ;
 namespace visatec {
 
 namespace {
+// A gnuplot single-quoted string: no backslash escapes and, unlike double
+// quotes, no `command` substitution (a title with backquotes ran a shell).
 std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-  return out + "\"";
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "''";
+    else out += (c == '\n' || c == '\r') ? ' ' : c;
+  }
+  return out + "'";
 }
 }  // namespace
 
@@ -25,6 +31,7 @@ void write_line_plot(const std::filesystem::path& file, const std::vector<PlotSe
   {
     std::ofstream data(data_file);
     if (!data) throw std::runtime_error(data_file + ": cannot write plot data");
+    data.precision(17);  // the default 6 digits would lose measured values (1234567.8 -> 1.23457e+06)
     for (const auto& s : series) {
       data << "# " << s.title << "\n";
       for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) data << s.x[i] << " " << s.y[i] << "\n";
@@ -48,6 +55,7 @@ void write_line_plot(const std::filesystem::path& file, const std::vector<PlotSe
       gp << (i ? ", " : "") << quoted(data_file) << " index " << i << " using 1:2 with linespoints title "
          << quoted(series[i].title);
     gp << "\n";
+    if (!gp) throw std::runtime_error(script_file + ": cannot write the gnuplot script");
   }
   // gnuplot by argv, never through a shell.
   pid_t pid = 0;
@@ -62,7 +70,11 @@ void write_line_plot(const std::filesystem::path& file, const std::vector<PlotSe
     throw std::runtime_error("cannot run gnuplot to draw " + file.string() +
                              " (install the Debian package gnuplot-nox); the data are in " + data_file);
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  // A signal (Ctrl-C, with the CLI's handler) interrupts waitpid: wait again,
+  // or a still-running gnuplot would count as a success.
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error("lost track of gnuplot drawing " + file.string());
+  }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error("gnuplot failed to draw " + file.string() + " (script " + script_file + ")");
   std::filesystem::remove(script_file);

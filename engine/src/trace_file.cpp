@@ -41,7 +41,8 @@ void write_trace(const Trace& trace, const std::filesystem::path& file) {
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(file.string() + ": cannot write the trace file");
-    out << doc.dump() << '\n';
+    // Replace invalid UTF-8 (a graph name is free text) rather than throw after the run.
+    out << doc.dump(-1, ' ', false, json::error_handler_t::replace) << '\n';
     if (!out) throw std::runtime_error(file.string() + ": writing the trace failed");
   }
   // Renaming last means a reader never sees half a trace.

@@ -172,11 +172,25 @@ std::string render_trace_html(const Trace& trace, const TraceSummary& summary) {
                {"summary", {{"nodes", nodes}, {"wall_ms", summary.wall_ms}, {"ticks", summary.ticks},
                             {"critical_path", summary.critical_path}, {"critical_path_ms", summary.critical_path_ms}}}};
   // "</" inside a script element would end it early.
-  std::string payload = replace_all(data.dump(), "</", "<\\/");
+  std::string payload = replace_all(data.dump(-1, ' ', false, json::error_handler_t::replace), "</", "<\\/");
   std::string title = trace.graph_name.empty() ? "graph" : trace.graph_name;
   title = replace_all(replace_all(replace_all(title, "&", "&amp;"), "<", "&lt;"), ">", "&gt;");
-  std::string page = replace_all(kPage, "@TITLE@", title);
-  return replace_all(page, "@DATA@", payload);
+  // One pass over the template: a title containing "@DATA@" (or data
+  // containing "@TITLE@") must not be substituted again.
+  std::string page;
+  const std::string text = kPage;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t t = text.find("@TITLE@", at), d = text.find("@DATA@", at);
+    const std::size_t next = std::min(t, d);
+    if (next == std::string::npos) {
+      page.append(text, at, std::string::npos);
+      break;
+    }
+    page.append(text, at, next - at);
+    page += next == t ? title : payload;
+    at = next + (next == t ? 7 : 6);
+  }
+  return page;
 }
 
 }  // namespace visatec

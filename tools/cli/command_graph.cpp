@@ -49,7 +49,15 @@ std::optional<GraphDefinition> load(Registry& registry, const GraphArguments& ar
   return std::move(result.graph);
 }
 
-std::string dot_id(const std::string& s) { return "\"" + s + "\""; }
+// A quoted dot ID: quotes and backslashes in a graph name must not end it.
+std::string dot_id(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c == '\n' ? ' ' : c;
+  }
+  return out + "\"";
+}
 
 }  // namespace
 
@@ -62,9 +70,9 @@ void add_graph_commands(CLI::App& app, CommandResult& result) {
   CLI::App* run = app.add_subcommand("run", "check a graph, then run it");
   add_graph_arguments(run, *run_args);
   run->add_option("--threads", run_options->threads, "worker threads (default: all cores; 1 = one core)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1024));
   run->add_option("--max-in-flight", run_options->max_in_flight, "ticks in flight at most (default 2 x threads)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1 << 20));
   run->add_option("--max-ticks", run_options->max_ticks, "stop after this many ticks")->check(CLI::NonNegativeNumber);
   run->add_option("--trace", *trace_file, "write a Chrome trace-event JSON file (opens in Perfetto)");
   run->add_option("--log-level", *log_level, "trace, debug, info, warn, error or off")

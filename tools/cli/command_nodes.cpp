@@ -107,7 +107,7 @@ void add_nodes_command(CLI::App& app, CommandResult& result) {
     if (*json_output) {
       nlohmann::json out = nlohmann::json::array();
       for (const auto* s : specs) out.push_back(spec_json(*s));
-      std::cout << out.dump(2) << "\n";
+      std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
       return;
     }
     if (!type->empty()) {

@@ -19,6 +19,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);  // prints help or the usage error
     return code == 0 ? 0 : 2;
+  } catch (const std::exception& e) {
+    // The callbacks run inside parse(): anything they let through is one error line, not an abort.
+    std::cerr << "visatec: error: " << e.what() << "\n";
+    return 1;
   }
   return result.exit_code;
 }

@@ -1,0 +1,111 @@
+// Review regressions around the engine core: plugin loading that fails
+// half-way, traces with free-text graph names, the HTML viewer's template,
+// gnuplot scripts, and the CLI's dot output and option bounds.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "process_helpers.hpp"
+#include "visatec/engine/plot.hpp"
+#include "visatec/engine/registry.hpp"
+#include "visatec/engine/trace.hpp"
+
+namespace fs = std::filesystem;
+using namespace visatec;
+
+namespace {
+std::string slurp(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+}  // namespace
+
+TEST_CASE("a plugin that fails half-way leaves nothing of itself in the registry") {
+  {
+    Registry registry;
+    const std::size_t nodes_before = registry.nodes().size(), types_before = registry.types().size();
+    CHECK_THROWS_WITH(registry.load_plugin(VISATEC_REVIEW_FAILING_PLUGIN), Catch::Contains("failed to register") &&
+                                                                               Catch::Contains("registered twice"));
+    // Its node type and value type were code in the library, which is closed now.
+    CHECK(registry.find_node("review_failing.First") == nullptr);
+    CHECK(registry.find_type("review_failing_token") == nullptr);
+    CHECK(registry.nodes().size() == nodes_before);
+    CHECK(registry.types().size() == types_before);
+    CHECK(registry.plugins().empty());
+    // A second try fails the same way.
+    CHECK_THROWS_AS(registry.load_plugin(VISATEC_REVIEW_FAILING_PLUGIN), RegistryError);
+  }  // ~Registry used to call into the unloaded library here
+  SUCCEED("the registry was destroyed cleanly");
+}
+
+TEST_CASE("a trace whose graph name is not valid UTF-8 is still written") {
+  const auto file = fs::temp_directory_path() / "visatec_review_utf8_trace.json";
+  Trace t;
+  t.graph_name = "bad \xff\xfe name";
+  t.nodes = {"a"};
+  t.events.push_back({"a", "T\xff", 0, 0, 10.0, 5.0});
+  REQUIRE_NOTHROW(write_trace(t, file));
+  Trace back = read_trace(file);
+  CHECK(back.graph_name == "bad \xEF\xBF\xBD\xEF\xBF\xBD name");  // each bad byte became U+FFFD
+  REQUIRE(back.events.size() == 1);
+  CHECK(back.events[0].duration_us == Approx(5.0));
+  CHECK_NOTHROW(render_trace_html(back, summarize_trace(back)));
+  t.graph_name = "x\xff";
+  CHECK_NOTHROW(render_trace_html(t, summarize_trace(t)));
+  fs::remove(file);
+}
+
+TEST_CASE("the HTML viewer substitutes its template once") {
+  Trace t;
+  t.graph_name = "@DATA@ & @TITLE@";
+  t.nodes = {"n"};
+  t.events.push_back({"n", "@TITLE@", 0, 0, 0.0, 1.0});
+  const std::string page = render_trace_html(t, summarize_trace(t));
+  CHECK(count(page, "<title>visatec trace: @DATA@ &amp; @TITLE@</title>") == 1);
+  CHECK(count(page, "\"cat\":\"@TITLE@\"") == 1);  // the data keep their text too
+  CHECK(count(page, "\"events\":[") == 1);          // the payload is in the page once
+}
+
+TEST_CASE("plot titles cannot run commands, and the data keep full precision") {
+  const auto dir = fs::temp_directory_path() / "visatec_review_plot";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const auto marker = dir / "ran";
+  PlotOptions options;
+  options.title = "it's `touch " + marker.string() + "`";
+  options.x_label = "x \"quoted\" \\ back\nslash";
+  std::vector<PlotSeries> series{{"series `touch " + marker.string() + "`", {1234567.891, 1234567.892}, {0.1, 0.2}}};
+  try {
+    write_line_plot(dir / "plot.svg", series, options);
+    CHECK(fs::exists(dir / "plot.svg"));
+  } catch (const std::exception& e) {
+    WARN("gnuplot unavailable: " << e.what());
+  }
+  CHECK_FALSE(fs::exists(marker));  // gnuplot expands `...` inside double quotes
+  const std::string data = slurp(dir / "plot.svg.dat");
+  CHECK(data.find("1234567.891") != std::string::npos);
+  CHECK(data.find("1234567.892") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("visatec graph quotes graph names in dot, and run bounds --threads") {
+  const auto file = fs::temp_directory_path() / "visatec_review_graph.yaml";
+  std::ofstream(file) << "graph: 'say \"hi\" \\ there'\nnodes:\n  c: {type: test.Counter}\n";
+  auto dot = test::run_process({VISATEC_CLI, "graph", file.string(), "--plugin", VISATEC_TEST_PLUGIN});
+  INFO(dot.output);
+  CHECK(dot.exit_code == 0);
+  CHECK(dot.output.find("digraph \"say \\\"hi\\\" \\\\ there\" {") != std::string::npos);
+  auto threads = test::run_process({VISATEC_CLI, "run", file.string(), "--plugin", VISATEC_TEST_PLUGIN, "--threads",
+                                    "5000000000", "--max-ticks", "1"});
+  CHECK(threads.exit_code == 2);
+  fs::remove(file);
+}
