@@ -562,7 +562,7 @@ class Loader {
     NodeDefinition node;
     node.id = id;
     node.where = where(key);
-    node_keys_[id] = key;
+    node_keys_.emplace(id, key);  // never `map[id] = key`: see read_node_inputs
     if (!body.IsMap()) {
       error(body.IsNull() ? key : body, "node " + quote(id) + " must be a map with a 'type:', not " + yaml_kind(body));
       known_ids_.push_back(id);
@@ -696,7 +696,6 @@ class Loader {
         }
         given.insert(name);
         node.params.set(name, *value);
-        param_locations_[node.id + "." + name] = it->second;
       }
     }
     for (const auto& p : spec.params()) {
@@ -797,8 +796,13 @@ class Loader {
       pending.edge.to_node = node.id;
       pending.edge.to_port = port;
       pending.edge.where = where(it->first);
-      YAML::Node ref = it->second;
-      if (ref.IsMap()) {
+      // Assigning to a YAML::Node that refers to a document node rewrites that
+      // node (yaml-cpp's reference semantics), so `ref = ref["from"]` turned a
+      // long-form edge shared through an alias into its plain `from` scalar:
+      // the second user lost `feedback: true`. Only construct, never assign.
+      const YAML::Node entry = it->second;
+      if (entry.IsMap()) {
+        const YAML::Node& ref = entry;
         check_duplicate_keys(ref, "input " + quote(node.id + "." + port) + ": key ");
         for (auto k = ref.begin(); k != ref.end(); ++k) {
           const std::string key = k->first.Scalar();
@@ -824,8 +828,8 @@ class Loader {
           error(ref, "input " + quote(node.id + "." + port) + " has no 'from: NODE.PORT'");
           continue;
         }
-        ref = ref["from"];
       }
+      const YAML::Node ref = entry.IsMap() ? entry["from"] : entry;
       if (!ref.IsScalar()) {
         error(value_location(it->first, ref),
               "input " + quote(node.id + "." + port) + " must name an output as NODE.PORT, not " + yaml_kind(ref));
@@ -970,7 +974,6 @@ class Loader {
   YAML::Node root_;
   std::vector<std::string> known_ids_;
   std::map<std::string, YAML::Node> node_keys_;
-  std::map<std::string, YAML::Node> param_locations_;
   std::vector<PendingEdge> pending_;
   const std::string* text_ = nullptr;  // the YAML text, for character columns
   std::vector<std::size_t> line_starts_;

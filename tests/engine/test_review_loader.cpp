@@ -202,3 +202,32 @@ TEST_CASE("a node reading its own output needs a feedback edge; with one it is a
   REQUIRE_FALSE(seed_null.ok());
   CHECK(seed_null.diagnostics[0].where.line == 7);
 }
+
+TEST_CASE("a long-form edge shared through a YAML alias keeps its feedback flag for every user") {
+  // The loader used to assign `ref = ref["from"]`, which with yaml-cpp's
+  // reference semantics rewrote the shared map into its `from` scalar: the
+  // second user read a plain edge and the graph was rejected as a cycle.
+  Registry registry;
+  register_builtin_nodes(registry);
+  registry.load_plugin(VISATEC_TEST_PLUGIN);
+  auto r = load_graph_text(R"(nodes:
+  c: {type: test.Counter}
+  a:
+    type: test.Add
+    inputs: {value: c.value, other: &fb {from: b.value, feedback: true, seed: 0}}
+  b:
+    type: test.Add
+    inputs: {value: a.value, other: *fb}
+)",
+                           "g.yaml", registry);
+  INFO(format_diagnostics(r.diagnostics));
+  REQUIRE(r.ok());
+  int feedback_edges = 0;
+  for (const auto& e : r.graph->edges)
+    if (e.feedback) {
+      ++feedback_edges;
+      CHECK(e.from_node == "b");
+      CHECK(e.seed.get<double>() == 0.0);
+    }
+  CHECK(feedback_edges == 2);
+}
