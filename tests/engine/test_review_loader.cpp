@@ -4,8 +4,10 @@
 // settings) and misleading LINE:COL positions (empty values, UTF-8 text).
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 
+#include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/graph_loader.hpp"
 #include "visatec/nodes/builtin_nodes.hpp"
 
