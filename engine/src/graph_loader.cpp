@@ -850,10 +850,16 @@ class Loader {
   }
 
   void resolve_edges() {
+    std::map<std::string, const NodeDefinition*> by_id;  // find_node is a linear scan
+    for (const auto& n : graph_.nodes) by_id.emplace(n.id, &n);
+    auto find = [&](const std::string& id) -> const NodeDefinition* {
+      auto it = by_id.find(id);
+      return it == by_id.end() ? nullptr : it->second;
+    };
     for (auto& p : pending_) {
       EdgeDefinition& e = p.edge;
-      const NodeDefinition* producer = graph_.find_node(e.from_node);
-      const NodeDefinition* consumer = graph_.find_node(e.to_node);
+      const NodeDefinition* producer = find(e.from_node);
+      const NodeDefinition* consumer = find(e.to_node);
       if (!producer) {
         error(p.from_where, "input " + quote(e.to_node + "." + e.to_port) + " reads from unknown node " +
                                 quote(e.from_node) + suggestion(e.from_node, known_ids_));
@@ -909,12 +915,13 @@ class Loader {
   }
 
   void check_required_inputs() {
+    std::set<std::pair<std::string, std::string>> connected_inputs;  // (node, port): no N x E scan
+    for (const auto& p : pending_) connected_inputs.emplace(p.edge.to_node, p.edge.to_port);
     for (const auto& node : graph_.nodes) {
       if (!node.spec) continue;
       for (const auto& in : node.spec->inputs()) {
         if (in.optional) continue;
-        bool connected = false;
-        for (const auto& p : pending_) connected = connected || (p.edge.to_node == node.id && p.edge.to_port == in.name);
+        const bool connected = connected_inputs.count({node.id, in.name}) > 0;
         if (!connected)
           error(node_keys_[node.id], "node " + quote(node.id) + " (" + node.spec->type() + "): required input " +
                                          quote(in.name) + " (" + in.type + ") is not connected",
@@ -930,17 +937,34 @@ class Loader {
     std::map<std::string, std::vector<const EdgeDefinition*>> out_edges;
     for (const auto& e : graph_.edges)
       if (!e.feedback) out_edges[e.from_node].push_back(&e);
-    std::map<std::string, int> state;  // 0 new, 1 on stack, 2 done
-    std::vector<const EdgeDefinition*> stack;
+    std::map<std::string, int> state;  // 0 new, 1 on the path, 2 done
     std::set<std::string> reported;
-    std::function<void(const std::string&)> visit = [&](const std::string& id) {
-      state[id] = 1;
-      for (const EdgeDefinition* e : out_edges[id]) {
-        if (state[e->to_node] == 1) {
-          std::vector<const EdgeDefinition*> cycle;
-          auto start = std::find_if(stack.begin(), stack.end(),
-                                    [&](const EdgeDefinition* s) { return s->from_node == e->to_node; });
-          cycle.assign(start, stack.end());
+    // Depth-first with an explicit stack: a recursive walk overflowed the
+    // stack on a chain of 20000 nodes.
+    struct Frame {
+      const std::string* id;
+      std::size_t next = 0;
+    };
+    std::vector<const EdgeDefinition*> path;  // the edges from the walk's root to the top frame
+    for (const auto& n : graph_.nodes) {
+      if (state[n.id] != 0) continue;
+      state[n.id] = 1;
+      std::vector<Frame> frames{Frame{&n.id}};
+      while (!frames.empty()) {
+        const std::string& id = *frames.back().id;
+        const auto& edges = out_edges[id];
+        if (frames.back().next == edges.size()) {
+          state[id] = 2;
+          frames.pop_back();
+          if (!frames.empty()) path.pop_back();
+          continue;
+        }
+        const EdgeDefinition* e = edges[frames.back().next++];
+        int& next_state = state[e->to_node];
+        if (next_state == 1) {
+          auto start = std::find_if(path.begin(), path.end(),
+                                    [&](const EdgeDefinition* p) { return p->from_node == e->to_node; });
+          std::vector<const EdgeDefinition*> cycle(start, path.end());
           cycle.push_back(e);
           std::string chain, key;
           for (const auto* c : cycle) {
@@ -948,21 +972,16 @@ class Loader {
                      c->to_port;
             key += c->to_node + ",";
           }
-          if (reported.insert(key).second) {
-            const EdgeDefinition* last = cycle.back();
-            error(last->where, "cycle without a feedback edge: " + chain,
+          if (reported.insert(key).second)
+            error(cycle.back()->where, "cycle without a feedback edge: " + chain,
                   {"mark one edge of the loop `feedback: true` with a `seed:` to carry tick t to tick t+1"});
-          }
-        } else if (state[e->to_node] == 0) {
-          stack.push_back(e);
-          visit(e->to_node);
-          stack.pop_back();
+        } else if (next_state == 0) {
+          next_state = 1;
+          path.push_back(e);
+          frames.push_back(Frame{&e->to_node});
         }
       }
-      state[id] = 2;
-    };
-    for (const auto& n : graph_.nodes)
-      if (state[n.id] == 0) visit(n.id);
+    }
   }
 
   Registry& registry_;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "visatec/engine/builtin_types.hpp"
+#include "visatec/engine/executor.hpp"
 #include "visatec/engine/graph_loader.hpp"
 #include "visatec/nodes/builtin_nodes.hpp"
 
@@ -232,4 +233,29 @@ TEST_CASE("a long-form edge shared through a YAML alias keeps its feedback flag 
       CHECK(e.seed.get<double>() == 0.0);
     }
   CHECK(feedback_edges == 2);
+}
+
+TEST_CASE("a chain of 20000 nodes loads, is checked for cycles and runs") {
+  // The cycle check recursed once per node (a stack overflow at 20000), and
+  // two checks scanned every edge for every node.
+  Registry registry;
+  registry.load_plugin(VISATEC_TEST_PLUGIN);
+  std::string yaml = "nodes:\n  n0: {type: test.Counter, params: {count: 2}}\n";
+  constexpr int kNodes = 20000;
+  for (int i = 1; i < kNodes; ++i)
+    yaml += "  n" + std::to_string(i) + ": {type: test.Add, inputs: {value: n" + std::to_string(i - 1) + ".value}}\n";
+  LoadResult ok = load_graph_text(yaml, "chain.yaml", registry);
+  REQUIRE(ok.ok());
+  CHECK(ok.graph->edges.size() == std::size_t(kNodes - 1));
+  RunOptions options;
+  options.threads = 2;
+  RunReport report = run_graph(*ok.graph, options);
+  CHECK(report.ok);
+  CHECK(report.ticks == 2);
+  // Closing the chain into a loop is found and printed from where it closes.
+  LoadResult cycle = load_graph_text(yaml + "  tail: {type: test.Add, inputs: {value: n" + std::to_string(kNodes - 1) +
+                                         ".value, other: tail.value}}\n",
+                                     "chain.yaml", registry);
+  REQUIRE(cycle.diagnostics.size() == 1);
+  CHECK(cycle.diagnostics[0].message == "cycle without a feedback edge: tail.value -> tail.other");
 }
