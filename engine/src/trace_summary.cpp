@@ -1,7 +1,6 @@
 #include <cmath>
 #include <algorithm>
 #include <cstdio>
-#include <functional>
 #include <map>
 #include <set>
 
@@ -58,23 +57,47 @@ TraceSummary summarize_trace(const Trace& trace) {
   for (const auto& e : trace.edges)
     if (!e.feedback) next[e.from].push_back(e.to);
   std::map<std::string, std::pair<double, std::string>> best;  // node -> (length from here, successor)
-  std::set<std::string> visiting;
-  std::function<double(const std::string&)> longest = [&](const std::string& n) -> double {
-    if (auto it = best.find(n); it != best.end()) return it->second.first;
-    if (!visiting.insert(n).second) return 0;  // a malformed trace with a cycle: cut it
+  // Post-order with an explicit stack: a recursive walk overflowed the stack
+  // on long chains. A node already on the path (a malformed trace with a
+  // cycle) counts as 0, which cuts the cycle.
+  struct Frame {
+    std::string node;
+    std::size_t next = 0;
     double tail = 0;
     std::string successor;
-    for (const auto& m : next[n]) {
-      double l = longest(m);
-      if (l > tail) {
-        tail = l;
-        successor = m;
+  };
+  std::set<std::string> on_path;
+  auto longest = [&](const std::string& root) -> double {
+    if (auto it = best.find(root); it != best.end()) return it->second.first;
+    std::vector<Frame> frames{Frame{root}};
+    on_path.insert(root);
+    while (true) {
+      Frame& f = frames.back();
+      const auto& successors = next[f.node];
+      if (f.next < successors.size()) {
+        const std::string m = successors[f.next++];
+        if (auto it = best.find(m); it != best.end()) {
+          if (it->second.first > f.tail) {
+            f.tail = it->second.first;
+            f.successor = m;
+          }
+        } else if (on_path.insert(m).second) {
+          frames.push_back(Frame{m});
+        }
+        continue;
+      }
+      const double length = (mean.count(f.node) ? mean[f.node] : 0) + f.tail;
+      best[f.node] = {length, f.successor};
+      on_path.erase(f.node);
+      const std::string done = f.node;
+      frames.pop_back();
+      if (frames.empty()) return length;
+      Frame& parent = frames.back();
+      if (length > parent.tail) {
+        parent.tail = length;
+        parent.successor = done;
       }
     }
-    visiting.erase(n);
-    double here = mean.count(n) ? mean[n] : 0;
-    best[n] = {here + tail, successor};
-    return here + tail;
   };
   std::string start;
   double length = -1;

@@ -109,3 +109,27 @@ TEST_CASE("visatec graph quotes graph names in dot, and run bounds --threads") {
   CHECK(threads.exit_code == 2);
   fs::remove(file);
 }
+
+TEST_CASE("the critical path of a 50000-node chain is found without recursion") {
+  Trace t;
+  constexpr int kNodes = 50000;
+  for (int i = 0; i < kNodes; ++i) {
+    const std::string id = "n" + std::to_string(i);
+    t.nodes.push_back(id);
+    t.events.push_back({id, "T", 0, 0, double(i), 1000.0});
+    if (i > 0) t.edges.push_back({"n" + std::to_string(i - 1), id, false});
+  }
+  t.edges.push_back({"n7", "n3", true});  // feedback edges are not part of the path
+  TraceSummary s = summarize_trace(t);
+  REQUIRE(s.critical_path.size() == std::size_t(kNodes));
+  CHECK(s.critical_path.front() == "n0");
+  CHECK(s.critical_path.back() == "n" + std::to_string(kNodes - 1));
+  CHECK(s.critical_path_ms == Approx(double(kNodes)));
+  // A malformed trace with a cycle of ordinary edges is cut, not looped on.
+  Trace c;
+  c.events = {{"a", "T", 0, 0, 0, 1000}, {"b", "T", 0, 0, 0, 2000}};
+  c.edges = {{"a", "b", false}, {"b", "a", false}};
+  TraceSummary cs = summarize_trace(c);
+  CHECK(cs.critical_path == std::vector<std::string>{"a", "b"});
+  CHECK(cs.critical_path_ms == Approx(3.0));
+}
