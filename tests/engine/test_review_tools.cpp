@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "process_helpers.hpp"
+#include "support/process_helpers.hpp"
 #include "visatec/engine/plot.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/trace.hpp"
