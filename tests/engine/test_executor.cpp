@@ -40,10 +40,22 @@ Log g_log;
 class RecordNode : public Node {
  public:
   static NodeSpec spec() {
-    return NodeSpec("test.Record", "records (tick, value)").input<double>("value", "").param("leave", false, "");
+    return NodeSpec("test.Record", "records (tick, value)")
+        .input<double>("value", "")
+        .param("leave", false, "")
+        .param("wait_for_in_flight", int(0), "at the first tick, wait (up to 2 s) until this many ticks entered");
   }
-  void open(const OpenContext& c) override { leave_ = c.params().get_bool("leave"); }
+  void open(const OpenContext& c) override {
+    leave_ = c.params().get_bool("leave");
+    wait_for_ = int(c.params().get_int("wait_for_in_flight"));
+  }
   void process(ProcessContext& c) override {
+    // Holding the first tick here lets the source run ahead as far as the
+    // limiter allows, whatever the machine's load: the bound is then reached
+    // deterministically.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (c.tick() == 0 && g_log.in_flight.load() < wait_for_ && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     std::lock_guard<std::mutex> lock(g_log.mutex);
     g_log.seen.emplace_back(c.tick(), c.input<double>("value"));
     if (leave_) g_log.in_flight -= 1;
@@ -52,6 +64,7 @@ class RecordNode : public Node {
 
  private:
   bool leave_ = false;
+  int wait_for_ = 0;
 };
 
 // A source that counts the ticks between it and the sink.
@@ -167,15 +180,14 @@ TEST_CASE_METHOD(Fixture, "no more than max_in_flight ticks are in flight") {
 nodes:
   enter: {type: test.Enter, params: {count: 60}}
   work: {type: test.Spin, params: {milliseconds: 1, sleep: true}, inputs: {value: enter.value}}
-  record: {type: test.Record, params: {leave: true}, inputs: {value: work.value}}
+  record: {type: test.Record, params: {leave: true, wait_for_in_flight: 3}, inputs: {value: work.value}}
 )");
   RunOptions options;
   options.threads = 2;
   options.max_in_flight = 3;
   REQUIRE(run_graph(g, options).ok);
   CHECK(g_log.seen.size() == 60);
-  CHECK(g_log.max_in_flight.load() <= 3);
-  CHECK(g_log.max_in_flight.load() >= 2);  // the limit, not the source, held it back
+  CHECK(g_log.max_in_flight.load() == 3);  // reached, and never exceeded
 }
 
 TEST_CASE_METHOD(Fixture, "a feedback edge carries tick t to tick t + 1, seeded at tick 0") {
