@@ -27,13 +27,144 @@ Eigen::Matrix<double, 6, 1> compact_from_symmetric(const Eigen::Matrix3d& m) {
   return v;
 }
 
-// The three largest singular values of the compact S22 (eigenvalues of M M^T).
-Eigen::Vector3d top_singular_values(const CompactSceneTensor& m) {
-  const CompactSceneTensor product = m * m.transpose();
-  Eigen::SelfAdjointEigenSolver<CompactSceneTensor> solver(product, Eigen::EigenvaluesOnly);
-  const auto& eigenvalues = solver.eigenvalues();  // increasing
-  return {std::sqrt(std::max(0.0, eigenvalues(5))), std::sqrt(std::max(0.0, eigenvalues(4))),
-          std::sqrt(std::max(0.0, eigenvalues(3)))};
+constexpr int kChunk = 16;
+
+// S22 of a block of kChunk pixels of one row (from x0), entry by entry: the 60
+// products of table 2.2 as short vector operations that stay in the L1 cache.
+__attribute__((target_clones("avx2", "default"))) void assemble_block(
+    const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int x0, int width,
+    float block[36][kChunk]) {
+  for (int e = 0; e < 36; ++e) std::fill(block[e], block[e] + kChunk, 0.0f);
+  for (const SceneTensorMoments::AssemblyTerm& t : terms) {
+    float* e = block[t.row * 6 + t.column];
+    const float* m = moment_rows[t.moment] + x0;
+    const float c = float(t.coefficient);
+    if (width == kChunk)
+      for (int x = 0; x < kChunk; ++x) e[x] += c * m[x];
+    else
+      for (int x = 0; x < width; ++x) e[x] += c * m[x];
+  }
+}
+
+// |S22| and an upper bound of the response c2 |S22| for one row. With
+// p1 = |M|^2 = sum lambda and p2 = |M M^T|^2 = sum lambda^2 (lambda = sigma^2),
+// lambda1 >= p2 / p1, so r = sqrt(p1^2 / p2 - 1) >= sigma2 / sigma1 >= sigma3 / sigma1,
+// and c2 <= 2 r (1 + r + r^2) (the numerator of eq. 2.16 over sigma1^3).
+__attribute__((target_clones("avx2", "default"))) void norm_and_bound(
+    const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int cols,
+    float* norm_row, float* bound_row) {
+  alignas(64) float block[36][kChunk];
+  for (int x0 = 0; x0 < cols; x0 += kChunk) {
+    const int width = std::min(kChunk, cols - x0);
+    assemble_block(terms, moment_rows, x0, width, block);
+    float p1[kChunk] = {}, p2[kChunk] = {};
+    for (int e = 0; e < 36; ++e)
+      for (int x = 0; x < kChunk; ++x) p1[x] += block[e][x] * block[e][x];
+    for (int i = 0; i < 6; ++i)
+      for (int j = i; j < 6; ++j) {
+        float product[kChunk] = {};
+        for (int k = 0; k < 6; ++k)
+          for (int x = 0; x < kChunk; ++x) product[x] += block[i * 6 + k][x] * block[j * 6 + k][x];
+        const float weight = i == j ? 1.0f : 2.0f;
+        for (int x = 0; x < kChunk; ++x) p2[x] += weight * product[x] * product[x];
+      }
+    for (int x = 0; x < width; ++x) {
+      const float n = std::sqrt(p1[x]);
+      // float rounding: a small margin on r keeps the bound safe.
+      const float ratio = p2[x] > 0.0f ? p1[x] * p1[x] / p2[x] - 1.0f : 0.0f;
+      const float r = std::sqrt(std::max(ratio, 0.0f)) + 1e-3f;
+      norm_row[x0 + x] = n;
+      bound_row[x0 + x] = n * std::min(1.0f, 2.0f * r * (1.0f + r + r * r));
+    }
+  }
+}
+
+// Eigenvalues of a symmetric 3x3 matrix (h00, h01, h02, h11, h12, h22), decreasing
+// (the trigonometric closed form).
+void symmetric3_eigenvalues(const double h[6], double out[3]) {
+  const double q = (h[0] + h[3] + h[5]) / 3.0;
+  const double off = h[1] * h[1] + h[2] * h[2] + h[4] * h[4];
+  const double d0 = h[0] - q, d1 = h[3] - q, d2 = h[5] - q;
+  const double p2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * off;
+  if (!(p2 > 1e-30 * q * q)) {
+    out[0] = out[1] = out[2] = q;
+    return;
+  }
+  const double p = std::sqrt(p2 / 6.0);
+  const double b0 = d0 / p, b1 = h[1] / p, b2 = h[2] / p, b3 = d1 / p, b4 = h[4] / p, b5 = d2 / p;
+  const double det = b0 * (b3 * b5 - b4 * b4) - b1 * (b1 * b5 - b4 * b2) + b2 * (b1 * b4 - b3 * b2);
+  const double phi = std::acos(std::clamp(0.5 * det, -1.0, 1.0)) / 3.0;
+  out[0] = q + 2.0 * p * std::cos(phi);
+  out[2] = q + 2.0 * p * std::cos(phi + 2.0943951023931957);
+  out[1] = 3.0 * q - out[0] - out[2];
+}
+
+// The three largest singular values of a compact S22 `m` (row-major 6x6): block
+// subspace iteration on N = M M^T with Rayleigh-Ritz, warm-started from the basis of
+// the previous pixel (`basis`, 6x3 column-major, updated), until the Ritz values
+// settle. Ritz values converge quadratically; where the third and fourth are close
+// (a rank-two tensor) the third lies between them, which changes c1, c2, c3 by less
+// than their gap. Much cheaper than a full 6x6 eigen decomposition per pixel.
+__attribute__((target_clones("avx2", "default"))) void top_singular_values(const double m[36], double basis[18],
+                                                                               double out[3]) {
+  double n[36];
+  for (int i = 0; i < 6; ++i)
+    for (int j = i; j < 6; ++j) {
+      double sum = 0.0;
+      for (int k = 0; k < 6; ++k) sum += m[i * 6 + k] * m[j * 6 + k];
+      n[i * 6 + j] = n[j * 6 + i] = sum;
+    }
+  const double trace = n[0] + n[7] + n[14] + n[21] + n[28] + n[35];
+  if (!(trace > 0.0)) {
+    out[0] = out[1] = out[2] = 0.0;
+    return;
+  }
+  double previous[3] = {-1.0, -1.0, -1.0}, values[3] = {0.0, 0.0, 0.0};
+  for (int iteration = 0; iteration < 12; ++iteration) {
+    double z[18];
+    for (int c = 0; c < 3; ++c)
+      for (int i = 0; i < 6; ++i) {
+        double sum = 0.0;
+        for (int k = 0; k < 6; ++k) sum += n[i * 6 + k] * basis[c * 6 + k];
+        z[c * 6 + i] = sum;
+      }
+    double h[6];
+    int at = 0;
+    for (int a = 0; a < 3; ++a)
+      for (int b = a; b < 3; ++b) {
+        double sum = 0.0;
+        for (int k = 0; k < 6; ++k) sum += basis[a * 6 + k] * z[b * 6 + k];
+        h[at++] = sum;
+      }
+    symmetric3_eigenvalues(h, values);
+    // Next basis: z orthonormalised (modified Gram-Schmidt); a column that vanishes
+    // (rank below three) is replaced by a unit vector orthogonal to the others.
+    for (int c = 0; c < 3; ++c) {
+      double* v = z + c * 6;
+      for (int attempt = 0; attempt < 7; ++attempt) {
+        for (int p = 0; p < c; ++p) {
+          double dot = 0.0;
+          for (int k = 0; k < 6; ++k) dot += z[p * 6 + k] * v[k];
+          for (int k = 0; k < 6; ++k) v[k] -= dot * z[p * 6 + k];
+        }
+        double norm = 0.0;
+        for (int k = 0; k < 6; ++k) norm += v[k] * v[k];
+        if (norm > 1e-24 * trace * trace) {
+          norm = 1.0 / std::sqrt(norm);
+          for (int k = 0; k < 6; ++k) v[k] *= norm;
+          break;
+        }
+        for (int k = 0; k < 6; ++k) v[k] = k == attempt % 6 ? 1.0 : 0.0;
+      }
+    }
+    std::copy(z, z + 18, basis);
+    const double tolerance = 1e-7 * values[0];  // sigma_3 to about 3e-4 sigma_1
+    if (iteration >= 1 && std::abs(values[0] - previous[0]) <= tolerance &&
+        std::abs(values[1] - previous[1]) <= tolerance && std::abs(values[2] - previous[2]) <= tolerance)
+      break;
+    std::copy(values, values + 3, previous);
+  }
+  for (int i = 0; i < 3; ++i) out[i] = std::sqrt(std::max(0.0, values[i]));
 }
 
 // Crossing of the two lines; false when they are parallel.
@@ -215,45 +346,65 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
     throw std::invalid_argument("detect_scene_tensor_features: threshold must be in [0, 1)");
   const SceneTensorMoments moments(tensor, params.window);
   const int rows = tensor.rows, cols = tensor.cols;
-  constexpr int kCount = SceneTensorMoments::kCount;
 
-  // Pass 1: |S22| everywhere (cheap); the eigen analysis only where it can matter.
-  cv::Mat norm(rows, cols, CV_32F);
-  std::vector<float> values(static_cast<std::size_t>(kCount));
-  auto gather = [&](int x, int y) {
-    for (int n = 0; n < kCount; ++n) values[std::size_t(n)] = moments.image(n).ptr<float>(y)[x];
-    return moments.compact_from(values.data());
+  std::vector<const float*> moment_rows(std::size_t(SceneTensorMoments::kCount));
+  auto set_row = [&](int y) {
+    for (int n = 0; n < SceneTensorMoments::kCount; ++n) moment_rows[std::size_t(n)] = moments.image(n).ptr<float>(y);
   };
-  double max_norm = 0.0;
-  for (int y = 0; y < rows; ++y)
-    for (int x = 0; x < cols; ++x) {
-      const double value = gather(x, y).norm();
-      norm.at<float>(y, x) = float(value);
-      max_norm = std::max(max_norm, value);
-    }
+  const std::vector<SceneTensorMoments::AssemblyTerm>& terms = moments.terms();
+  alignas(64) float block[36][kChunk];
+  auto gather = [&](int x, int y) { return moments.compact_at(x, y); };
+
+  // Pass 1, everywhere: |S22| and an upper bound of the response (see norm_and_bound).
+  cv::Mat norm(rows, cols, CV_32F, cv::Scalar::all(0));
+  cv::Mat bound(rows, cols, CV_32F, cv::Scalar::all(0));
+  double max_bound = 0.0;
+  for (int y = 0; y < rows; ++y) {
+    set_row(y);
+    norm_and_bound(terms, moment_rows.data(), cols, norm.ptr<float>(y), bound.ptr<float>(y));
+    for (int x = 0; x < cols; ++x) max_bound = std::max(max_bound, double(bound.ptr<float>(y)[x]));
+  }
 
   cv::Mat rank(rows, cols, CV_32FC3, cv::Scalar::all(0));
   cv::Mat response(rows, cols, CV_32F, cv::Scalar::all(0));
   cv::Mat analysed(rows, cols, CV_8U, cv::Scalar::all(0));
   double max_response = 0.0;
-  // Any pixel has response <= norm, so pixels with norm below threshold * max response
-  // cannot pass the threshold: analyse the others, in two passes (the first bound
-  // uses max norm, the second the response found).
-  auto analyse = [&](double minimum_norm) {
-    for (int y = 0; y < rows; ++y)
+  double basis[18] = {};
+  for (int c = 0; c < 3; ++c) basis[c * 6 + c] = 1.0;
+  // Pixels whose bound is below threshold * max response cannot pass the threshold:
+  // analyse the others, in two passes (the first cut uses the largest bound, the
+  // second the largest response found). The result is that of analysing every pixel.
+  auto analyse = [&](double minimum_bound) {
+    for (int y = 0; y < rows; ++y) {
+      const float* n = norm.ptr<float>(y);
+      const float* u = bound.ptr<float>(y);
+      uchar* done = analysed.ptr<uchar>(y);
+      bool any = false;
+      for (int x = 0; x < cols && !any; ++x) any = !done[x] && u[x] >= minimum_bound && u[x] > 0.0f;
+      if (!any) continue;
+      set_row(y);
+      int assembled = -1;  // first pixel of the block in `block`
       for (int x = 0; x < cols; ++x) {
-        const float n = norm.at<float>(y, x);
-        if (analysed.at<uchar>(y, x) || n < minimum_norm || !(n > 0.0f)) continue;
-        analysed.at<uchar>(y, x) = 1;
-        const Eigen::Vector3d s = top_singular_values(gather(x, y));
-        const RankMeasure c = rank_measure(s(0), s(1), s(2));
+        if (done[x] || u[x] < minimum_bound || !(u[x] > 0.0f)) continue;
+        done[x] = 1;
+        const int x0 = x - x % kChunk;
+        if (assembled != x0) {
+          assemble_block(terms, moment_rows.data(), x0, std::min(kChunk, cols - x0), block);
+          assembled = x0;
+        }
+        double m[36];
+        for (int e = 0; e < 36; ++e) m[e] = block[e][x - x0];
+        double s[3];
+        top_singular_values(m, basis, s);
+        const RankMeasure c = rank_measure(s[0], s[1], s[2]);
         rank.at<cv::Vec3f>(y, x) = cv::Vec3f(float(c.c1), float(c.c2), float(c.c3));
-        const double r = c.c2 * n;
+        const double r = c.c2 * n[x];
         response.at<float>(y, x) = float(r);
         max_response = std::max(max_response, r);
       }
+    }
   };
-  analyse(params.threshold * max_norm);
+  analyse(params.threshold * max_bound);
   analyse(params.threshold * max_response);
 
   SceneTensorFeatures candidates;

@@ -63,11 +63,15 @@ class SceneTensorMoments {
     int row, column, moment;
     double coefficient;
   };
+  const std::vector<AssemblyTerm>& terms() const { return terms_; }
 
  private:
   SceneTensorWindow window_;
   std::vector<AssemblyTerm> terms_;
   cv::Size size_;
+  // The 37 images row-interleaved in one buffer (row y of image n at buffer row
+  // 37 y + n), so that one pixel row of all moments is contiguous in memory.
+  cv::Mat storage_;
   std::array<cv::Mat, kCount> images_;
   int correlations_ = 0;
 };

@@ -1,0 +1,143 @@
+// Scene tensor S22 (seed 2.1.3): the separable correlator against the direct sum of
+// eq. 2.12 and against cv::cornerHarris, on one 640x480 image, in one run.
+//
+// Goals: the separable pipeline >= 20x faster than the direct form, and <= 10x the
+// time of cornerHarris. The direct form runs on an 80x60 crop (1/64 of the frame)
+// and is scaled per pixel to the full frame (counter `frame_ms`); the ratios are
+// measured inside one benchmark (BM_SceneTensorRatios) so they share the machine state.
+// Single-threaded (cv::setNumThreads(1)) for a like-for-like comparison.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "visatec/features/orientation_tensor.hpp"
+#include "visatec/features/scene_tensor.hpp"
+
+namespace {
+
+using visatec::features::SceneTensorMoments;
+using visatec::features::SceneTensorWindow;
+
+// Random anti-aliased polygons and mild noise, deterministic.
+const cv::Mat& bench_image() {
+  static const cv::Mat image = [] {
+    cv::RNG rng(20260);
+    cv::Mat out(480, 640, CV_8U, cv::Scalar(90));
+    for (int n = 0; n < 60; ++n) {
+      std::vector<cv::Point> polygon;
+      const cv::Point centre(rng.uniform(0, 640), rng.uniform(0, 480));
+      const int corners = rng.uniform(3, 6), size = rng.uniform(15, 70);
+      for (int k = 0; k < corners; ++k) {
+        const double angle = 2 * CV_PI * (k + rng.uniform(0.0, 0.6)) / corners;
+        polygon.push_back(centre + cv::Point(int(size * std::cos(angle)), int(size * std::sin(angle))));
+      }
+      cv::fillPoly(out, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(rng.uniform(20, 235)), cv::LINE_AA);
+    }
+    cv::Mat noise(out.size(), CV_16S);
+    rng.fill(noise, cv::RNG::NORMAL, 0, 2);
+    cv::Mat noisy;
+    cv::add(out, noise, noisy, cv::noArray(), CV_8U);
+    return noisy;
+  }();
+  return image;
+}
+
+const cv::Rect kCrop(280, 210, 80, 60);
+constexpr double kCropScale = (640.0 * 480.0) / (80.0 * 60.0);
+
+double harris_once() {
+  cv::Mat response;
+  const auto start = std::chrono::steady_clock::now();
+  cv::cornerHarris(bench_image(), response, 2, 3, 0.04);
+  benchmark::DoNotOptimize(response.data);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double separable_once() {
+  const auto start = std::chrono::steady_clock::now();
+  auto features = visatec::features::detect_scene_tensor_features(bench_image());
+  benchmark::DoNotOptimize(features.data());
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// S22 by eq. 2.12 at every pixel of the crop (of the full frame's tensor field).
+double direct_crop_once(const cv::Mat& tensor) {
+  const SceneTensorWindow window;
+  const auto start = std::chrono::steady_clock::now();
+  double sum = 0.0;
+  for (int y = kCrop.y; y < kCrop.y + kCrop.height; ++y)
+    for (int x = kCrop.x; x < kCrop.x + kCrop.width; ++x)
+      sum += visatec::features::scene_tensor_direct(tensor, {x, y}, window)(4, 4);
+  benchmark::DoNotOptimize(sum);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void BM_SceneTensorHarrisBaseline(benchmark::State& state) {
+  cv::setNumThreads(1);
+  for (auto _ : state) harris_once();
+}
+BENCHMARK(BM_SceneTensorHarrisBaseline)->Unit(benchmark::kMillisecond);
+
+// The full pipeline: orientation tensor, 47 correlations, rank measure, peaks, lines.
+void BM_SceneTensor2D(benchmark::State& state) {
+  cv::setNumThreads(1);
+  std::size_t count = 0;
+  for (auto _ : state) {
+    auto features = visatec::features::detect_scene_tensor_features(bench_image());
+    count = features.size();
+  }
+  state.counters["features"] = double(count);
+}
+BENCHMARK(BM_SceneTensor2D)->Unit(benchmark::kMillisecond);
+
+// S22 only, separable: the 37 moment images and the assembly at every pixel.
+void BM_SceneTensorSeparableS22(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const cv::Mat tensor = visatec::features::orientation_tensor(bench_image(), {1.0, 0.0});
+  for (auto _ : state) {
+    const SceneTensorMoments moments(tensor, SceneTensorWindow{});
+    double sum = 0.0;
+    float values[SceneTensorMoments::kCount];
+    for (int y = 0; y < tensor.rows; ++y)
+      for (int x = 0; x < tensor.cols; ++x) {
+        for (int n = 0; n < SceneTensorMoments::kCount; ++n) values[n] = moments.image(n).ptr<float>(y)[x];
+        sum += moments.compact_from(values)(3, 3);
+      }
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_SceneTensorSeparableS22)->Unit(benchmark::kMillisecond);
+
+// S22 only, direct (eq. 2.12) on the crop; frame_ms scales it to 640x480.
+void BM_SceneTensorDirectS22(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const cv::Mat tensor = visatec::features::orientation_tensor(bench_image(), {1.0, 0.0});
+  double total = 0.0;
+  for (auto _ : state) total += direct_crop_once(tensor);
+  state.counters["frame_ms"] = 1e3 * kCropScale * total / double(state.iterations());
+}
+BENCHMARK(BM_SceneTensorDirectS22)->Unit(benchmark::kMillisecond);
+
+// The goals as ratios, all three measured in the same loop.
+void BM_SceneTensorRatios(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const cv::Mat tensor = visatec::features::orientation_tensor(bench_image(), {1.0, 0.0});
+  double harris = 0.0, separable = 0.0, direct = 0.0;
+  for (auto _ : state) {
+    harris += harris_once();
+    separable += separable_once();
+    direct += kCropScale * direct_crop_once(tensor);
+  }
+  const double n = double(state.iterations());
+  state.counters["harris_ms"] = 1e3 * harris / n;
+  state.counters["scene_tensor_ms"] = 1e3 * separable / n;
+  state.counters["direct_frame_ms"] = 1e3 * direct / n;
+  state.counters["scene_tensor_over_harris"] = separable / harris;    // goal <= 10
+  state.counters["direct_over_scene_tensor"] = direct / separable;   // goal >= 20
+}
+BENCHMARK(BM_SceneTensorRatios)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
