@@ -4,11 +4,12 @@
 // Goals: the separable pipeline >= 20x faster than the direct form, and <= 10x the
 // time of cornerHarris. The direct form runs on an 80x60 crop (1/64 of the frame)
 // and is scaled per pixel to the full frame (counter `frame_ms`); the ratios are
-// measured inside one benchmark (BM_SceneTensorRatios) so they share the machine state.
+// measured inside one benchmark (BM_SceneTensorRatios) so they share the machine state,
+// as thread CPU time (the build machine is shared; wall time swings with its load).
 // Single-threaded (cv::setNumThreads(1)) for a like-for-like comparison.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <ctime>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -45,34 +46,41 @@ const cv::Mat& bench_image() {
   return image;
 }
 
+// Seconds of CPU time of this thread.
+double thread_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 const cv::Rect kCrop(280, 210, 80, 60);
 constexpr double kCropScale = (640.0 * 480.0) / (80.0 * 60.0);
 
 double harris_once() {
   cv::Mat response;
-  const auto start = std::chrono::steady_clock::now();
+  const double start = thread_seconds();
   cv::cornerHarris(bench_image(), response, 2, 3, 0.04);
   benchmark::DoNotOptimize(response.data);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return thread_seconds() - start;
 }
 
 double separable_once() {
-  const auto start = std::chrono::steady_clock::now();
+  const double start = thread_seconds();
   auto features = visatec::features::detect_scene_tensor_features(bench_image());
   benchmark::DoNotOptimize(features.data());
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return thread_seconds() - start;
 }
 
 // S22 by eq. 2.12 at every pixel of the crop (of the full frame's tensor field).
 double direct_crop_once(const cv::Mat& tensor) {
   const SceneTensorWindow window;
-  const auto start = std::chrono::steady_clock::now();
+  const double start = thread_seconds();
   double sum = 0.0;
   for (int y = kCrop.y; y < kCrop.y + kCrop.height; ++y)
     for (int x = kCrop.x; x < kCrop.x + kCrop.width; ++x)
       sum += visatec::features::scene_tensor_direct(tensor, {x, y}, window)(4, 4);
   benchmark::DoNotOptimize(sum);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return thread_seconds() - start;
 }
 
 void BM_SceneTensorHarrisBaseline(benchmark::State& state) {
@@ -93,23 +101,25 @@ void BM_SceneTensor2D(benchmark::State& state) {
 }
 BENCHMARK(BM_SceneTensor2D)->Unit(benchmark::kMillisecond);
 
-// S22 only, separable: the 37 moment images and the assembly at every pixel.
-void BM_SceneTensorSeparableS22(benchmark::State& state) {
+// The same with OpenCV's thread pool (the moments' channels and the first pass run in
+// parallel); for information, not a goal.
+void BM_SceneTensor2DThreaded(benchmark::State& state) {
+  cv::setNumThreads(-1);
+  for (auto _ : state) benchmark::DoNotOptimize(visatec::features::detect_scene_tensor_features(bench_image()).size());
+  cv::setNumThreads(1);
+}
+BENCHMARK(BM_SceneTensor2DThreaded)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The separable correlator alone: 47 1D correlations into the 37 moment images.
+void BM_SceneTensorMoments(benchmark::State& state) {
   cv::setNumThreads(1);
   const cv::Mat tensor = visatec::features::orientation_tensor(bench_image(), {1.0, 0.0});
   for (auto _ : state) {
     const SceneTensorMoments moments(tensor, SceneTensorWindow{});
-    double sum = 0.0;
-    float values[SceneTensorMoments::kCount];
-    for (int y = 0; y < tensor.rows; ++y)
-      for (int x = 0; x < tensor.cols; ++x) {
-        for (int n = 0; n < SceneTensorMoments::kCount; ++n) values[n] = moments.image(n).ptr<float>(y)[x];
-        sum += moments.compact_from(values)(3, 3);
-      }
-    benchmark::DoNotOptimize(sum);
+    benchmark::DoNotOptimize(moments.image(0).data);
   }
 }
-BENCHMARK(BM_SceneTensorSeparableS22)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SceneTensorMoments)->Unit(benchmark::kMillisecond);
 
 // S22 only, direct (eq. 2.12) on the crop; frame_ms scales it to 640x480.
 void BM_SceneTensorDirectS22(benchmark::State& state) {

@@ -130,31 +130,36 @@ SceneTensorMoments::SceneTensorMoments(const cv::Mat& orientation_tensor, const 
   // results are shared by the second pass: a and b first vertically, c first
   // horizontally, 15 + 17 + 15 = 47 correlations (fig. 2.4).
   const auto& keys = moment_keys();
-  for (int channel = 0; channel < 3; ++channel) {
-    std::vector<std::size_t> members;
-    std::set<int> powers_i, powers_j;
-    for (std::size_t n = 0; n < keys.size(); ++n)
-      if (keys[n].channel == channel) {
-        members.push_back(n);
-        powers_i.insert(keys[n].i);
-        powers_j.insert(keys[n].j);
+  // The channels are independent: OpenCV's thread pool may run them at once.
+  std::array<int, 3> counts{};
+  cv::parallel_for_(cv::Range(0, 3), [&](const cv::Range& range) {
+    for (int channel = range.start; channel < range.end; ++channel) {
+      std::vector<std::size_t> members;
+      std::set<int> powers_i, powers_j;
+      for (std::size_t n = 0; n < keys.size(); ++n)
+        if (keys[n].channel == channel) {
+          members.push_back(n);
+          powers_i.insert(keys[n].i);
+          powers_j.insert(keys[n].j);
+        }
+      const bool vertical_first = powers_j.size() <= powers_i.size();
+      cv::Mat first_pass;
+      for (const int power : vertical_first ? powers_j : powers_i) {
+        std::vector<std::size_t> group;
+        for (std::size_t n : members)
+          if ((vertical_first ? keys[n].j : keys[n].i) == power) group.push_back(n);
+        if (vertical_first) {
+          correlate_vertical(planes[channel], moment_kernel(gauss, power), first_pass);
+          for (std::size_t n : group) correlate_horizontal(first_pass, moment_kernel(gauss, keys[n].i), images_[n]);
+        } else {
+          correlate_horizontal(planes[channel], moment_kernel(gauss, power), first_pass);
+          for (std::size_t n : group) correlate_vertical(first_pass, moment_kernel(gauss, keys[n].j), images_[n]);
+        }
+        counts[std::size_t(channel)] += 1 + int(group.size());
       }
-    const bool vertical_first = powers_j.size() <= powers_i.size();
-    cv::Mat first_pass;
-    for (const int power : vertical_first ? powers_j : powers_i) {
-      std::vector<std::size_t> group;
-      for (std::size_t n : members)
-        if ((vertical_first ? keys[n].j : keys[n].i) == power) group.push_back(n);
-      if (vertical_first) {
-        correlate_vertical(planes[channel], moment_kernel(gauss, power), first_pass);
-        for (std::size_t n : group) correlate_horizontal(first_pass, moment_kernel(gauss, keys[n].i), images_[n]);
-      } else {
-        correlate_horizontal(planes[channel], moment_kernel(gauss, power), first_pass);
-        for (std::size_t n : group) correlate_vertical(first_pass, moment_kernel(gauss, keys[n].j), images_[n]);
-      }
-      correlations_ += 1 + int(group.size());
     }
-  }
+  });
+  correlations_ = counts[0] + counts[1] + counts[2];
 }
 
 CompactSceneTensor SceneTensorMoments::compact_at(int x, int y) const {

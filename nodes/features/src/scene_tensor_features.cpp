@@ -347,23 +347,28 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
   const SceneTensorMoments moments(tensor, params.window);
   const int rows = tensor.rows, cols = tensor.cols;
 
-  std::vector<const float*> moment_rows(std::size_t(SceneTensorMoments::kCount));
-  auto set_row = [&](int y) {
-    for (int n = 0; n < SceneTensorMoments::kCount; ++n) moment_rows[std::size_t(n)] = moments.image(n).ptr<float>(y);
+  auto rows_of = [&](int y, const float** out) {
+    for (int n = 0; n < SceneTensorMoments::kCount; ++n) out[n] = moments.image(n).ptr<float>(y);
   };
+  std::vector<const float*> moment_rows(std::size_t(SceneTensorMoments::kCount));
+  auto set_row = [&](int y) { rows_of(y, moment_rows.data()); };
   const std::vector<SceneTensorMoments::AssemblyTerm>& terms = moments.terms();
   alignas(64) float block[36][kChunk];
   auto gather = [&](int x, int y) { return moments.compact_at(x, y); };
 
   // Pass 1, everywhere: |S22| and an upper bound of the response (see norm_and_bound).
+  // Rows are independent: OpenCV's thread pool shares them out.
   cv::Mat norm(rows, cols, CV_32F, cv::Scalar::all(0));
   cv::Mat bound(rows, cols, CV_32F, cv::Scalar::all(0));
+  cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
+    const float* local_rows[SceneTensorMoments::kCount];
+    for (int y = range.start; y < range.end; ++y) {
+      rows_of(y, local_rows);
+      norm_and_bound(terms, local_rows, cols, norm.ptr<float>(y), bound.ptr<float>(y));
+    }
+  });
   double max_bound = 0.0;
-  for (int y = 0; y < rows; ++y) {
-    set_row(y);
-    norm_and_bound(terms, moment_rows.data(), cols, norm.ptr<float>(y), bound.ptr<float>(y));
-    for (int x = 0; x < cols; ++x) max_bound = std::max(max_bound, double(bound.ptr<float>(y)[x]));
-  }
+  cv::minMaxLoc(bound, nullptr, &max_bound);
 
   cv::Mat rank(rows, cols, CV_32FC3, cv::Scalar::all(0));
   cv::Mat response(rows, cols, CV_32F, cv::Scalar::all(0));
