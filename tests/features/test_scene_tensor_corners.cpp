@@ -126,4 +126,9 @@ TEST_CASE("scene tensor detection rejects bad parameters and images with a clear
                     Catch::Contains("threshold"));
   CHECK_THROWS_WITH(detect_scene_tensor_features(cv::Mat()), Catch::Contains("empty"));
   CHECK_THROWS_WITH(SceneTensorMoments(cv::Mat(8, 8, CV_32F), SceneTensorWindow{}), Catch::Contains("CV_32FC3"));
+  cv::Mat with_nan(16, 16, CV_32F, cv::Scalar(0.5));
+  with_nan.at<float>(7, 9) = std::nanf("");
+  CHECK_THROWS_WITH(detect_scene_tensor_features(with_nan), Catch::Contains("non-finite"));
+  // Images smaller than the window are valid and hold no feature.
+  CHECK(detect_scene_tensor_features(cv::Mat(3, 2, CV_8U, cv::Scalar(7))).empty());
 }

@@ -369,6 +369,8 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
   });
   double max_bound = 0.0;
   cv::minMaxLoc(bound, nullptr, &max_bound);
+  if (!std::isfinite(max_bound) || !cv::checkRange(norm))
+    throw std::invalid_argument("detect_scene_tensor_features: non-finite values (NaN or inf) in the image");
 
   cv::Mat rank(rows, cols, CV_32FC3, cv::Scalar::all(0));
   cv::Mat response(rows, cols, CV_32F, cv::Scalar::all(0));
