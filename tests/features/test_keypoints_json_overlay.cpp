@@ -137,4 +137,18 @@ TEST_CASE("keypoints.Overlay draws keypoints, segment rays and doublets in colou
   without.process();
   CHECK(without.output<cv::Mat>("image").at<cv::Vec3b>(5, 5) == cv::Vec3b(128, 128, 128));
   CHECK_THROWS_WITH(draw_keypoint_overlay(cv::Mat(), {}, nullptr), Catch::Contains("empty"));
+
+  // Covariance ellipses: centre (40, 25), 4 px along x, 1 px along y.
+  Keypoint segment;
+  segment.position = {30, 25};
+  segment.attributes = {{"line0_direction", 0.0},   {"line0_centre_x", 40.0},     {"line0_centre_y", 25.0},
+                        {"line0_covariance_xx", 16.0}, {"line0_covariance_xy", 0.0}, {"line0_covariance_yy", 1.0}};
+  OverlayStyle style;
+  style.line_length = 0.0;
+  style.radius = 0.0;
+  style.covariance = true;
+  const cv::Mat ellipse = draw_keypoint_overlay(grey, {segment}, nullptr, style);
+  CHECK(ellipse.at<cv::Vec3b>(25, 44)[2] > 100);  // end of the major axis
+  CHECK(ellipse.at<cv::Vec3b>(24, 40)[2] > 100);  // end of the minor axis
+  CHECK(ellipse.at<cv::Vec3b>(20, 40) == cv::Vec3b(0, 0, 0));
 }

@@ -49,6 +49,19 @@ cv::Mat draw_keypoint_overlay(const cv::Mat& image, const Keypoints& keypoints, 
       if (!std::isfinite(angle)) continue;
       const cv::Point2d end = k.position + style.line_length * cv::Point2d(std::cos(angle), std::sin(angle));
       cv::line(out, fixed(k.position), fixed(end), line_colours[n], style.thickness, cv::LINE_AA, kShift);
+      if (!style.covariance) continue;
+      const std::string p = "line" + std::to_string(n) + "_";
+      const cv::Point2d centre(k.attribute(p + "centre_x", nan), k.attribute(p + "centre_y", nan));
+      const cv::Matx22d c(k.attribute(p + "covariance_xx", nan), k.attribute(p + "covariance_xy", nan),
+                          k.attribute(p + "covariance_xy", nan), k.attribute(p + "covariance_yy", nan));
+      if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(c(0, 0) + c(0, 1) + c(1, 1))) continue;
+      // Eigen decomposition of the symmetric 2x2 covariance.
+      const double mean = 0.5 * (c(0, 0) + c(1, 1));
+      const double spread = std::hypot(0.5 * (c(0, 0) - c(1, 1)), c(0, 1));
+      const double major = std::sqrt(std::max(0.0, mean + spread)), minor = std::sqrt(std::max(0.0, mean - spread));
+      const double tilt = 0.5 * std::atan2(2.0 * c(0, 1), c(0, 0) - c(1, 1)) * 180.0 / CV_PI;
+      cv::ellipse(out, fixed(centre), cv::Size(int(std::lround(major * (1 << kShift))), int(std::lround(minor * (1 << kShift)))),
+                  tilt, 0, 360, line_colours[n], style.thickness, cv::LINE_AA, kShift);
     }
     cv::circle(out, fixed(k.position), int(std::lround(style.radius * (1 << kShift))), point_colour, style.thickness,
                cv::LINE_AA, kShift);

@@ -173,11 +173,12 @@ class OverlayNode : public Node {
         .range(0, 1000)
         .param("thickness", 1, "pixels")
         .range(1, 50)
+        .param("covariance", false, "also draw each segment's covariance ellipse (standard deviations)")
         .concurrent();
   }
   void open(const OpenContext& context) override {
     const Params& p = context.params();
-    style_ = {p.get_float("radius"), p.get_float("line_length"), int(p.get_int("thickness"))};
+    style_ = {p.get_float("radius"), p.get_float("line_length"), int(p.get_int("thickness")), p.get_bool("covariance")};
   }
   void process(ProcessContext& context) override {
     const TensorDoublets* doublets = context.has("doublets") ? &context.input<TensorDoublets>("doublets") : nullptr;
