@@ -132,3 +132,20 @@ TEST_CASE("scene tensor detection rejects bad parameters and images with a clear
   // Images smaller than the window are valid and hold no feature.
   CHECK(detect_scene_tensor_features(cv::Mat(3, 2, CV_8U, cv::Scalar(7))).empty());
 }
+
+TEST_CASE("scene tensor corners stay within 0.3 px under mild image noise") {
+  const cv::Point2d vertex(24.37, 23.71);
+  cv::RNG rng(11);
+  for (double opening : {45.0, 90.0, 135.0}) {
+    cv::Mat image = scenes::render({48, 48}, 0.2, {scenes::wedge(vertex, radians(40), radians(opening), 0.8)}, 4);
+    cv::Mat noise(image.size(), CV_32F);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 0.01);  // SNR 60 on the 0.6 step
+    image += noise;
+    const SceneTensorFeatures features = detect_scene_tensor_features(image);
+    const SceneTensorFeature* f = closest(features, vertex);
+    REQUIRE(f != nullptr);
+    INFO("opening " << opening << " position " << f->position);
+    CHECK(distance(f->position, vertex) < 0.3);
+    CHECK(std::abs(f->opening_angle() - radians(opening)) < radians(2.0));
+  }
+}
