@@ -24,7 +24,8 @@ std::vector<scenes::Polygon> scene(cv::Point2d centre, double angle, double scal
   for (const auto& shape : shapes) {
     scenes::Polygon p;
     p.intensity = 0.8;
-    for (const auto& v : shape) p.vertices.push_back(scenes::transform(v, {48, 48}, angle, scale, centre - cv::Point2d(48, 48)));
+    for (const auto& v : shape)
+      p.vertices.push_back(scenes::transform(v, {48, 48}, angle, scale, centre - cv::Point2d(48, 48)));
     polygons.push_back(p);
   }
   return polygons;
@@ -47,7 +48,10 @@ TEST_CASE("tensor doublet invariants change by at most 0.5 degrees under rotatio
   const SceneTensorFeatures reference = detect_scene_tensor_features(reference_image);
   const TensorDoublets reference_doublets = tensor_doublets(reference, params);
 
-  struct Case { double angle, scale; cv::Size size; };
+  struct Case {
+    double angle, scale;
+    cv::Size size;
+  };
   for (const Case c : {Case{0.61, 1.0, {96, 96}}, Case{0.0, 2.0, {192, 192}}, Case{-1.9, 2.0, {192, 192}}}) {
     const cv::Point2d centre(c.size.width / 2.0, c.size.height / 2.0);
     const cv::Mat image = scenes::render(c.size, 0.2, scene(centre, c.angle, c.scale), 6);

@@ -86,18 +86,15 @@ TEST_CASE("keypoints JSON errors name the file and the cause") {
 
   const auto folder = fresh_folder("json_errors");
   std::filesystem::create_directories(folder);
-  {
-    std::ofstream(folder / "blocker") << "a file, not a folder";
-  }
+  { std::ofstream(folder / "blocker") << "a file, not a folder"; }
   CHECK_THROWS_WITH(write_keypoints_json(folder / "blocker" / "k.json", 0, {}), Catch::Contains("blocker"));
-  CHECK_THROWS_WITH(read_keypoints_json(folder / "missing.json"), Catch::Contains("missing.json") &&
-                                                                     Catch::Contains("cannot open"));
-  {
-    std::ofstream(folder / "garbled.json") << "{\"tick\": 1, \"keypoints\": [";
-  }
+  CHECK_THROWS_WITH(read_keypoints_json(folder / "missing.json"),
+                    Catch::Contains("missing.json") && Catch::Contains("cannot open"));
+  { std::ofstream(folder / "garbled.json") << "{\"tick\": 1, \"keypoints\": ["; }
   CHECK_THROWS_WITH(read_keypoints_json(folder / "garbled.json"), Catch::Contains("malformed"));
   {
-    std::ofstream(folder / "wrong.json") << "{\"tick\": 1, \"keypoints\": [{\"x\": \"left\", \"y\": 1, \"response\": 0}]}";
+    std::ofstream(folder / "wrong.json")
+        << "{\"tick\": 1, \"keypoints\": [{\"x\": \"left\", \"y\": 1, \"response\": 0}]}";
   }
   CHECK_THROWS_WITH(read_keypoints_json(folder / "wrong.json"), Catch::Contains("not a number"));
 }
@@ -141,7 +138,7 @@ TEST_CASE("keypoints.Overlay draws keypoints, segment rays and doublets in colou
   // Covariance ellipses: centre (40, 25), 4 px along x, 1 px along y.
   Keypoint segment;
   segment.position = {30, 25};
-  segment.attributes = {{"line0_direction", 0.0},   {"line0_centre_x", 40.0},     {"line0_centre_y", 25.0},
+  segment.attributes = {{"line0_direction", 0.0},      {"line0_centre_x", 40.0},     {"line0_centre_y", 25.0},
                         {"line0_covariance_xx", 16.0}, {"line0_covariance_xy", 0.0}, {"line0_covariance_yy", 1.0}};
   OverlayStyle style;
   style.line_length = 0.0;

@@ -63,16 +63,17 @@ TEST_CASE("scene tensor locates T-junctions and crossings at the meeting point o
     for (double stem : {60.0, 90.0, 130.0}) {
       SECTION("T-junction top " + std::to_string(int(top)) + " stem " + std::to_string(int(stem))) {
         // Below the top line: 0.5; the part between its right arm and the stem: 0.9.
-        const cv::Mat image = scenes::render(
-            {48, 48}, 0.2,
-            {scenes::wedge(junction, radians(top), kPi, 0.5), scenes::wedge(junction, radians(top), radians(stem), 0.9)});
+        const cv::Mat image = scenes::render({48, 48}, 0.2,
+                                             {scenes::wedge(junction, radians(top), kPi, 0.5),
+                                              scenes::wedge(junction, radians(top), radians(stem), 0.9)});
         const SceneTensorFeatures features = detect_scene_tensor_features(image);
         const SceneTensorFeature* f = closest(features, junction);
         REQUIRE(f != nullptr);
         INFO("position " << f->position);
         CHECK(distance(f->position, junction) < 0.3);
         // One line is the top (through), the other the stem.
-        const double a0 = line_angle(f->lines[0].normal, radians(top)), a1 = line_angle(f->lines[1].normal, radians(top));
+        const double a0 = line_angle(f->lines[0].normal, radians(top)),
+                     a1 = line_angle(f->lines[1].normal, radians(top));
         CHECK(std::min(a0, a1) < radians(1.0));
       }
     }

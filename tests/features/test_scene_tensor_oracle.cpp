@@ -10,10 +10,10 @@ using namespace visatec::features;
 namespace scenes = visatec::features::test_scenes;
 
 TEST_CASE("separable S22 uses 47 1D correlations into 37 moments and equals the direct form to 1e-4") {
-  cv::Mat image = scenes::render({40, 36}, 0.3,
-                                 {{{{5.2, 4.1}, {33.7, 9.3}, {21.4, 30.8}}, 0.9},
-                                  {{{18.0, 15.0}, {38.0, 20.0}, {36.0, 35.0}, {14.0, 33.0}}, 0.1}},
-                                 4);
+  cv::Mat image = scenes::render(
+      {40, 36}, 0.3,
+      {{{{5.2, 4.1}, {33.7, 9.3}, {21.4, 30.8}}, 0.9}, {{{18.0, 15.0}, {38.0, 20.0}, {36.0, 35.0}, {14.0, 33.0}}, 0.1}},
+      4);
   cv::Mat noise(image.size(), CV_32F);
   cv::randn(noise, 0.0, 0.02);  // fixed seed of OpenCV's default RNG: deterministic
   image += noise;
@@ -49,7 +49,8 @@ TEST_CASE("S22 of eq. 2.12 matches table 2.2 element by element") {
   CHECK(s(5, 1) == Approx(g * l0 * (-a * x1 * x1 * x2 - b * x1 * x2 * x2)).epsilon(1e-6));
   CHECK(s(1, 2) == Approx(g * l0 * x0 * (-b * x1 * x1 - c * x1 * x2)).epsilon(1e-6));
   CHECK(s(4, 8) == Approx(g * l0 * l0 * c * x1 * x1).epsilon(1e-6));
-  CHECK(s(8, 0) == Approx(g * (a * x1 * x1 * x2 * x2 + 2 * b * x1 * x2 * x2 * x2 + c * x2 * x2 * x2 * x2)).epsilon(1e-6));
+  CHECK(s(8, 0) ==
+        Approx(g * (a * x1 * x1 * x2 * x2 + 2 * b * x1 * x2 * x2 * x2 + c * x2 * x2 * x2 * x2)).epsilon(1e-6));
   CHECK(s(2, 4) == Approx(g * l0 * l0 * a * x0 * x2).epsilon(1e-6));
 }
 

@@ -73,9 +73,9 @@ TEST_CASE("features.SceneTensor2D and features.TensorDoublets find a square's co
     CHECK(std::abs(d.beta1) == Approx(std::acos(-1.0) / 4).margin(0.02));
   }
 
-  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.TensorDoublets",
-                                       {{"min_distance", 60.0}, {"max_distance", 50.0}}),
-                  ParamError);
+  CHECK_THROWS_AS(
+      testing::NodeHarness(registry, "features.TensorDoublets", {{"min_distance", 60.0}, {"max_distance", 50.0}}),
+      ParamError);
   CHECK_THROWS_AS(testing::NodeHarness(registry, "features.SceneTensor2D", {{"threshold", 2.0}}), ParamError);
   testing::NodeHarness bad(registry, "features.SceneTensor2D");
   bad.set_input("image", cv::Mat(5, 5, CV_8UC2, cv::Scalar::all(0)));

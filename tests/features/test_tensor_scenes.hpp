@@ -25,8 +25,7 @@ inline bool inside(const std::vector<cv::Point2d>& polygon, cv::Point2d p) {
 }
 
 // Polygons painted in order over the background; CV_32F intensities.
-inline cv::Mat render(cv::Size size, double background, const std::vector<Polygon>& polygons,
-                      int supersampling = 8) {
+inline cv::Mat render(cv::Size size, double background, const std::vector<Polygon>& polygons, int supersampling = 8) {
   cv::Mat image(size, CV_32F);
   const double step = 1.0 / supersampling;
   for (int y = 0; y < size.height; ++y)
@@ -61,8 +60,9 @@ inline Polygon wedge(cv::Point2d vertex, double first_arm, double opening, doubl
 // A rotated, scaled copy of a point set: p' = centre + scale * R(angle) (p - centre) + shift.
 inline cv::Point2d transform(cv::Point2d p, cv::Point2d centre, double angle, double scale, cv::Point2d shift = {}) {
   const cv::Point2d d = p - centre;
-  return centre + shift + scale * cv::Point2d(std::cos(angle) * d.x - std::sin(angle) * d.y,
-                                               std::sin(angle) * d.x + std::cos(angle) * d.y);
+  return centre + shift +
+         scale *
+             cv::Point2d(std::cos(angle) * d.x - std::sin(angle) * d.y, std::sin(angle) * d.x + std::cos(angle) * d.y);
 }
 
 }  // namespace visatec::features::test_scenes

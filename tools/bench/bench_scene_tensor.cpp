@@ -145,8 +145,8 @@ void BM_SceneTensorRatios(benchmark::State& state) {
   state.counters["harris_ms"] = 1e3 * harris / n;
   state.counters["scene_tensor_ms"] = 1e3 * separable / n;
   state.counters["direct_frame_ms"] = 1e3 * direct / n;
-  state.counters["scene_tensor_over_harris"] = separable / harris;    // goal <= 10
-  state.counters["direct_over_scene_tensor"] = direct / separable;   // goal >= 20
+  state.counters["scene_tensor_over_harris"] = separable / harris;  // goal <= 10
+  state.counters["direct_over_scene_tensor"] = direct / separable;  // goal >= 20
 }
 BENCHMARK(BM_SceneTensorRatios)->Unit(benchmark::kMillisecond)->Iterations(3);
 

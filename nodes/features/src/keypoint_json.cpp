@@ -84,7 +84,8 @@ Keypoints read_keypoints_json(const std::filesystem::path& path, std::int64_t* t
     k.position = {read_number(entry["x"], at + " x"), read_number(entry["y"], at + " y")};
     k.response = read_number(entry["response"], at + " response");
     for (const auto& [name, value] : entry.items())
-      if (name != "x" && name != "y" && name != "response") k.attributes.emplace_back(name, read_number(value, at + " " + name));
+      if (name != "x" && name != "y" && name != "response")
+        k.attributes.emplace_back(name, read_number(value, at + " " + name));
     keypoints.push_back(std::move(k));
   }
   return keypoints;

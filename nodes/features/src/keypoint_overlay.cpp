@@ -16,8 +16,10 @@ cv::Point fixed(cv::Point2d p) {
 cv::Mat bgr8(const cv::Mat& image) {
   if (image.empty()) throw std::invalid_argument("draw_keypoint_overlay: empty image");
   cv::Mat eight;
-  const double scale = image.depth() == CV_8U ? 1.0 : image.depth() == CV_16U ? 1.0 / 257.0
-                       : (image.depth() == CV_32F || image.depth() == CV_64F) ? 255.0 : 1.0;
+  const double scale = image.depth() == CV_8U                                 ? 1.0
+                       : image.depth() == CV_16U                              ? 1.0 / 257.0
+                       : (image.depth() == CV_32F || image.depth() == CV_64F) ? 255.0
+                                                                              : 1.0;
   image.convertTo(eight, CV_8U, scale);
   cv::Mat out;
   if (eight.channels() == 1)
@@ -60,8 +62,9 @@ cv::Mat draw_keypoint_overlay(const cv::Mat& image, const Keypoints& keypoints, 
       const double spread = std::hypot(0.5 * (c(0, 0) - c(1, 1)), c(0, 1));
       const double major = std::sqrt(std::max(0.0, mean + spread)), minor = std::sqrt(std::max(0.0, mean - spread));
       const double tilt = 0.5 * std::atan2(2.0 * c(0, 1), c(0, 0) - c(1, 1)) * 180.0 / CV_PI;
-      cv::ellipse(out, fixed(centre), cv::Size(int(std::lround(major * (1 << kShift))), int(std::lround(minor * (1 << kShift)))),
-                  tilt, 0, 360, line_colours[n], style.thickness, cv::LINE_AA, kShift);
+      cv::ellipse(out, fixed(centre),
+                  cv::Size(int(std::lround(major * (1 << kShift))), int(std::lround(minor * (1 << kShift)))), tilt, 0,
+                  360, line_colours[n], style.thickness, cv::LINE_AA, kShift);
     }
     cv::circle(out, fixed(k.position), int(std::lround(style.radius * (1 << kShift))), point_colour, style.thickness,
                cv::LINE_AA, kShift);

@@ -8,9 +8,7 @@
 
 namespace visatec::features {
 
-int gaussian_radius(double sigma, double truncation) {
-  return std::max(1, int(std::ceil(truncation * sigma)));
-}
+int gaussian_radius(double sigma, double truncation) { return std::max(1, int(std::ceil(truncation * sigma))); }
 
 cv::Mat gaussian_kernel(double sigma, int radius) {
   cv::Mat kernel(2 * radius + 1, 1, CV_32F);

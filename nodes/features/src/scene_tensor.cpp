@@ -49,9 +49,7 @@ const std::vector<S02Term>& s02_terms(int s) {
 // each (channel, j) group shares one vertical correlation (fig. 2.4).
 struct MomentKey {
   int channel, i, j;
-  bool operator<(const MomentKey& o) const {
-    return std::tie(channel, j, i) < std::tie(o.channel, o.j, o.i);
-  }
+  bool operator<(const MomentKey& o) const { return std::tie(channel, j, i) < std::tie(o.channel, o.j, o.i); }
   bool operator==(const MomentKey& o) const { return channel == o.channel && i == o.i && j == o.j; }
 };
 const std::vector<MomentKey>& moment_keys() {
@@ -74,8 +72,7 @@ std::vector<SceneTensorMoments::AssemblyTerm> assembly_terms(double x0, double l
       for (const S02Term& t : s02_terms(s)) {
         const double coefficient = compact_weight(r) * compact_weight(s) * std::pow(x0, kS20[r].x0_power) *
                                    std::pow(l0, t.l0_power) * t.coefficient;
-        terms.push_back({r, s, SceneTensorMoments::index(t.channel, kS20[r].i + t.i, kS20[r].j + t.j),
-                         coefficient});
+        terms.push_back({r, s, SceneTensorMoments::index(t.channel, kS20[r].i + t.i, kS20[r].j + t.j), coefficient});
       }
   return terms;
 }

@@ -106,7 +106,7 @@ void symmetric3_eigenvalues(const double h[6], double out[3]) {
 // (a rank-two tensor) the third lies between them, which changes c1, c2, c3 by less
 // than their gap. Much cheaper than a full 6x6 eigen decomposition per pixel.
 __attribute__((target_clones("avx2", "default"))) void top_singular_values(const double m[36], double basis[18],
-                                                                               double out[3]) {
+                                                                           double out[3]) {
   double n[36];
   for (int i = 0; i < 6; ++i)
     for (int j = i; j < 6; ++j) {
@@ -250,7 +250,8 @@ bool extract_lines(const CompactSceneTensor& tensor, const SceneTensorWindow& wi
 
   Eigen::Vector3d line_vectors[2];
   for (int n = 0; n < 2; ++n) {
-    const Eigen::Vector2d ab = std::sqrt(positive) * e_negative + (n == 0 ? 1.0 : -1.0) * std::sqrt(-negative) * e_positive;
+    const Eigen::Vector2d ab =
+        std::sqrt(positive) * e_negative + (n == 0 ? 1.0 : -1.0) * std::sqrt(-negative) * e_positive;
     const Eigen::Matrix2d member = ab(0) * p1 + ab(1) * p2;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> member_solver(member);
     const auto& values = member_solver.eigenvalues();
@@ -277,9 +278,8 @@ bool extract_lines(const CompactSceneTensor& tensor, const SceneTensorWindow& wi
 
 // Each line is refitted to the pixels near it whose
 // tensor is dominated by its own normal, farther than a few pixels from the crossing.
-bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& tensor,
-                  const SceneTensorWindow& window, cv::Point2d offset, int iterations,
-                  std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing) {
+bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& tensor, const SceneTensorWindow& window,
+                  cv::Point2d offset, int iterations, std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing) {
   if (!crossing_of(lines, crossing)) return false;
   const double reach = window.radius() + 4.0;  // pixels from the crossing
   const double band = 3.5;                     // pixels across the line
@@ -296,8 +296,10 @@ bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& t
       const SceneTensorLine& line = lines[std::size_t(n)];
       const cv::Vec2d along(-line.normal[1], line.normal[0]);
       double sum_w = 0, sx = 0, sy = 0, ta = 0, tb = 0, tc = 0;
-      const int x_min = std::max(0, int(std::floor(crossing.x - reach))), x_max = std::min(orientation_tensor.cols - 1, int(std::ceil(crossing.x + reach)));
-      const int y_min = std::max(0, int(std::floor(crossing.y - reach))), y_max = std::min(orientation_tensor.rows - 1, int(std::ceil(crossing.y + reach)));
+      const int x_min = std::max(0, int(std::floor(crossing.x - reach))),
+                x_max = std::min(orientation_tensor.cols - 1, int(std::ceil(crossing.x + reach)));
+      const int y_min = std::max(0, int(std::floor(crossing.y - reach))),
+                y_max = std::min(orientation_tensor.rows - 1, int(std::ceil(crossing.y + reach)));
       for (int y = y_min; y <= y_max; ++y)
         for (int x = x_min; x <= x_max; ++x) {
           const cv::Vec2d q(x - crossing.x, y - crossing.y);
@@ -439,9 +441,8 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
       feature.rank = {c[0], c[1], c[2]};
       const CompactSceneTensor s22 = gather(x, y);
       if (!extract_lines(s22, params.window, cv::Point2d(x, y), feature.lines, feature.position)) continue;
-      if (params.refine_iterations > 0 &&
-          !refine_lines(tensor, s22, params.window, cv::Point2d(x, y), params.refine_iterations, feature.lines,
-                        feature.position))
+      if (params.refine_iterations > 0 && !refine_lines(tensor, s22, params.window, cv::Point2d(x, y),
+                                                        params.refine_iterations, feature.lines, feature.position))
         continue;
       const cv::Point2d shift = feature.position - cv::Point2d(x, y);
       if (std::hypot(shift.x, shift.y) > params.max_crossing_distance) continue;

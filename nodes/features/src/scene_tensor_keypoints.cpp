@@ -12,8 +12,13 @@ Keypoints to_keypoints(const SceneTensorFeatures& features) {
     k.position = f.position;
     k.response = f.response;
     auto& a = k.attributes;
-    a = {{"peak_x", f.peak.x}, {"peak_y", f.peak.y}, {"c1", f.rank.c1}, {"c2", f.rank.c2}, {"c3", f.rank.c3},
-         {"tensor_norm", f.norm}, {"opening_angle", f.opening_angle()}};
+    a = {{"peak_x", f.peak.x},
+         {"peak_y", f.peak.y},
+         {"c1", f.rank.c1},
+         {"c2", f.rank.c2},
+         {"c3", f.rank.c3},
+         {"tensor_norm", f.norm},
+         {"opening_angle", f.opening_angle()}};
     for (int n = 0; n < 2; ++n) {
       const SceneTensorLine& line = f.lines[std::size_t(n)];
       const std::string p = "line" + std::to_string(n) + "_";

@@ -92,22 +92,22 @@ RankMeasure rank_measure(double s1, double s2, double s3);
 
 // One line segment of a second-level feature (seed 2.1.5), absolute image coordinates.
 struct SceneTensorLine {
-  cv::Vec2d normal;        // unit normal n; points x on the line satisfy n . x = distance
-  double distance = 0.0;   // pixels
-  cv::Vec2d direction;     // unit vector along the line, from the crossing toward the segment
-  cv::Point2d centre;      // centre of gravity m of the segment (eq. 2.7)
-  cv::Matx22d covariance;  // covariance C of the segment (eq. 2.7), pixels^2
-  double weight = 0.0;     // k of eq. 2.7 (gradient energy of the segment in the window)
+  cv::Vec2d normal;                // unit normal n; points x on the line satisfy n . x = distance
+  double distance = 0.0;           // pixels
+  cv::Vec2d direction;             // unit vector along the line, from the crossing toward the segment
+  cv::Point2d centre;              // centre of gravity m of the segment (eq. 2.7)
+  cv::Matx22d covariance;          // covariance C of the segment (eq. 2.7), pixels^2
+  double weight = 0.0;             // k of eq. 2.7 (gradient energy of the segment in the window)
   double direction_angle() const;  // atan2 of `direction`, radians (image axes: x right, y down)
 };
 
 // A second-level feature: two line segments and their crossing (seed 2.1.4).
 struct SceneTensorFeature {
-  cv::Point2d position;    // crossing of the two lines: the sub-pixel feature position
-  cv::Point peak;          // pixel of the response peak (c2 times tensor norm)
-  double response = 0.0;   // c2 * |S22|
+  cv::Point2d position;   // crossing of the two lines: the sub-pixel feature position
+  cv::Point peak;         // pixel of the response peak (c2 times tensor norm)
+  double response = 0.0;  // c2 * |S22|
   RankMeasure rank;
-  double norm = 0.0;       // Frobenius norm of S22 at the peak
+  double norm = 0.0;  // Frobenius norm of S22 at the peak
   std::array<SceneTensorLine, 2> lines;
   double opening_angle() const;  // angle between the two segment directions, [0, pi]
 };
@@ -120,12 +120,12 @@ struct SceneTensorParams {
   // integrates already (and an extra blur mixes the orientations of the two lines
   // near a corner: at 30 degrees it loses the feature).
   OrientationTensorParams orientation{1.0, 0.0};
-  SceneTensorWindow window;             // sigma 2, x0 = 1, l0 = 50 (seed 4.2.1)
-  double threshold = 0.05;              // keep peaks with response >= threshold * max response
-  double max_crossing_distance = 8.0;   // pixels from the peak; farther: lines do not meet here
-  double min_line_angle = 0.25;         // radians between the lines; below: parallel, rejected
-  double min_separation = 1.5;          // pixels; weaker features with a closer crossing are merged
-  int max_features = 0;                 // strongest first; 0: all
+  SceneTensorWindow window;            // sigma 2, x0 = 1, l0 = 50 (seed 4.2.1)
+  double threshold = 0.05;             // keep peaks with response >= threshold * max response
+  double max_crossing_distance = 8.0;  // pixels from the peak; farther: lines do not meet here
+  double min_line_angle = 0.25;        // radians between the lines; below: parallel, rejected
+  double min_separation = 1.5;         // pixels; weaker features with a closer crossing are merged
+  int max_features = 0;                // strongest first; 0: all
   // Refit each line to the orientation tensor along its segment, leaving out the
   // blurred neighbourhood of the crossing (an addition to the seed's method: the
   // window around a corner mixes orientations there and biases the S22 lines by
@@ -164,9 +164,8 @@ bool extract_lines(const CompactSceneTensor& tensor, const SceneTensorWindow& wi
 // Refits the two lines to the orientation tensor (see refine_iterations) and updates
 // the crossing, centres, covariances and directions from `tensor` (S22 at `offset`).
 // False when a line loses its support.
-bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& tensor,
-                  const SceneTensorWindow& window, cv::Point2d offset, int iterations,
-                  std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing);
+bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& tensor, const SceneTensorWindow& window,
+                  cv::Point2d offset, int iterations, std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing);
 
 }  // namespace visatec::features
 
