@@ -92,3 +92,25 @@ TEST_CASE("the rank map sums to one wherever S22 was analysed") {
     }
   CHECK(analysed > 200);
 }
+
+TEST_CASE("moments of a row strip equal those rows of the whole image's moments") {
+  cv::Mat image = scenes::render({40, 36}, 0.3, {{{{5.2, 4.1}, {33.7, 9.3}, {21.4, 30.8}}, 0.9}}, 4);
+  const cv::Mat tensor = orientation_tensor(image, {1.0, 0.0});
+  const SceneTensorMoments whole(tensor, SceneTensorWindow{});
+  std::array<cv::Mat, 3> planes;
+  cv::split(tensor, planes.data());
+  SceneTensorMoments strip(SceneTensorWindow{});
+  // Inside, at the top and at the bottom border, and the buffer reused for a second strip of equal size.
+  for (const cv::Range rows : {cv::Range(10, 20), cv::Range(0, 10), cv::Range(26, 36), cv::Range(3, 5)}) {
+    strip.compute_rows(planes, rows);
+    CHECK(strip.correlation_count() == 47);
+    REQUIRE(strip.size() == cv::Size(40, rows.size()));
+    for (int n = 0; n < SceneTensorMoments::kCount; ++n) {
+      INFO("rows " << rows.start << ".." << rows.end << " moment " << n);
+      const cv::Mat expected = whole.image(n).rowRange(rows);
+      const double scale = std::max(cv::norm(expected, cv::NORM_INF), 1e-12);
+      CHECK(cv::norm(strip.image(n), expected, cv::NORM_INF) <= 1e-6 * scale);
+    }
+  }
+  CHECK_THROWS_WITH(strip.compute_rows(planes, cv::Range(30, 40)), Catch::Contains("row range"));
+}

@@ -109,20 +109,41 @@ int SceneTensorMoments::index(int channel, int i, int j) {
   return it != keys.end() && *it == key ? int(it - keys.begin()) : -1;
 }
 
-SceneTensorMoments::SceneTensorMoments(const cv::Mat& orientation_tensor, const SceneTensorWindow& window)
-    : window_(window), terms_(assembly_terms(window.x0, window.l0)), size_(orientation_tensor.size()) {
-  if (orientation_tensor.empty() || orientation_tensor.type() != CV_32FC3)
-    throw std::invalid_argument("SceneTensorMoments: the orientation tensor must be a non-empty CV_32FC3 image");
+SceneTensorMoments::SceneTensorMoments(const SceneTensorWindow& window)
+    : window_(window), terms_(assembly_terms(window.x0, window.l0)) {
   if (!(window.sigma > 0.0)) throw std::invalid_argument("SceneTensorMoments: window sigma must be positive");
   if (int(moment_keys().size()) != kCount) throw std::logic_error("SceneTensorMoments: table 2.2 has 37 moments");
+}
 
-  const cv::Mat gauss = gaussian_kernel(window.sigma, window.radius());
-  cv::Mat planes[3];
-  cv::split(orientation_tensor, planes);
-  storage_.create(size_.height * kCount, size_.width, CV_32F);
-  for (int n = 0; n < kCount; ++n)
-    images_[std::size_t(n)] =
-        cv::Mat(size_.height, size_.width, CV_32F, storage_.ptr<float>(n), storage_.step[0] * kCount);
+SceneTensorMoments::SceneTensorMoments(const cv::Mat& orientation_tensor, const SceneTensorWindow& window)
+    : SceneTensorMoments(window) {
+  if (orientation_tensor.empty() || orientation_tensor.type() != CV_32FC3)
+    throw std::invalid_argument("SceneTensorMoments: the orientation tensor must be a non-empty CV_32FC3 image");
+  std::array<cv::Mat, 3> planes;
+  cv::split(orientation_tensor, planes.data());
+  compute_rows(planes, cv::Range(0, orientation_tensor.rows));
+}
+
+void SceneTensorMoments::compute_rows(const std::array<cv::Mat, 3>& planes, cv::Range rows) {
+  for (const cv::Mat& plane : planes)
+    if (plane.empty() || plane.type() != CV_32F || plane.size() != planes[0].size())
+      throw std::invalid_argument("SceneTensorMoments: the tensor planes must be non-empty CV_32F images of one size");
+  const int image_rows = planes[0].rows, cols = planes[0].cols;
+  if (rows.start < 0 || rows.end > image_rows || rows.start >= rows.end)
+    throw std::invalid_argument("SceneTensorMoments: row range outside the image");
+  const cv::Size size(cols, rows.size());
+  if (size != size_ || storage_.empty()) {
+    size_ = size;
+    storage_.create(size_.height * kCount, size_.width, CV_32F);
+    for (int n = 0; n < kCount; ++n)
+      images_[std::size_t(n)] =
+          cv::Mat(size_.height, size_.width, CV_32F, storage_.ptr<float>(n), storage_.step[0] * kCount);
+  }
+  const int radius = window_.radius();
+  const cv::Mat gauss = gaussian_kernel(window_.sigma, radius);
+  // Rows the first horizontal pass needs: the strip and the window's reach (cv::filter2D
+  // reads the rows of a sub-matrix's parent beyond the sub-matrix, zero beyond the image).
+  const cv::Range reach(std::max(0, rows.start - radius), std::min(image_rows, rows.end + radius));
   // Per channel, the first pass runs along the axis whose powers are fewer, and its
   // results are shared by the second pass: a and b first vertically, c first
   // horizontally, 15 + 17 + 15 = 47 correlations (fig. 2.4).
@@ -140,17 +161,18 @@ SceneTensorMoments::SceneTensorMoments(const cv::Mat& orientation_tensor, const 
           powers_j.insert(keys[n].j);
         }
       const bool vertical_first = powers_j.size() <= powers_i.size();
-      cv::Mat first_pass;
+      cv::Mat& first_pass = first_pass_[std::size_t(channel)];
       for (const int power : vertical_first ? powers_j : powers_i) {
         std::vector<std::size_t> group;
         for (std::size_t n : members)
           if ((vertical_first ? keys[n].j : keys[n].i) == power) group.push_back(n);
         if (vertical_first) {
-          correlate_vertical(planes[channel], moment_kernel(gauss, power), first_pass);
+          correlate_vertical(planes[std::size_t(channel)].rowRange(rows), moment_kernel(gauss, power), first_pass);
           for (std::size_t n : group) correlate_horizontal(first_pass, moment_kernel(gauss, keys[n].i), images_[n]);
         } else {
-          correlate_horizontal(planes[channel], moment_kernel(gauss, power), first_pass);
-          for (std::size_t n : group) correlate_vertical(first_pass, moment_kernel(gauss, keys[n].j), images_[n]);
+          correlate_horizontal(planes[std::size_t(channel)].rowRange(reach), moment_kernel(gauss, power), first_pass);
+          const cv::Mat strip = first_pass.rowRange(rows.start - reach.start, rows.end - reach.start);
+          for (std::size_t n : group) correlate_vertical(strip, moment_kernel(gauss, keys[n].j), images_[n]);
         }
         counts[std::size_t(channel)] += 1 + int(group.size());
       }

@@ -1,6 +1,7 @@
 // Second-level features from S22 (seed 2.1.4, 2.1.5): rank measure, peaks of
 // c2 * |S22|, the two lines of each peak and their crossing.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -28,6 +29,13 @@ Eigen::Matrix<double, 6, 1> compact_from_symmetric(const Eigen::Matrix3d& m) {
 }
 
 constexpr int kChunk = 16;
+
+// value = max(value, candidate), for several threads.
+void atomic_max(std::atomic<double>& value, double candidate) {
+  double current = value.load();
+  while (candidate > current && !value.compare_exchange_weak(current, candidate)) {
+  }
+}
 
 // S22 of a block of kChunk pixels of one row (from x0), entry by entry: the 60
 // products of table 2.2 as short vector operations that stay in the L1 cache.
@@ -346,80 +354,111 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
                                                              SceneTensorMaps* maps) {
   if (!(params.threshold >= 0.0 && params.threshold < 1.0))
     throw std::invalid_argument("detect_scene_tensor_features: threshold must be in [0, 1)");
-  const SceneTensorMoments moments(tensor, params.window);
+  if (tensor.empty() || tensor.type() != CV_32FC3)
+    throw std::invalid_argument(
+        "detect_scene_tensor_features: the orientation tensor must be a non-empty CV_32FC3 image");
+  const SceneTensorMoments assembly(params.window);  // the table 2.2 terms
+  const std::vector<SceneTensorMoments::AssemblyTerm>& terms = assembly.terms();
   const int rows = tensor.rows, cols = tensor.cols;
+  std::array<cv::Mat, 3> planes;
+  cv::split(tensor, planes.data());
 
-  auto rows_of = [&](int y, const float** out) {
-    for (int n = 0; n < SceneTensorMoments::kCount; ++n) out[n] = moments.image(n).ptr<float>(y);
-  };
-  std::vector<const float*> moment_rows(std::size_t(SceneTensorMoments::kCount));
-  auto set_row = [&](int y) { rows_of(y, moment_rows.data()); };
-  const std::vector<SceneTensorMoments::AssemblyTerm>& terms = moments.terms();
-  alignas(64) float block[36][kChunk];
-  auto gather = [&](int x, int y) { return moments.compact_at(x, y); };
-
-  // Pass 1, everywhere: |S22| and an upper bound of the response (see norm_and_bound).
-  // Rows are independent: OpenCV's thread pool shares them out.
+  // The image is processed in strips of rows, each from its 37 moment images to its
+  // analysed pixels while the moments are in cache (the 37 full-size images would be
+  // 45 MB at 640x480, written and read twice, with a page fault every 4 kB).
+  constexpr int kStripRows = 32;
+  const int strips = (rows + kStripRows - 1) / kStripRows;
   cv::Mat norm(rows, cols, CV_32F, cv::Scalar::all(0));
   cv::Mat bound(rows, cols, CV_32F, cv::Scalar::all(0));
-  cv::parallel_for_(cv::Range(0, rows), [&](const cv::Range& range) {
-    const float* local_rows[SceneTensorMoments::kCount];
-    for (int y = range.start; y < range.end; ++y) {
-      rows_of(y, local_rows);
-      norm_and_bound(terms, local_rows, cols, norm.ptr<float>(y), bound.ptr<float>(y));
-    }
-  });
-  double max_bound = 0.0;
-  cv::minMaxLoc(bound, nullptr, &max_bound);
-  if (!std::isfinite(max_bound) || !cv::checkRange(norm))
-    throw std::invalid_argument("detect_scene_tensor_features: non-finite values (NaN or inf) in the image");
-
   cv::Mat rank(rows, cols, CV_32FC3, cv::Scalar::all(0));
   cv::Mat response(rows, cols, CV_32F, cv::Scalar::all(0));
-  cv::Mat analysed(rows, cols, CV_8U, cv::Scalar::all(0));
-  double max_response = 0.0;
-  double basis[18] = {};
-  for (int c = 0; c < 3; ++c) basis[c * 6 + c] = 1.0;
-  // Pixels whose bound is below threshold * max response cannot pass the threshold:
-  // analyse the others, in two passes (the first cut uses the largest bound, the
-  // second the largest response found). The result is that of analysing every pixel.
-  auto analyse = [&](double minimum_bound) {
-    for (int y = 0; y < rows; ++y) {
-      const float* n = norm.ptr<float>(y);
-      const float* u = bound.ptr<float>(y);
-      uchar* done = analysed.ptr<uchar>(y);
-      bool any = false;
-      for (int x = 0; x < cols && !any; ++x) any = !done[x] && u[x] >= minimum_bound && u[x] > 0.0f;
-      if (!any) continue;
-      set_row(y);
-      int assembled = -1;  // first pixel of the block in `block`
-      for (int x = 0; x < cols; ++x) {
-        if (done[x] || u[x] < minimum_bound || !(u[x] > 0.0f)) continue;
-        done[x] = 1;
-        const int x0 = x - x % kChunk;
-        if (assembled != x0) {
-          assemble_block(terms, moment_rows.data(), x0, std::min(kChunk, cols - x0), block);
-          assembled = x0;
-        }
-        double m[36];
-        for (int e = 0; e < 36; ++e) m[e] = block[e][x - x0];
-        double s[3];
-        top_singular_values(m, basis, s);
-        const RankMeasure c = rank_measure(s[0], s[1], s[2]);
-        rank.at<cv::Vec3f>(y, x) = cv::Vec3f(float(c.c1), float(c.c2), float(c.c3));
-        const double r = c.c2 * n[x];
-        response.at<float>(y, x) = float(r);
-        max_response = std::max(max_response, r);
-      }
-    }
+  // Running maxima over the strips done so far. Pixels whose bound is below
+  // threshold * (the largest response found so far) cannot pass threshold * (the
+  // image's largest response), which is at least as large: analysing the others gives
+  // the result of analysing every pixel. Per strip a first cut at threshold * (the
+  // largest bound so far) finds strong responses quickly, a second cut analyses the rest.
+  std::atomic<double> max_bound{0.0}, max_response{0.0};
+  // Pixels whose response may pass the final threshold keep their 37 moments, for
+  // the lines of the peaks.
+  struct Candidate {
+    int x, y;
+    std::array<float, SceneTensorMoments::kCount> moments;
   };
-  analyse(params.threshold * max_bound);
-  analyse(params.threshold * max_response);
+  std::vector<std::vector<Candidate>> strip_candidates(static_cast<std::size_t>(strips));
+  cv::parallel_for_(cv::Range(0, strips), [&](const cv::Range& range) {
+    SceneTensorMoments moments(params.window);
+    std::vector<uchar> analysed;
+    alignas(64) float block[36][kChunk];
+    const float* moment_rows[SceneTensorMoments::kCount];
+    double basis[18] = {};
+    for (int c = 0; c < 3; ++c) basis[c * 6 + c] = 1.0;
+    for (int strip = range.start; strip < range.end; ++strip) {
+      const int y_begin = strip * kStripRows, y_end = std::min(rows, y_begin + kStripRows);
+      moments.compute_rows(planes, cv::Range(y_begin, y_end));
+      auto rows_of = [&](int y) {
+        for (int n = 0; n < SceneTensorMoments::kCount; ++n)
+          moment_rows[n] = moments.image(n).ptr<float>(y - y_begin);
+      };
+      // Pass 1: |S22| and an upper bound of the response (see norm_and_bound).
+      float strip_max_bound = 0.0f;
+      for (int y = y_begin; y < y_end; ++y) {
+        rows_of(y);
+        float* u = bound.ptr<float>(y);
+        norm_and_bound(terms, moment_rows, cols, norm.ptr<float>(y), u);
+        for (int x = 0; x < cols; ++x) strip_max_bound = std::max(strip_max_bound, u[x]);
+      }
+      atomic_max(max_bound, double(strip_max_bound));
+      analysed.assign(std::size_t((y_end - y_begin) * cols), 0);
+      auto analyse = [&](bool by_bound) {
+        for (int y = y_begin; y < y_end; ++y) {
+          const double minimum_bound = params.threshold * (by_bound ? max_bound.load() : max_response.load());
+          const float* n = norm.ptr<float>(y);
+          const float* u = bound.ptr<float>(y);
+          uchar* done = analysed.data() + std::size_t((y - y_begin) * cols);
+          bool any = false;
+          for (int x = 0; x < cols && !any; ++x) any = !done[x] && u[x] >= minimum_bound && u[x] > 0.0f;
+          if (!any) continue;
+          rows_of(y);
+          int assembled = -1;  // first pixel of the block in `block`
+          double row_max = 0.0;
+          for (int x = 0; x < cols; ++x) {
+            if (done[x] || u[x] < minimum_bound || !(u[x] > 0.0f)) continue;
+            done[x] = 1;
+            const int x0 = x - x % kChunk;
+            if (assembled != x0) {
+              assemble_block(terms, moment_rows, x0, std::min(kChunk, cols - x0), block);
+              assembled = x0;
+            }
+            double m[36];
+            for (int e = 0; e < 36; ++e) m[e] = block[e][x - x0];
+            double s[3];
+            top_singular_values(m, basis, s);
+            const RankMeasure c = rank_measure(s[0], s[1], s[2]);
+            rank.at<cv::Vec3f>(y, x) = cv::Vec3f(float(c.c1), float(c.c2), float(c.c3));
+            const float r = float(c.c2 * n[x]);
+            response.at<float>(y, x) = r;
+            row_max = std::max(row_max, double(r));
+            if (r >= params.threshold * std::max(row_max, max_response.load()) && r > 0.0f) {
+              Candidate candidate{x, y, {}};
+              for (int k = 0; k < SceneTensorMoments::kCount; ++k) candidate.moments[std::size_t(k)] = moment_rows[k][x];
+              strip_candidates[std::size_t(strip)].push_back(candidate);
+            }
+          }
+          atomic_max(max_response, row_max);
+        }
+      };
+      analyse(true);
+      analyse(false);
+    }
+  });
+  if (!std::isfinite(max_bound.load()) || !cv::checkRange(norm))
+    throw std::invalid_argument("detect_scene_tensor_features: non-finite values (NaN or inf) in the image");
 
   SceneTensorFeatures candidates;
-  const double minimum_response = std::max(params.threshold * max_response, 1e-300);
-  for (int y = 0; y < rows; ++y)
-    for (int x = 0; x < cols; ++x) {
+  const double minimum_response = std::max(params.threshold * max_response.load(), 1e-300);
+  for (const std::vector<Candidate>& strip : strip_candidates)
+    for (const Candidate& candidate : strip) {
+      const int x = candidate.x, y = candidate.y;
       const float r = response.at<float>(y, x);
       if (r < minimum_response) continue;
       bool peak = true;
@@ -439,7 +478,7 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
       feature.norm = norm.at<float>(y, x);
       const cv::Vec3f c = rank.at<cv::Vec3f>(y, x);
       feature.rank = {c[0], c[1], c[2]};
-      const CompactSceneTensor s22 = gather(x, y);
+      const CompactSceneTensor s22 = assembly.compact_from(candidate.moments.data());
       if (!extract_lines(s22, params.window, cv::Point2d(x, y), feature.lines, feature.position)) continue;
       if (params.refine_iterations > 0 && !refine_lines(tensor, s22, params.window, cv::Point2d(x, y),
                                                         params.refine_iterations, feature.lines, feature.position))

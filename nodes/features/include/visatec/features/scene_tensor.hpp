@@ -43,6 +43,13 @@ class SceneTensorMoments {
   SceneTensorMoments() = default;
   // `orientation_tensor` is CV_32FC3 (a, b, c). 47 1D correlations.
   SceneTensorMoments(const cv::Mat& orientation_tensor, const SceneTensorWindow& window);
+  // No moments yet: fill them with compute_rows (a reusable buffer for row strips).
+  explicit SceneTensorMoments(const SceneTensorWindow& window);
+  // The moments of the image rows [rows.start, rows.end) only, from the tensor's three
+  // CV_32F planes (a, b, c) of the whole image: image row y of the moments is row
+  // y - rows.start here (the window still reaches the rows outside the strip). The
+  // buffers are reused between calls of equal size (no allocation per strip).
+  void compute_rows(const std::array<cv::Mat, 3>& planes, cv::Range rows);
 
   const SceneTensorWindow& window() const { return window_; }
   cv::Size size() const { return size_; }
@@ -73,6 +80,7 @@ class SceneTensorMoments {
   // 37 y + n), so that one pixel row of all moments is contiguous in memory.
   cv::Mat storage_;
   std::array<cv::Mat, kCount> images_;
+  std::array<cv::Mat, 3> first_pass_;  // per channel, reused
   int correlations_ = 0;
 };
 
