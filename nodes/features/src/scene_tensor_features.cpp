@@ -2,6 +2,7 @@
 // c2 * |S22|, the two lines of each peak and their crossing.
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <cmath>
 #include <stdexcept>
 
@@ -38,20 +39,28 @@ void atomic_max(std::atomic<double>& value, double candidate) {
 }
 
 // S22 of a block of kChunk pixels of one row (from x0), entry by entry: the 60
-// products of table 2.2 as short vector operations that stay in the L1 cache.
+// products of table 2.2 as short vector operations that stay in the L1 cache. The
+// moments are first copied into a local block (zero-padded at the row's end), so
+// that the compiler sees no aliasing and vectorises the products.
 __attribute__((target_clones("avx2", "default"))) void assemble_block(
     const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int x0, int width,
     float block[36][kChunk]) {
-  for (int e = 0; e < 36; ++e) std::fill(block[e], block[e] + kChunk, 0.0f);
-  for (const SceneTensorMoments::AssemblyTerm& t : terms) {
-    float* e = block[t.row * 6 + t.column];
-    const float* m = moment_rows[t.moment] + x0;
-    const float c = float(t.coefficient);
+  alignas(64) float local[SceneTensorMoments::kCount][kChunk];
+  for (int n = 0; n < SceneTensorMoments::kCount; ++n) {
+    const float* m = moment_rows[n] + x0;
     if (width == kChunk)
-      for (int x = 0; x < kChunk; ++x) e[x] += c * m[x];
+      for (int x = 0; x < kChunk; ++x) local[n][x] = m[x];
     else
-      for (int x = 0; x < width; ++x) e[x] += c * m[x];
+      for (int x = 0; x < kChunk; ++x) local[n][x] = x < width ? m[x] : 0.0f;
   }
+  alignas(64) float sums[36][kChunk] = {};
+  for (const SceneTensorMoments::AssemblyTerm& t : terms) {
+    float* e = sums[t.row * 6 + t.column];
+    const float* m = local[t.moment];
+    const float c = float(t.coefficient);
+    for (int x = 0; x < kChunk; ++x) e[x] += c * m[x];
+  }
+  std::memcpy(block, sums, sizeof(sums));
 }
 
 // |S22| and an upper bound of the response c2 |S22| for one row. With
