@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <set>
@@ -77,25 +78,75 @@ std::vector<SceneTensorMoments::AssemblyTerm> assembly_terms(double x0, double l
   return terms;
 }
 
-// Correlation kernel g(x) x^power on [-radius, radius].
-std::vector<float> moment_kernel(const cv::Mat& gauss, int power) {
-  const int radius = gauss.rows / 2;
-  std::vector<float> kernel(std::size_t(gauss.rows));
-  for (int k = -radius; k <= radius; ++k)
-    kernel[std::size_t(k + radius)] = float(gauss.at<float>(k + radius) * std::pow(double(k), power));
-  return kernel;
+// Several 1D correlations of one input at once, folded on the kernels' symmetry:
+// out_n(x) = sum_k w_n(k) in(x + k), k in [-radius, radius], with the kernels
+// g(k) k^p even or odd, so out_n = w_n(0) in(x) + sum_{k>0} w_n(k) (in(x+k) +- in(x-k)).
+// The sums and differences are shared by all outputs. `taps[k + radius]` points at
+// in(x + k) for x = 0 (a shifted row for a horizontal pass, a neighbouring row for a
+// vertical one); `weights[n]` holds w_n(0..radius). `scratch` has 2 radius kBlock floats.
+struct FoldedKernel {
+  std::vector<float> half;  // w(0), ..., w(radius)
+  bool odd = false;
+};
+constexpr int kBlock = 64;
+using Lanes = float __attribute__((vector_size(32)));
+constexpr int kLaneGroups = kBlock / 8;
+// Eight floats at any float-aligned address (GCC vector extension, an unaligned load or store).
+using UnalignedLanes = float __attribute__((vector_size(32), aligned(4)));
+
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void correlate_folded(const float* const* taps, int radius,
+                                                                        int count,
+                                                                        const FoldedKernel* const* kernels,
+                                                                        float* const* out, int outputs,
+                                                                        float* scratch) {
+  float* sums = scratch;                    // [radius][kBlock]
+  float* differences = scratch + radius * kBlock;
+  for (int x0 = 0; x0 < count; x0 += kBlock) {
+    const int width = std::min(kBlock, count - x0);
+    for (int k = 1; k <= radius; ++k) {
+      const float* __restrict plus = taps[radius + k] + x0;
+      const float* __restrict minus = taps[radius - k] + x0;
+      float* __restrict s = sums + (k - 1) * kBlock;
+      float* __restrict d = differences + (k - 1) * kBlock;
+      for (int x = 0; x < width; ++x) {
+        s[x] = plus[x] + minus[x];
+        d[x] = plus[x] - minus[x];
+      }
+    }
+    const float* __restrict centre = taps[radius] + x0;
+    for (int n = 0; n < outputs; ++n) {
+      const FoldedKernel& kernel = *kernels[n];
+      const float* folded = kernel.odd ? differences : sums;
+      float* __restrict o = out[n] + x0;
+      if (width == kBlock) {
+        // Eight accumulators of eight lanes, kept in registers over the taps.
+        Lanes acc[kLaneGroups];
+        for (int v = 0; v < kLaneGroups; ++v)
+          acc[v] = kernel.half[0] * *reinterpret_cast<const UnalignedLanes*>(centre + 8 * v);
+        for (int k = 1; k <= radius; ++k) {
+          const float w = kernel.half[std::size_t(k)];
+          const float* f = folded + (k - 1) * kBlock;
+          for (int v = 0; v < kLaneGroups; ++v) acc[v] += w * *reinterpret_cast<const UnalignedLanes*>(f + 8 * v);
+        }
+        for (int v = 0; v < kLaneGroups; ++v) *reinterpret_cast<UnalignedLanes*>(o + 8 * v) = acc[v];
+      } else {
+        for (int x = 0; x < width; ++x) {
+          float sum = kernel.half[0] * centre[x];
+          for (int k = 1; k <= radius; ++k) sum += kernel.half[std::size_t(k)] * folded[(k - 1) * kBlock + x];
+          o[x] = sum;
+        }
+      }
+    }
+  }
 }
 
-// out(y, x) = sum_k w[k] in(y + k, x), zero outside (cv::filter2D correlates, and
-// its vectorised 1D paths beat hand-written loops by about 2x).
-void correlate_vertical(const cv::Mat& in, const std::vector<float>& w, cv::Mat& out) {
-  const cv::Mat kernel(int(w.size()), 1, CV_32F, const_cast<float*>(w.data()));
-  cv::filter2D(in, out, CV_32F, kernel, cv::Point(-1, -1), 0.0, cv::BORDER_CONSTANT);
-}
-// out(y, x) = sum_k w[k] in(y, x + k), zero outside.
-void correlate_horizontal(const cv::Mat& in, const std::vector<float>& w, cv::Mat& out) {
-  const cv::Mat kernel(1, int(w.size()), CV_32F, const_cast<float*>(w.data()));
-  cv::filter2D(in, out, CV_32F, kernel, cv::Point(-1, -1), 0.0, cv::BORDER_CONSTANT);
+FoldedKernel folded_kernel(const cv::Mat& gauss, int power) {
+  const int radius = gauss.rows / 2;
+  FoldedKernel kernel;
+  kernel.odd = power % 2 == 1;
+  for (int k = 0; k <= radius; ++k)
+    kernel.half.push_back(float(gauss.at<float>(k + radius) * std::pow(double(k), power)));
+  return kernel;
 }
 
 }  // namespace
@@ -141,8 +192,7 @@ void SceneTensorMoments::compute_rows(const std::array<cv::Mat, 3>& planes, cv::
   }
   const int radius = window_.radius();
   const cv::Mat gauss = gaussian_kernel(window_.sigma, radius);
-  // Rows the first horizontal pass needs: the strip and the window's reach (cv::filter2D
-  // reads the rows of a sub-matrix's parent beyond the sub-matrix, zero beyond the image).
+  // Rows the first horizontal pass needs: the strip and the window's reach (zero beyond the image).
   const cv::Range reach(std::max(0, rows.start - radius), std::min(image_rows, rows.end + radius));
   // Per channel, the first pass runs along the axis whose powers are fewer, and its
   // results are shared by the second pass: a and b first vertically, c first
@@ -161,20 +211,93 @@ void SceneTensorMoments::compute_rows(const std::array<cv::Mat, 3>& planes, cv::
           powers_j.insert(keys[n].j);
         }
       const bool vertical_first = powers_j.size() <= powers_i.size();
-      cv::Mat& first_pass = first_pass_[std::size_t(channel)];
-      for (const int power : vertical_first ? powers_j : powers_i) {
-        std::vector<std::size_t> group;
+      const std::set<int>& first_powers = vertical_first ? powers_j : powers_i;
+      // Per first-pass power: its kernel, and the moments (with their second-pass kernels) it feeds.
+      std::vector<FoldedKernel> first_kernels;
+      std::vector<std::vector<std::size_t>> groups;
+      std::vector<std::vector<FoldedKernel>> second_kernels;
+      for (const int power : first_powers) {
+        first_kernels.push_back(folded_kernel(gauss, power));
+        groups.emplace_back();
+        second_kernels.emplace_back();
         for (std::size_t n : members)
-          if ((vertical_first ? keys[n].j : keys[n].i) == power) group.push_back(n);
-        if (vertical_first) {
-          correlate_vertical(planes[std::size_t(channel)].rowRange(rows), moment_kernel(gauss, power), first_pass);
-          for (std::size_t n : group) correlate_horizontal(first_pass, moment_kernel(gauss, keys[n].i), images_[n]);
-        } else {
-          correlate_horizontal(planes[std::size_t(channel)].rowRange(reach), moment_kernel(gauss, power), first_pass);
-          const cv::Mat strip = first_pass.rowRange(rows.start - reach.start, rows.end - reach.start);
-          for (std::size_t n : group) correlate_vertical(strip, moment_kernel(gauss, keys[n].j), images_[n]);
+          if ((vertical_first ? keys[n].j : keys[n].i) == power) {
+            groups.back().push_back(n);
+            second_kernels.back().push_back(folded_kernel(gauss, vertical_first ? keys[n].i : keys[n].j));
+          }
+        counts[std::size_t(channel)] += 1 + int(groups.back().size());
+      }
+      const int first_count = int(first_kernels.size());
+      std::vector<const FoldedKernel*> first_pointers;
+      for (const FoldedKernel& k : first_kernels) first_pointers.push_back(&k);
+      std::vector<float> scratch(std::size_t(2 * radius * kBlock));
+      std::vector<float> zero(std::size_t(cols + 2 * radius), 0.0f);
+      // Zero-padded copy of one row, for horizontal passes.
+      std::vector<float> padded(std::size_t(cols + 2 * radius), 0.0f);
+      std::vector<const float*> taps(std::size_t(2 * radius + 1));
+      auto horizontal_taps = [&](const float* row) {
+        std::copy(row, row + cols, padded.begin() + radius);
+        for (int k = -radius; k <= radius; ++k) taps[std::size_t(k + radius)] = padded.data() + radius + k;
+      };
+      const cv::Mat& plane = planes[std::size_t(channel)];
+      cv::Mat& first_pass = first_pass_[std::size_t(channel)];
+      std::vector<float*> outputs;
+      std::vector<const FoldedKernel*> kernels;
+      if (vertical_first) {
+        // Per row: the first (vertical) passes into rows of `first_pass`, then the
+        // horizontal passes of each into the moments.
+        first_pass.create(first_count, cols, CV_32F);
+        for (int y = rows.start; y < rows.end; ++y) {
+          for (int k = -radius; k <= radius; ++k) {
+            const int source = y + k;
+            taps[std::size_t(k + radius)] =
+                source >= 0 && source < image_rows ? plane.ptr<float>(source) : zero.data();
+          }
+          outputs.clear();
+          for (int f = 0; f < first_count; ++f) outputs.push_back(first_pass.ptr<float>(f));
+          correlate_folded(taps.data(), radius, cols, first_pointers.data(), outputs.data(), first_count,
+                           scratch.data());
+          for (int f = 0; f < first_count; ++f) {
+            horizontal_taps(first_pass.ptr<float>(f));
+            outputs.clear();
+            kernels.clear();
+            for (std::size_t g = 0; g < groups[std::size_t(f)].size(); ++g) {
+              outputs.push_back(images_[groups[std::size_t(f)][g]].ptr<float>(y - rows.start));
+              kernels.push_back(&second_kernels[std::size_t(f)][g]);
+            }
+            correlate_folded(taps.data(), radius, cols, kernels.data(), outputs.data(), int(outputs.size()),
+                             scratch.data());
+          }
         }
-        counts[std::size_t(channel)] += 1 + int(group.size());
+      } else {
+        // The first (horizontal) passes of every row in reach, as first_count blocks of
+        // rows in `first_pass`, then the vertical passes of each into the moments.
+        const int reach_rows = reach.size();
+        first_pass.create(first_count * reach_rows, cols, CV_32F);
+        for (int y = reach.start; y < reach.end; ++y) {
+          horizontal_taps(plane.ptr<float>(y));
+          outputs.clear();
+          for (int f = 0; f < first_count; ++f) outputs.push_back(first_pass.ptr<float>(f * reach_rows + y - reach.start));
+          correlate_folded(taps.data(), radius, cols, first_pointers.data(), outputs.data(), first_count,
+                           scratch.data());
+        }
+        for (int y = rows.start; y < rows.end; ++y)
+          for (int f = 0; f < first_count; ++f) {
+            for (int k = -radius; k <= radius; ++k) {
+              const int source = y + k;
+              taps[std::size_t(k + radius)] = source >= reach.start && source < reach.end
+                                                  ? first_pass.ptr<float>(f * reach_rows + source - reach.start)
+                                                  : zero.data();
+            }
+            outputs.clear();
+            kernels.clear();
+            for (std::size_t g = 0; g < groups[std::size_t(f)].size(); ++g) {
+              outputs.push_back(images_[groups[std::size_t(f)][g]].ptr<float>(y - rows.start));
+              kernels.push_back(&second_kernels[std::size_t(f)][g]);
+            }
+            correlate_folded(taps.data(), radius, cols, kernels.data(), outputs.data(), int(outputs.size()),
+                             scratch.data());
+          }
       }
     }
   });
