@@ -42,7 +42,7 @@ void atomic_max(std::atomic<double>& value, double candidate) {
 // products of table 2.2 as short vector operations that stay in the L1 cache. The
 // moments are first copied into a local block (zero-padded at the row's end), so
 // that the compiler sees no aliasing and vectorises the products.
-__attribute__((target_clones("avx2", "default"))) void assemble_block(
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void assemble_block(
     const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int x0, int width,
     float block[36][kChunk]) {
   alignas(64) float local[SceneTensorMoments::kCount][kChunk];
@@ -67,7 +67,7 @@ __attribute__((target_clones("avx2", "default"))) void assemble_block(
 // p1 = |M|^2 = sum lambda and p2 = |M M^T|^2 = sum lambda^2 (lambda = sigma^2),
 // lambda1 >= p2 / p1, so r = sqrt(p1^2 / p2 - 1) >= sigma2 / sigma1 >= sigma3 / sigma1,
 // and c2 <= 2 r (1 + r + r^2) (the numerator of eq. 2.16 over sigma1^3).
-__attribute__((target_clones("avx2", "default"))) void norm_and_bound(
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void norm_and_bound(
     const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int cols,
     float* norm_row, float* bound_row) {
   alignas(64) float block[36][kChunk];
@@ -122,7 +122,7 @@ void symmetric3_eigenvalues(const double h[6], double out[3]) {
 // settle. Ritz values converge quadratically; where the third and fourth are close
 // (a rank-two tensor) the third lies between them, which changes c1, c2, c3 by less
 // than their gap. Much cheaper than a full 6x6 eigen decomposition per pixel.
-__attribute__((target_clones("avx2", "default"))) void top_singular_values(const double m[36], double basis[18],
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void top_singular_values(const double m[36], double basis[18],
                                                                            double out[3]) {
   double n[36];
   for (int i = 0; i < 6; ++i)
@@ -317,8 +317,21 @@ bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& t
                 x_max = std::min(orientation_tensor.cols - 1, int(std::ceil(crossing.x + reach)));
       const int y_min = std::max(0, int(std::floor(crossing.y - reach))),
                 y_max = std::min(orientation_tensor.rows - 1, int(std::ceil(crossing.y + reach)));
-      for (int y = y_min; y <= y_max; ++y)
-        for (int x = x_min; x <= x_max; ++x) {
+      for (int y = y_min; y <= y_max; ++y) {
+        // Columns of this row that can be within the band (with a pixel of margin;
+        // the exact tests below decide): the same pixels as scanning the whole box.
+        double low = x_min, high = x_max;
+        const double rest = line.distance - line.normal[1] * y;
+        if (std::abs(line.normal[0]) > 1e-12) {
+          double a = (rest - band) / line.normal[0], b = (rest + band) / line.normal[0];
+          if (a > b) std::swap(a, b);
+          low = std::max(low, std::floor(a) - 1.0);
+          high = std::min(high, std::ceil(b) + 1.0);
+        } else if (std::abs(rest) > band + 1.0) {
+          continue;
+        }
+        if (low > high) continue;
+        for (int x = int(low); x <= int(high); ++x) {
           const cv::Vec2d q(x - crossing.x, y - crossing.y);
           const double s = along.dot(q);
           if (std::abs(s) < exclusion || std::abs(s) > reach) continue;
@@ -333,6 +346,7 @@ bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& t
           sx += energy * x, sy += energy * y;
           ta += t[0], tb += t[1], tc += t[2];
         }
+      }
       if (!(sum_w > 0.0)) return false;
       const double mx = sx / sum_w, my = sy / sum_w;
       // The normal from the summed tensors (a positional fit of the pixels would be
