@@ -136,7 +136,13 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void top_singular_va
     out[0] = out[1] = out[2] = 0.0;
     return;
   }
+  // The closed-form eigenvalues (acos, cos) are only computed where the Ritz values
+  // may have settled: their change is bounded by the change of their sum, the trace of
+  // h, so |d trace| <= 3 tolerance is necessary (tolerance <= 1e-7 |h| >= 1e-7 lambda1).
+  // The iterations stop exactly where comparing the eigenvalues every time would.
   double previous[3] = {-1.0, -1.0, -1.0}, values[3] = {0.0, 0.0, 0.0};
+  double previous_h[6] = {}, previous_trace = 0.0;
+  bool previous_known = false, values_known = false;
   for (int iteration = 0; iteration < 12; ++iteration) {
     double z[18];
     for (int c = 0; c < 3; ++c)
@@ -153,7 +159,19 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void top_singular_va
         for (int k = 0; k < 6; ++k) sum += basis[a * 6 + k] * z[b * 6 + k];
         h[at++] = sum;
       }
-    symmetric3_eigenvalues(h, values);
+    const double h_trace = h[0] + h[3] + h[5];
+    const double h_norm =
+        std::sqrt(h[0] * h[0] + h[3] * h[3] + h[5] * h[5] + 2.0 * (h[1] * h[1] + h[2] * h[2] + h[4] * h[4]));
+    values_known = false;
+    bool settled = false;
+    if (iteration >= 1 && std::abs(h_trace - previous_trace) <= 3e-7 * h_norm * (1.0 + 1e-6) + 1e-12 * h_norm) {
+      if (!previous_known) symmetric3_eigenvalues(previous_h, previous);
+      symmetric3_eigenvalues(h, values);
+      values_known = true;
+      const double tolerance = 1e-7 * values[0];  // sigma_3 to about 3e-4 sigma_1
+      settled = std::abs(values[0] - previous[0]) <= tolerance && std::abs(values[1] - previous[1]) <= tolerance &&
+                std::abs(values[2] - previous[2]) <= tolerance;
+    }
     // Next basis: z orthonormalised (modified Gram-Schmidt); a column that vanishes
     // (rank below three) is replaced by a unit vector orthogonal to the others.
     for (int c = 0; c < 3; ++c) {
@@ -175,12 +193,13 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void top_singular_va
       }
     }
     std::copy(z, z + 18, basis);
-    const double tolerance = 1e-7 * values[0];  // sigma_3 to about 3e-4 sigma_1
-    if (iteration >= 1 && std::abs(values[0] - previous[0]) <= tolerance &&
-        std::abs(values[1] - previous[1]) <= tolerance && std::abs(values[2] - previous[2]) <= tolerance)
-      break;
-    std::copy(values, values + 3, previous);
+    if (settled) break;
+    std::copy(h, h + 6, previous_h);
+    previous_trace = h_trace;
+    previous_known = values_known;
+    if (values_known) std::copy(values, values + 3, previous);
   }
+  if (!values_known) symmetric3_eigenvalues(previous_h, values);  // no convergence: the last Ritz values
   for (int i = 0; i < 3; ++i) out[i] = std::sqrt(std::max(0.0, values[i]));
 }
 
