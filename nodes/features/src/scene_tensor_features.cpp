@@ -38,29 +38,51 @@ void atomic_max(std::atomic<double>& value, double candidate) {
   }
 }
 
+// Sixteen floats as two AVX registers (GCC vector extension); the unaligned variant
+// loads from any float address.
+using Lanes = float __attribute__((vector_size(32)));
+using UnalignedLanes = float __attribute__((vector_size(32), aligned(4)));
+
 // S22 of a block of kChunk pixels of one row (from x0), entry by entry: the 60
-// products of table 2.2 as short vector operations that stay in the L1 cache. The
-// moments are first copied into a local block (zero-padded at the row's end), so
-// that the compiler sees no aliasing and vectorises the products.
+// products of table 2.2, each entry's terms (consecutive in `terms`) summed in
+// registers. At the row's end the moments are first copied into a zero-padded block.
 __attribute__((target_clones("arch=x86-64-v3", "default"))) void assemble_block(
     const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int x0, int width,
     float block[36][kChunk]) {
-  alignas(64) float local[SceneTensorMoments::kCount][kChunk];
+  static_assert(kChunk == 16, "two lanes of eight floats");
+  alignas(64) float padded[SceneTensorMoments::kCount][kChunk];
+  const float* sources[SceneTensorMoments::kCount];
   for (int n = 0; n < SceneTensorMoments::kCount; ++n) {
-    const float* m = moment_rows[n] + x0;
-    if (width == kChunk)
-      for (int x = 0; x < kChunk; ++x) local[n][x] = m[x];
-    else
-      for (int x = 0; x < kChunk; ++x) local[n][x] = x < width ? m[x] : 0.0f;
+    if (width == kChunk) {
+      sources[n] = moment_rows[n] + x0;
+    } else {
+      for (int x = 0; x < kChunk; ++x) padded[n][x] = x < width ? moment_rows[n][x0 + x] : 0.0f;
+      sources[n] = padded[n];
+    }
   }
-  alignas(64) float sums[36][kChunk] = {};
+  for (int e = 0; e < 36; ++e) std::fill(block[e], block[e] + kChunk, 0.0f);
+  Lanes low = {}, high = {};
+  int entry = -1;
   for (const SceneTensorMoments::AssemblyTerm& t : terms) {
-    float* e = sums[t.row * 6 + t.column];
-    const float* m = local[t.moment];
+    const int e = t.row * 6 + t.column;
+    if (e != entry) {
+      if (entry >= 0) {
+        *reinterpret_cast<UnalignedLanes*>(block[entry]) += low;
+        *reinterpret_cast<UnalignedLanes*>(block[entry] + 8) += high;
+      }
+      low = Lanes{};
+      high = Lanes{};
+      entry = e;
+    }
     const float c = float(t.coefficient);
-    for (int x = 0; x < kChunk; ++x) e[x] += c * m[x];
+    const float* m = sources[t.moment];
+    low += c * *reinterpret_cast<const UnalignedLanes*>(m);
+    high += c * *reinterpret_cast<const UnalignedLanes*>(m + 8);
   }
-  std::memcpy(block, sums, sizeof(sums));
+  if (entry >= 0) {
+    *reinterpret_cast<UnalignedLanes*>(block[entry]) += low;
+    *reinterpret_cast<UnalignedLanes*>(block[entry] + 8) += high;
+  }
 }
 
 // |S22| and an upper bound of the response c2 |S22| for one row. With
