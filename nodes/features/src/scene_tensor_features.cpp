@@ -430,7 +430,7 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
   // The image is processed in strips of rows, each from its 37 moment images to its
   // analysed pixels while the moments are in cache (the 37 full-size images would be
   // 45 MB at 640x480, written and read twice, with a page fault every 4 kB).
-  constexpr int kStripRows = 16;
+  constexpr int kStripRows = 32;
   const int strips = (rows + kStripRows - 1) / kStripRows;
   cv::Mat norm(rows, cols, CV_32F, cv::Scalar::all(0));
   cv::Mat bound(rows, cols, CV_32F, cv::Scalar::all(0));
