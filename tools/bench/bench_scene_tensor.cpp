@@ -101,8 +101,8 @@ void BM_SceneTensor2D(benchmark::State& state) {
 }
 BENCHMARK(BM_SceneTensor2D)->Unit(benchmark::kMillisecond);
 
-// The same with OpenCV's thread pool (the moments' channels and the first pass run in
-// parallel); for information, not a goal.
+// The same with OpenCV's thread pool (the row strips run in
+// parallel, and a strip's three channels); for information, not a goal.
 void BM_SceneTensor2DThreaded(benchmark::State& state) {
   cv::setNumThreads(-1);
   for (auto _ : state) benchmark::DoNotOptimize(visatec::features::detect_scene_tensor_features(bench_image()).size());
