@@ -517,6 +517,19 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
   });
   if (!std::isfinite(max_bound.load()) || !cv::checkRange(norm))
     throw std::invalid_argument("detect_scene_tensor_features: non-finite values (NaN or inf) in the image");
+  // Which pixels beyond those that matter were analysed depends on the order the
+  // strips ran in (threads): the maps keep only the pixels whose bound reaches the
+  // final cut, the same set whatever the order.
+  if (maps) {
+    const float cut = float(params.threshold * max_response.load());
+    for (int y = 0; y < rows; ++y) {
+      const float* u = bound.ptr<float>(y);
+      float* r = response.ptr<float>(y);
+      cv::Vec3f* c = rank.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < cols; ++x)
+        if (!(u[x] >= cut && u[x] > 0.0f)) r[x] = 0.0f, c[x] = cv::Vec3f(0.0f, 0.0f, 0.0f);
+    }
+  }
 
   SceneTensorFeatures candidates;
   const double minimum_response = std::max(params.threshold * max_response.load(), 1e-300);
