@@ -95,11 +95,11 @@ constexpr int kLaneGroups = kBlock / 8;
 using UnalignedLanes = float __attribute__((vector_size(32), aligned(4)));
 
 __attribute__((target_clones("arch=x86-64-v3", "default"))) void correlate_folded(const float* const* taps, int radius,
-                                                                        int count,
-                                                                        const FoldedKernel* const* kernels,
-                                                                        float* const* out, int outputs,
-                                                                        float* scratch) {
-  float* sums = scratch;                    // [radius][kBlock]
+                                                                                  int count,
+                                                                                  const FoldedKernel* const* kernels,
+                                                                                  float* const* out, int outputs,
+                                                                                  float* scratch) {
+  float* sums = scratch;  // [radius][kBlock]
   float* differences = scratch + radius * kBlock;
   for (int x0 = 0; x0 < count; x0 += kBlock) {
     const int width = std::min(kBlock, count - x0);
@@ -250,8 +250,7 @@ void SceneTensorMoments::compute_rows(const std::array<cv::Mat, 3>& planes, cv::
         for (int y = rows.start; y < rows.end; ++y) {
           for (int k = -radius; k <= radius; ++k) {
             const int source = y + k;
-            taps[std::size_t(k + radius)] =
-                source >= 0 && source < image_rows ? plane.ptr<float>(source) : zero.data();
+            taps[std::size_t(k + radius)] = source >= 0 && source < image_rows ? plane.ptr<float>(source) : zero.data();
           }
           outputs.clear();
           for (int f = 0; f < first_count; ++f) outputs.push_back(first_pass.ptr<float>(f));
@@ -277,7 +276,8 @@ void SceneTensorMoments::compute_rows(const std::array<cv::Mat, 3>& planes, cv::
         for (int y = reach.start; y < reach.end; ++y) {
           horizontal_taps(plane.ptr<float>(y));
           outputs.clear();
-          for (int f = 0; f < first_count; ++f) outputs.push_back(first_pass.ptr<float>(f * reach_rows + y - reach.start));
+          for (int f = 0; f < first_count; ++f)
+            outputs.push_back(first_pass.ptr<float>(f * reach_rows + y - reach.start));
           correlate_folded(taps.data(), radius, cols, first_pointers.data(), outputs.data(), first_count,
                            scratch.data());
         }

@@ -144,8 +144,8 @@ void symmetric3_eigenvalues(const double h[6], double out[3]) {
 // settle. Ritz values converge quadratically; where the third and fourth are close
 // (a rank-two tensor) the third lies between them, which changes c1, c2, c3 by less
 // than their gap. Much cheaper than a full 6x6 eigen decomposition per pixel.
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void top_singular_values(const double m[36], double basis[18],
-                                                                           double out[3]) {
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void top_singular_values(const double m[36],
+                                                                                     double basis[18], double out[3]) {
   double n[36];
   for (int i = 0; i < 6; ++i)
     for (int j = i; j < 6; ++j) {
@@ -460,8 +460,7 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
       const int y_begin = strip * kStripRows, y_end = std::min(rows, y_begin + kStripRows);
       moments.compute_rows(planes, cv::Range(y_begin, y_end));
       auto rows_of = [&](int y) {
-        for (int n = 0; n < SceneTensorMoments::kCount; ++n)
-          moment_rows[n] = moments.image(n).ptr<float>(y - y_begin);
+        for (int n = 0; n < SceneTensorMoments::kCount; ++n) moment_rows[n] = moments.image(n).ptr<float>(y - y_begin);
       };
       // Pass 1: |S22| and an upper bound of the response (see norm_and_bound).
       float strip_max_bound = 0.0f;
@@ -504,7 +503,8 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
             row_max = std::max(row_max, double(r));
             if (r >= params.threshold * std::max(row_max, max_response.load()) && r > 0.0f) {
               Candidate candidate{x, y, {}};
-              for (int k = 0; k < SceneTensorMoments::kCount; ++k) candidate.moments[std::size_t(k)] = moment_rows[k][x];
+              for (int k = 0; k < SceneTensorMoments::kCount; ++k)
+                candidate.moments[std::size_t(k)] = moment_rows[k][x];
               strip_candidates[std::size_t(strip)].push_back(candidate);
             }
           }
