@@ -63,16 +63,17 @@ TEST_CASE("scene tensor locates T-junctions and crossings at the meeting point o
     for (double stem : {60.0, 90.0, 130.0}) {
       SECTION("T-junction top " + std::to_string(int(top)) + " stem " + std::to_string(int(stem))) {
         // Below the top line: 0.5; the part between its right arm and the stem: 0.9.
-        const cv::Mat image = scenes::render(
-            {48, 48}, 0.2,
-            {scenes::wedge(junction, radians(top), kPi, 0.5), scenes::wedge(junction, radians(top), radians(stem), 0.9)});
+        const cv::Mat image = scenes::render({48, 48}, 0.2,
+                                             {scenes::wedge(junction, radians(top), kPi, 0.5),
+                                              scenes::wedge(junction, radians(top), radians(stem), 0.9)});
         const SceneTensorFeatures features = detect_scene_tensor_features(image);
         const SceneTensorFeature* f = closest(features, junction);
         REQUIRE(f != nullptr);
         INFO("position " << f->position);
         CHECK(distance(f->position, junction) < 0.3);
         // One line is the top (through), the other the stem.
-        const double a0 = line_angle(f->lines[0].normal, radians(top)), a1 = line_angle(f->lines[1].normal, radians(top));
+        const double a0 = line_angle(f->lines[0].normal, radians(top)),
+                     a1 = line_angle(f->lines[1].normal, radians(top));
         CHECK(std::min(a0, a1) < radians(1.0));
       }
     }
@@ -126,4 +127,26 @@ TEST_CASE("scene tensor detection rejects bad parameters and images with a clear
                     Catch::Contains("threshold"));
   CHECK_THROWS_WITH(detect_scene_tensor_features(cv::Mat()), Catch::Contains("empty"));
   CHECK_THROWS_WITH(SceneTensorMoments(cv::Mat(8, 8, CV_32F), SceneTensorWindow{}), Catch::Contains("CV_32FC3"));
+  cv::Mat with_nan(16, 16, CV_32F, cv::Scalar(0.5));
+  with_nan.at<float>(7, 9) = std::nanf("");
+  CHECK_THROWS_WITH(detect_scene_tensor_features(with_nan), Catch::Contains("non-finite"));
+  // Images smaller than the window are valid and hold no feature.
+  CHECK(detect_scene_tensor_features(cv::Mat(3, 2, CV_8U, cv::Scalar(7))).empty());
+}
+
+TEST_CASE("scene tensor corners stay within 0.3 px under mild image noise") {
+  const cv::Point2d vertex(24.37, 23.71);
+  cv::RNG rng(11);
+  for (double opening : {45.0, 90.0, 135.0}) {
+    cv::Mat image = scenes::render({48, 48}, 0.2, {scenes::wedge(vertex, radians(40), radians(opening), 0.8)}, 4);
+    cv::Mat noise(image.size(), CV_32F);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, 0.01);  // SNR 60 on the 0.6 step
+    image += noise;
+    const SceneTensorFeatures features = detect_scene_tensor_features(image);
+    const SceneTensorFeature* f = closest(features, vertex);
+    REQUIRE(f != nullptr);
+    INFO("opening " << opening << " position " << f->position);
+    CHECK(distance(f->position, vertex) < 0.3);
+    CHECK(std::abs(f->opening_angle() - radians(opening)) < radians(2.0));
+  }
 }

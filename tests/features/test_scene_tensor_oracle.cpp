@@ -10,10 +10,10 @@ using namespace visatec::features;
 namespace scenes = visatec::features::test_scenes;
 
 TEST_CASE("separable S22 uses 47 1D correlations into 37 moments and equals the direct form to 1e-4") {
-  cv::Mat image = scenes::render({40, 36}, 0.3,
-                                 {{{{5.2, 4.1}, {33.7, 9.3}, {21.4, 30.8}}, 0.9},
-                                  {{{18.0, 15.0}, {38.0, 20.0}, {36.0, 35.0}, {14.0, 33.0}}, 0.1}},
-                                 4);
+  cv::Mat image = scenes::render(
+      {40, 36}, 0.3,
+      {{{{5.2, 4.1}, {33.7, 9.3}, {21.4, 30.8}}, 0.9}, {{{18.0, 15.0}, {38.0, 20.0}, {36.0, 35.0}, {14.0, 33.0}}, 0.1}},
+      4);
   cv::Mat noise(image.size(), CV_32F);
   cv::randn(noise, 0.0, 0.02);  // fixed seed of OpenCV's default RNG: deterministic
   image += noise;
@@ -49,7 +49,8 @@ TEST_CASE("S22 of eq. 2.12 matches table 2.2 element by element") {
   CHECK(s(5, 1) == Approx(g * l0 * (-a * x1 * x1 * x2 - b * x1 * x2 * x2)).epsilon(1e-6));
   CHECK(s(1, 2) == Approx(g * l0 * x0 * (-b * x1 * x1 - c * x1 * x2)).epsilon(1e-6));
   CHECK(s(4, 8) == Approx(g * l0 * l0 * c * x1 * x1).epsilon(1e-6));
-  CHECK(s(8, 0) == Approx(g * (a * x1 * x1 * x2 * x2 + 2 * b * x1 * x2 * x2 * x2 + c * x2 * x2 * x2 * x2)).epsilon(1e-6));
+  CHECK(s(8, 0) ==
+        Approx(g * (a * x1 * x1 * x2 * x2 + 2 * b * x1 * x2 * x2 * x2 + c * x2 * x2 * x2 * x2)).epsilon(1e-6));
   CHECK(s(2, 4) == Approx(g * l0 * l0 * a * x0 * x2).epsilon(1e-6));
 }
 
@@ -90,4 +91,26 @@ TEST_CASE("the rank map sums to one wherever S22 was analysed") {
       CHECK(maps.response.at<float>(y, x) == Approx(c[1] * maps.norm.at<float>(y, x)).epsilon(1e-5));
     }
   CHECK(analysed > 200);
+}
+
+TEST_CASE("moments of a row strip equal those rows of the whole image's moments") {
+  cv::Mat image = scenes::render({40, 36}, 0.3, {{{{5.2, 4.1}, {33.7, 9.3}, {21.4, 30.8}}, 0.9}}, 4);
+  const cv::Mat tensor = orientation_tensor(image, {1.0, 0.0});
+  const SceneTensorMoments whole(tensor, SceneTensorWindow{});
+  std::array<cv::Mat, 3> planes;
+  cv::split(tensor, planes.data());
+  SceneTensorMoments strip(SceneTensorWindow{});
+  // Inside, at the top and at the bottom border, and the buffer reused for a second strip of equal size.
+  for (const cv::Range rows : {cv::Range(10, 20), cv::Range(0, 10), cv::Range(26, 36), cv::Range(3, 5)}) {
+    strip.compute_rows(planes, rows);
+    CHECK(strip.correlation_count() == 47);
+    REQUIRE(strip.size() == cv::Size(40, rows.size()));
+    for (int n = 0; n < SceneTensorMoments::kCount; ++n) {
+      INFO("rows " << rows.start << ".." << rows.end << " moment " << n);
+      const cv::Mat expected = whole.image(n).rowRange(rows);
+      const double scale = std::max(cv::norm(expected, cv::NORM_INF), 1e-12);
+      CHECK(cv::norm(strip.image(n), expected, cv::NORM_INF) <= 1e-6 * scale);
+    }
+  }
+  CHECK_THROWS_WITH(strip.compute_rows(planes, cv::Range(30, 40)), Catch::Contains("row range"));
 }

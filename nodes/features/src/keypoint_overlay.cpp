@@ -16,8 +16,10 @@ cv::Point fixed(cv::Point2d p) {
 cv::Mat bgr8(const cv::Mat& image) {
   if (image.empty()) throw std::invalid_argument("draw_keypoint_overlay: empty image");
   cv::Mat eight;
-  const double scale = image.depth() == CV_8U ? 1.0 : image.depth() == CV_16U ? 1.0 / 257.0
-                       : (image.depth() == CV_32F || image.depth() == CV_64F) ? 255.0 : 1.0;
+  const double scale = image.depth() == CV_8U                                 ? 1.0
+                       : image.depth() == CV_16U                              ? 1.0 / 257.0
+                       : (image.depth() == CV_32F || image.depth() == CV_64F) ? 255.0
+                                                                              : 1.0;
   image.convertTo(eight, CV_8U, scale);
   cv::Mat out;
   if (eight.channels() == 1)
@@ -49,6 +51,20 @@ cv::Mat draw_keypoint_overlay(const cv::Mat& image, const Keypoints& keypoints, 
       if (!std::isfinite(angle)) continue;
       const cv::Point2d end = k.position + style.line_length * cv::Point2d(std::cos(angle), std::sin(angle));
       cv::line(out, fixed(k.position), fixed(end), line_colours[n], style.thickness, cv::LINE_AA, kShift);
+      if (!style.covariance) continue;
+      const std::string p = "line" + std::to_string(n) + "_";
+      const cv::Point2d centre(k.attribute(p + "centre_x", nan), k.attribute(p + "centre_y", nan));
+      const cv::Matx22d c(k.attribute(p + "covariance_xx", nan), k.attribute(p + "covariance_xy", nan),
+                          k.attribute(p + "covariance_xy", nan), k.attribute(p + "covariance_yy", nan));
+      if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(c(0, 0) + c(0, 1) + c(1, 1))) continue;
+      // Eigen decomposition of the symmetric 2x2 covariance.
+      const double mean = 0.5 * (c(0, 0) + c(1, 1));
+      const double spread = std::hypot(0.5 * (c(0, 0) - c(1, 1)), c(0, 1));
+      const double major = std::sqrt(std::max(0.0, mean + spread)), minor = std::sqrt(std::max(0.0, mean - spread));
+      const double tilt = 0.5 * std::atan2(2.0 * c(0, 1), c(0, 0) - c(1, 1)) * 180.0 / CV_PI;
+      cv::ellipse(out, fixed(centre),
+                  cv::Size(int(std::lround(major * (1 << kShift))), int(std::lround(minor * (1 << kShift)))), tilt, 0,
+                  360, line_colours[n], style.thickness, cv::LINE_AA, kShift);
     }
     cv::circle(out, fixed(k.position), int(std::lround(style.radius * (1 << kShift))), point_colour, style.thickness,
                cv::LINE_AA, kShift);

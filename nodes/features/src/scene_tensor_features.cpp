@@ -1,6 +1,8 @@
 // Second-level features from S22 (seed 2.1.4, 2.1.5): rank measure, peaks of
 // c2 * |S22|, the two lines of each peak and their crossing.
 #include <algorithm>
+#include <atomic>
+#include <cstring>
 #include <cmath>
 #include <stdexcept>
 
@@ -27,13 +29,200 @@ Eigen::Matrix<double, 6, 1> compact_from_symmetric(const Eigen::Matrix3d& m) {
   return v;
 }
 
-// The three largest singular values of the compact S22 (eigenvalues of M M^T).
-Eigen::Vector3d top_singular_values(const CompactSceneTensor& m) {
-  const CompactSceneTensor product = m * m.transpose();
-  Eigen::SelfAdjointEigenSolver<CompactSceneTensor> solver(product, Eigen::EigenvaluesOnly);
-  const auto& eigenvalues = solver.eigenvalues();  // increasing
-  return {std::sqrt(std::max(0.0, eigenvalues(5))), std::sqrt(std::max(0.0, eigenvalues(4))),
-          std::sqrt(std::max(0.0, eigenvalues(3)))};
+constexpr int kChunk = 16;
+
+// value = max(value, candidate), for several threads.
+void atomic_max(std::atomic<double>& value, double candidate) {
+  double current = value.load();
+  while (candidate > current && !value.compare_exchange_weak(current, candidate)) {
+  }
+}
+
+// Sixteen floats as two AVX registers (GCC vector extension); the unaligned variant
+// loads from any float address.
+using Lanes = float __attribute__((vector_size(32)));
+using UnalignedLanes = float __attribute__((vector_size(32), aligned(4)));
+
+// S22 of a block of kChunk pixels of one row (from x0), entry by entry: the 60
+// products of table 2.2, each entry's terms (consecutive in `terms`) summed in
+// registers. At the row's end the moments are first copied into a zero-padded block.
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void assemble_block(
+    const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int x0, int width,
+    float block[36][kChunk]) {
+  static_assert(kChunk == 16, "two lanes of eight floats");
+  alignas(64) float padded[SceneTensorMoments::kCount][kChunk];
+  const float* sources[SceneTensorMoments::kCount];
+  for (int n = 0; n < SceneTensorMoments::kCount; ++n) {
+    if (width == kChunk) {
+      sources[n] = moment_rows[n] + x0;
+    } else {
+      for (int x = 0; x < kChunk; ++x) padded[n][x] = x < width ? moment_rows[n][x0 + x] : 0.0f;
+      sources[n] = padded[n];
+    }
+  }
+  for (int e = 0; e < 36; ++e) std::fill(block[e], block[e] + kChunk, 0.0f);
+  Lanes low = {}, high = {};
+  int entry = -1;
+  for (const SceneTensorMoments::AssemblyTerm& t : terms) {
+    const int e = t.row * 6 + t.column;
+    if (e != entry) {
+      if (entry >= 0) {
+        *reinterpret_cast<UnalignedLanes*>(block[entry]) += low;
+        *reinterpret_cast<UnalignedLanes*>(block[entry] + 8) += high;
+      }
+      low = Lanes{};
+      high = Lanes{};
+      entry = e;
+    }
+    const float c = float(t.coefficient);
+    const float* m = sources[t.moment];
+    low += c * *reinterpret_cast<const UnalignedLanes*>(m);
+    high += c * *reinterpret_cast<const UnalignedLanes*>(m + 8);
+  }
+  if (entry >= 0) {
+    *reinterpret_cast<UnalignedLanes*>(block[entry]) += low;
+    *reinterpret_cast<UnalignedLanes*>(block[entry] + 8) += high;
+  }
+}
+
+// |S22| and an upper bound of the response c2 |S22| for one row. With
+// p1 = |M|^2 = sum lambda and p2 = |M M^T|^2 = sum lambda^2 (lambda = sigma^2),
+// lambda1 >= p2 / p1, so r = sqrt(p1^2 / p2 - 1) >= sigma2 / sigma1 >= sigma3 / sigma1,
+// and c2 <= 2 r (1 + r + r^2) (the numerator of eq. 2.16 over sigma1^3).
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void norm_and_bound(
+    const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int cols,
+    float* norm_row, float* bound_row) {
+  alignas(64) float block[36][kChunk];
+  for (int x0 = 0; x0 < cols; x0 += kChunk) {
+    const int width = std::min(kChunk, cols - x0);
+    assemble_block(terms, moment_rows, x0, width, block);
+    float p1[kChunk] = {}, p2[kChunk] = {};
+    for (int e = 0; e < 36; ++e)
+      for (int x = 0; x < kChunk; ++x) p1[x] += block[e][x] * block[e][x];
+    for (int i = 0; i < 6; ++i)
+      for (int j = i; j < 6; ++j) {
+        float product[kChunk] = {};
+        for (int k = 0; k < 6; ++k)
+          for (int x = 0; x < kChunk; ++x) product[x] += block[i * 6 + k][x] * block[j * 6 + k][x];
+        const float weight = i == j ? 1.0f : 2.0f;
+        for (int x = 0; x < kChunk; ++x) p2[x] += weight * product[x] * product[x];
+      }
+    for (int x = 0; x < width; ++x) {
+      const float n = std::sqrt(p1[x]);
+      // float rounding: a small margin on r keeps the bound safe.
+      const float ratio = p2[x] > 0.0f ? p1[x] * p1[x] / p2[x] - 1.0f : 0.0f;
+      const float r = std::sqrt(std::max(ratio, 0.0f)) + 1e-3f;
+      norm_row[x0 + x] = n;
+      bound_row[x0 + x] = n * std::min(1.0f, 2.0f * r * (1.0f + r + r * r));
+    }
+  }
+}
+
+// Eigenvalues of a symmetric 3x3 matrix (h00, h01, h02, h11, h12, h22), decreasing
+// (the trigonometric closed form).
+void symmetric3_eigenvalues(const double h[6], double out[3]) {
+  const double q = (h[0] + h[3] + h[5]) / 3.0;
+  const double off = h[1] * h[1] + h[2] * h[2] + h[4] * h[4];
+  const double d0 = h[0] - q, d1 = h[3] - q, d2 = h[5] - q;
+  const double p2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * off;
+  if (!(p2 > 1e-30 * q * q)) {
+    out[0] = out[1] = out[2] = q;
+    return;
+  }
+  const double p = std::sqrt(p2 / 6.0);
+  const double b0 = d0 / p, b1 = h[1] / p, b2 = h[2] / p, b3 = d1 / p, b4 = h[4] / p, b5 = d2 / p;
+  const double det = b0 * (b3 * b5 - b4 * b4) - b1 * (b1 * b5 - b4 * b2) + b2 * (b1 * b4 - b3 * b2);
+  const double phi = std::acos(std::clamp(0.5 * det, -1.0, 1.0)) / 3.0;
+  out[0] = q + 2.0 * p * std::cos(phi);
+  out[2] = q + 2.0 * p * std::cos(phi + 2.0943951023931957);
+  out[1] = 3.0 * q - out[0] - out[2];
+}
+
+// The three largest singular values of a compact S22 `m` (row-major 6x6): block
+// subspace iteration on N = M M^T with Rayleigh-Ritz, warm-started from the basis of
+// the previous pixel (`basis`, 6x3 column-major, updated), until the Ritz values
+// settle. Ritz values converge quadratically; where the third and fourth are close
+// (a rank-two tensor) the third lies between them, which changes c1, c2, c3 by less
+// than their gap. Much cheaper than a full 6x6 eigen decomposition per pixel.
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void top_singular_values(const double m[36],
+                                                                                     double basis[18], double out[3]) {
+  double n[36];
+  for (int i = 0; i < 6; ++i)
+    for (int j = i; j < 6; ++j) {
+      double sum = 0.0;
+      for (int k = 0; k < 6; ++k) sum += m[i * 6 + k] * m[j * 6 + k];
+      n[i * 6 + j] = n[j * 6 + i] = sum;
+    }
+  const double trace = n[0] + n[7] + n[14] + n[21] + n[28] + n[35];
+  if (!(trace > 0.0)) {
+    out[0] = out[1] = out[2] = 0.0;
+    return;
+  }
+  // The closed-form eigenvalues (acos, cos) are only computed where the Ritz values
+  // may have settled: their change is bounded by the change of their sum, the trace of
+  // h, so |d trace| <= 3 tolerance is necessary (tolerance <= 1e-7 |h| >= 1e-7 lambda1).
+  // The iterations stop exactly where comparing the eigenvalues every time would.
+  double previous[3] = {-1.0, -1.0, -1.0}, values[3] = {0.0, 0.0, 0.0};
+  double previous_h[6] = {}, previous_trace = 0.0;
+  bool previous_known = false, values_known = false;
+  for (int iteration = 0; iteration < 12; ++iteration) {
+    double z[18];
+    for (int c = 0; c < 3; ++c)
+      for (int i = 0; i < 6; ++i) {
+        double sum = 0.0;
+        for (int k = 0; k < 6; ++k) sum += n[i * 6 + k] * basis[c * 6 + k];
+        z[c * 6 + i] = sum;
+      }
+    double h[6];
+    int at = 0;
+    for (int a = 0; a < 3; ++a)
+      for (int b = a; b < 3; ++b) {
+        double sum = 0.0;
+        for (int k = 0; k < 6; ++k) sum += basis[a * 6 + k] * z[b * 6 + k];
+        h[at++] = sum;
+      }
+    const double h_trace = h[0] + h[3] + h[5];
+    const double h_norm =
+        std::sqrt(h[0] * h[0] + h[3] * h[3] + h[5] * h[5] + 2.0 * (h[1] * h[1] + h[2] * h[2] + h[4] * h[4]));
+    values_known = false;
+    bool settled = false;
+    if (iteration >= 1 && std::abs(h_trace - previous_trace) <= 3e-7 * h_norm * (1.0 + 1e-6) + 1e-12 * h_norm) {
+      if (!previous_known) symmetric3_eigenvalues(previous_h, previous);
+      symmetric3_eigenvalues(h, values);
+      values_known = true;
+      const double tolerance = 1e-7 * values[0];  // sigma_3 to about 3e-4 sigma_1
+      settled = std::abs(values[0] - previous[0]) <= tolerance && std::abs(values[1] - previous[1]) <= tolerance &&
+                std::abs(values[2] - previous[2]) <= tolerance;
+    }
+    // Next basis: z orthonormalised (modified Gram-Schmidt); a column that vanishes
+    // (rank below three) is replaced by a unit vector orthogonal to the others.
+    for (int c = 0; c < 3; ++c) {
+      double* v = z + c * 6;
+      for (int attempt = 0; attempt < 7; ++attempt) {
+        for (int p = 0; p < c; ++p) {
+          double dot = 0.0;
+          for (int k = 0; k < 6; ++k) dot += z[p * 6 + k] * v[k];
+          for (int k = 0; k < 6; ++k) v[k] -= dot * z[p * 6 + k];
+        }
+        double norm = 0.0;
+        for (int k = 0; k < 6; ++k) norm += v[k] * v[k];
+        if (norm > 1e-24 * trace * trace) {
+          norm = 1.0 / std::sqrt(norm);
+          for (int k = 0; k < 6; ++k) v[k] *= norm;
+          break;
+        }
+        for (int k = 0; k < 6; ++k) v[k] = k == attempt % 6 ? 1.0 : 0.0;
+      }
+    }
+    std::copy(z, z + 18, basis);
+    if (settled) break;
+    std::copy(h, h + 6, previous_h);
+    previous_trace = h_trace;
+    previous_known = values_known;
+    if (values_known) std::copy(values, values + 3, previous);
+  }
+  if (!values_known) symmetric3_eigenvalues(previous_h, values);  // no convergence: the last Ritz values
+  for (int i = 0; i < 3; ++i) out[i] = std::sqrt(std::max(0.0, values[i]));
 }
 
 // Crossing of the two lines; false when they are parallel.
@@ -119,7 +308,8 @@ bool extract_lines(const CompactSceneTensor& tensor, const SceneTensorWindow& wi
 
   Eigen::Vector3d line_vectors[2];
   for (int n = 0; n < 2; ++n) {
-    const Eigen::Vector2d ab = std::sqrt(positive) * e_negative + (n == 0 ? 1.0 : -1.0) * std::sqrt(-negative) * e_positive;
+    const Eigen::Vector2d ab =
+        std::sqrt(positive) * e_negative + (n == 0 ? 1.0 : -1.0) * std::sqrt(-negative) * e_positive;
     const Eigen::Matrix2d member = ab(0) * p1 + ab(1) * p2;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> member_solver(member);
     const auto& values = member_solver.eigenvalues();
@@ -146,9 +336,8 @@ bool extract_lines(const CompactSceneTensor& tensor, const SceneTensorWindow& wi
 
 // Each line is refitted to the pixels near it whose
 // tensor is dominated by its own normal, farther than a few pixels from the crossing.
-bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& tensor,
-                  const SceneTensorWindow& window, cv::Point2d offset, int iterations,
-                  std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing) {
+bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& tensor, const SceneTensorWindow& window,
+                  cv::Point2d offset, int iterations, std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing) {
   if (!crossing_of(lines, crossing)) return false;
   const double reach = window.radius() + 4.0;  // pixels from the crossing
   const double band = 3.5;                     // pixels across the line
@@ -165,10 +354,25 @@ bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& t
       const SceneTensorLine& line = lines[std::size_t(n)];
       const cv::Vec2d along(-line.normal[1], line.normal[0]);
       double sum_w = 0, sx = 0, sy = 0, ta = 0, tb = 0, tc = 0;
-      const int x_min = std::max(0, int(std::floor(crossing.x - reach))), x_max = std::min(orientation_tensor.cols - 1, int(std::ceil(crossing.x + reach)));
-      const int y_min = std::max(0, int(std::floor(crossing.y - reach))), y_max = std::min(orientation_tensor.rows - 1, int(std::ceil(crossing.y + reach)));
-      for (int y = y_min; y <= y_max; ++y)
-        for (int x = x_min; x <= x_max; ++x) {
+      const int x_min = std::max(0, int(std::floor(crossing.x - reach))),
+                x_max = std::min(orientation_tensor.cols - 1, int(std::ceil(crossing.x + reach)));
+      const int y_min = std::max(0, int(std::floor(crossing.y - reach))),
+                y_max = std::min(orientation_tensor.rows - 1, int(std::ceil(crossing.y + reach)));
+      for (int y = y_min; y <= y_max; ++y) {
+        // Columns of this row that can be within the band (with a pixel of margin;
+        // the exact tests below decide): the same pixels as scanning the whole box.
+        double low = x_min, high = x_max;
+        const double rest = line.distance - line.normal[1] * y;
+        if (std::abs(line.normal[0]) > 1e-12) {
+          double a = (rest - band) / line.normal[0], b = (rest + band) / line.normal[0];
+          if (a > b) std::swap(a, b);
+          low = std::max(low, std::floor(a) - 1.0);
+          high = std::min(high, std::ceil(b) + 1.0);
+        } else if (std::abs(rest) > band + 1.0) {
+          continue;
+        }
+        if (low > high) continue;
+        for (int x = int(low); x <= int(high); ++x) {
           const cv::Vec2d q(x - crossing.x, y - crossing.y);
           const double s = along.dot(q);
           if (std::abs(s) < exclusion || std::abs(s) > reach) continue;
@@ -183,6 +387,7 @@ bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& t
           sx += energy * x, sy += energy * y;
           ta += t[0], tb += t[1], tc += t[2];
         }
+      }
       if (!(sum_w > 0.0)) return false;
       const double mx = sx / sum_w, my = sy / sum_w;
       // The normal from the summed tensors (a positional fit of the pixels would be
@@ -213,53 +418,124 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
                                                              SceneTensorMaps* maps) {
   if (!(params.threshold >= 0.0 && params.threshold < 1.0))
     throw std::invalid_argument("detect_scene_tensor_features: threshold must be in [0, 1)");
-  const SceneTensorMoments moments(tensor, params.window);
+  if (tensor.empty() || tensor.type() != CV_32FC3)
+    throw std::invalid_argument(
+        "detect_scene_tensor_features: the orientation tensor must be a non-empty CV_32FC3 image");
+  const SceneTensorMoments assembly(params.window);  // the table 2.2 terms
+  const std::vector<SceneTensorMoments::AssemblyTerm>& terms = assembly.terms();
   const int rows = tensor.rows, cols = tensor.cols;
-  constexpr int kCount = SceneTensorMoments::kCount;
+  std::array<cv::Mat, 3> planes;
+  cv::split(tensor, planes.data());
 
-  // Pass 1: |S22| everywhere (cheap); the eigen analysis only where it can matter.
-  cv::Mat norm(rows, cols, CV_32F);
-  std::vector<float> values(static_cast<std::size_t>(kCount));
-  auto gather = [&](int x, int y) {
-    for (int n = 0; n < kCount; ++n) values[std::size_t(n)] = moments.image(n).ptr<float>(y)[x];
-    return moments.compact_from(values.data());
-  };
-  double max_norm = 0.0;
-  for (int y = 0; y < rows; ++y)
-    for (int x = 0; x < cols; ++x) {
-      const double value = gather(x, y).norm();
-      norm.at<float>(y, x) = float(value);
-      max_norm = std::max(max_norm, value);
-    }
-
+  // The image is processed in strips of rows, each from its 37 moment images to its
+  // analysed pixels while the moments are in cache (the 37 full-size images would be
+  // 45 MB at 640x480, written and read twice, with a page fault every 4 kB).
+  constexpr int kStripRows = 32;
+  const int strips = (rows + kStripRows - 1) / kStripRows;
+  cv::Mat norm(rows, cols, CV_32F, cv::Scalar::all(0));
+  cv::Mat bound(rows, cols, CV_32F, cv::Scalar::all(0));
   cv::Mat rank(rows, cols, CV_32FC3, cv::Scalar::all(0));
   cv::Mat response(rows, cols, CV_32F, cv::Scalar::all(0));
-  cv::Mat analysed(rows, cols, CV_8U, cv::Scalar::all(0));
-  double max_response = 0.0;
-  // Any pixel has response <= norm, so pixels with norm below threshold * max response
-  // cannot pass the threshold: analyse the others, in two passes (the first bound
-  // uses max norm, the second the response found).
-  auto analyse = [&](double minimum_norm) {
-    for (int y = 0; y < rows; ++y)
-      for (int x = 0; x < cols; ++x) {
-        const float n = norm.at<float>(y, x);
-        if (analysed.at<uchar>(y, x) || n < minimum_norm || !(n > 0.0f)) continue;
-        analysed.at<uchar>(y, x) = 1;
-        const Eigen::Vector3d s = top_singular_values(gather(x, y));
-        const RankMeasure c = rank_measure(s(0), s(1), s(2));
-        rank.at<cv::Vec3f>(y, x) = cv::Vec3f(float(c.c1), float(c.c2), float(c.c3));
-        const double r = c.c2 * n;
-        response.at<float>(y, x) = float(r);
-        max_response = std::max(max_response, r);
-      }
+  // Running maxima over the strips done so far. Pixels whose bound is below
+  // threshold * (the largest response found so far) cannot pass threshold * (the
+  // image's largest response), which is at least as large: analysing the others gives
+  // the result of analysing every pixel. Per strip a first cut at threshold * (the
+  // largest bound so far) finds strong responses quickly, a second cut analyses the rest.
+  std::atomic<double> max_bound{0.0}, max_response{0.0};
+  // Pixels whose response may pass the final threshold keep their 37 moments, for
+  // the lines of the peaks.
+  struct Candidate {
+    int x, y;
+    std::array<float, SceneTensorMoments::kCount> moments;
   };
-  analyse(params.threshold * max_norm);
-  analyse(params.threshold * max_response);
+  std::vector<std::vector<Candidate>> strip_candidates(static_cast<std::size_t>(strips));
+  cv::parallel_for_(cv::Range(0, strips), [&](const cv::Range& range) {
+    SceneTensorMoments moments(params.window);
+    std::vector<uchar> analysed;
+    alignas(64) float block[36][kChunk];
+    const float* moment_rows[SceneTensorMoments::kCount];
+    double basis[18] = {};
+    for (int c = 0; c < 3; ++c) basis[c * 6 + c] = 1.0;
+    for (int strip = range.start; strip < range.end; ++strip) {
+      const int y_begin = strip * kStripRows, y_end = std::min(rows, y_begin + kStripRows);
+      moments.compute_rows(planes, cv::Range(y_begin, y_end));
+      auto rows_of = [&](int y) {
+        for (int n = 0; n < SceneTensorMoments::kCount; ++n) moment_rows[n] = moments.image(n).ptr<float>(y - y_begin);
+      };
+      // Pass 1: |S22| and an upper bound of the response (see norm_and_bound).
+      float strip_max_bound = 0.0f;
+      for (int y = y_begin; y < y_end; ++y) {
+        rows_of(y);
+        float* u = bound.ptr<float>(y);
+        norm_and_bound(terms, moment_rows, cols, norm.ptr<float>(y), u);
+        for (int x = 0; x < cols; ++x) strip_max_bound = std::max(strip_max_bound, u[x]);
+      }
+      atomic_max(max_bound, double(strip_max_bound));
+      analysed.assign(std::size_t((y_end - y_begin) * cols), 0);
+      auto analyse = [&](bool by_bound) {
+        for (int y = y_begin; y < y_end; ++y) {
+          const double minimum_bound = params.threshold * (by_bound ? max_bound.load() : max_response.load());
+          const float* n = norm.ptr<float>(y);
+          const float* u = bound.ptr<float>(y);
+          uchar* done = analysed.data() + std::size_t((y - y_begin) * cols);
+          bool any = false;
+          for (int x = 0; x < cols && !any; ++x) any = !done[x] && u[x] >= minimum_bound && u[x] > 0.0f;
+          if (!any) continue;
+          rows_of(y);
+          int assembled = -1;  // first pixel of the block in `block`
+          double row_max = 0.0;
+          for (int x = 0; x < cols; ++x) {
+            if (done[x] || u[x] < minimum_bound || !(u[x] > 0.0f)) continue;
+            done[x] = 1;
+            const int x0 = x - x % kChunk;
+            if (assembled != x0) {
+              assemble_block(terms, moment_rows, x0, std::min(kChunk, cols - x0), block);
+              assembled = x0;
+            }
+            double m[36];
+            for (int e = 0; e < 36; ++e) m[e] = block[e][x - x0];
+            double s[3];
+            top_singular_values(m, basis, s);
+            const RankMeasure c = rank_measure(s[0], s[1], s[2]);
+            rank.at<cv::Vec3f>(y, x) = cv::Vec3f(float(c.c1), float(c.c2), float(c.c3));
+            const float r = float(c.c2 * n[x]);
+            response.at<float>(y, x) = r;
+            row_max = std::max(row_max, double(r));
+            if (r >= params.threshold * std::max(row_max, max_response.load()) && r > 0.0f) {
+              Candidate candidate{x, y, {}};
+              for (int k = 0; k < SceneTensorMoments::kCount; ++k)
+                candidate.moments[std::size_t(k)] = moment_rows[k][x];
+              strip_candidates[std::size_t(strip)].push_back(candidate);
+            }
+          }
+          atomic_max(max_response, row_max);
+        }
+      };
+      analyse(true);
+      analyse(false);
+    }
+  });
+  if (!std::isfinite(max_bound.load()) || !cv::checkRange(norm))
+    throw std::invalid_argument("detect_scene_tensor_features: non-finite values (NaN or inf) in the image");
+  // Which pixels beyond those that matter were analysed depends on the order the
+  // strips ran in (threads): the maps keep only the pixels whose bound reaches the
+  // final cut, the same set whatever the order.
+  if (maps) {
+    const float cut = float(params.threshold * max_response.load());
+    for (int y = 0; y < rows; ++y) {
+      const float* u = bound.ptr<float>(y);
+      float* r = response.ptr<float>(y);
+      cv::Vec3f* c = rank.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < cols; ++x)
+        if (!(u[x] >= cut && u[x] > 0.0f)) r[x] = 0.0f, c[x] = cv::Vec3f(0.0f, 0.0f, 0.0f);
+    }
+  }
 
   SceneTensorFeatures candidates;
-  const double minimum_response = std::max(params.threshold * max_response, 1e-300);
-  for (int y = 0; y < rows; ++y)
-    for (int x = 0; x < cols; ++x) {
+  const double minimum_response = std::max(params.threshold * max_response.load(), 1e-300);
+  for (const std::vector<Candidate>& strip : strip_candidates)
+    for (const Candidate& candidate : strip) {
+      const int x = candidate.x, y = candidate.y;
       const float r = response.at<float>(y, x);
       if (r < minimum_response) continue;
       bool peak = true;
@@ -279,11 +555,10 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
       feature.norm = norm.at<float>(y, x);
       const cv::Vec3f c = rank.at<cv::Vec3f>(y, x);
       feature.rank = {c[0], c[1], c[2]};
-      const CompactSceneTensor s22 = gather(x, y);
+      const CompactSceneTensor s22 = assembly.compact_from(candidate.moments.data());
       if (!extract_lines(s22, params.window, cv::Point2d(x, y), feature.lines, feature.position)) continue;
-      if (params.refine_iterations > 0 &&
-          !refine_lines(tensor, s22, params.window, cv::Point2d(x, y), params.refine_iterations, feature.lines,
-                        feature.position))
+      if (params.refine_iterations > 0 && !refine_lines(tensor, s22, params.window, cv::Point2d(x, y),
+                                                        params.refine_iterations, feature.lines, feature.position))
         continue;
       const cv::Point2d shift = feature.position - cv::Point2d(x, y);
       if (std::hypot(shift.x, shift.y) > params.max_crossing_distance) continue;

@@ -43,6 +43,13 @@ class SceneTensorMoments {
   SceneTensorMoments() = default;
   // `orientation_tensor` is CV_32FC3 (a, b, c). 47 1D correlations.
   SceneTensorMoments(const cv::Mat& orientation_tensor, const SceneTensorWindow& window);
+  // No moments yet: fill them with compute_rows (a reusable buffer for row strips).
+  explicit SceneTensorMoments(const SceneTensorWindow& window);
+  // The moments of the image rows [rows.start, rows.end) only, from the tensor's three
+  // CV_32F planes (a, b, c) of the whole image: image row y of the moments is row
+  // y - rows.start here (the window still reaches the rows outside the strip). The
+  // buffers are reused between calls of equal size (no allocation per strip).
+  void compute_rows(const std::array<cv::Mat, 3>& planes, cv::Range rows);
 
   const SceneTensorWindow& window() const { return window_; }
   cv::Size size() const { return size_; }
@@ -63,12 +70,17 @@ class SceneTensorMoments {
     int row, column, moment;
     double coefficient;
   };
+  const std::vector<AssemblyTerm>& terms() const { return terms_; }
 
  private:
   SceneTensorWindow window_;
   std::vector<AssemblyTerm> terms_;
   cv::Size size_;
+  // The 37 images row-interleaved in one buffer (row y of image n at buffer row
+  // 37 y + n), so that one pixel row of all moments is contiguous in memory.
+  cv::Mat storage_;
   std::array<cv::Mat, kCount> images_;
+  std::array<cv::Mat, 3> first_pass_;  // per channel, reused
   int correlations_ = 0;
 };
 
@@ -88,22 +100,22 @@ RankMeasure rank_measure(double s1, double s2, double s3);
 
 // One line segment of a second-level feature (seed 2.1.5), absolute image coordinates.
 struct SceneTensorLine {
-  cv::Vec2d normal;        // unit normal n; points x on the line satisfy n . x = distance
-  double distance = 0.0;   // pixels
-  cv::Vec2d direction;     // unit vector along the line, from the crossing toward the segment
-  cv::Point2d centre;      // centre of gravity m of the segment (eq. 2.7)
-  cv::Matx22d covariance;  // covariance C of the segment (eq. 2.7), pixels^2
-  double weight = 0.0;     // k of eq. 2.7 (gradient energy of the segment in the window)
+  cv::Vec2d normal;                // unit normal n; points x on the line satisfy n . x = distance
+  double distance = 0.0;           // pixels
+  cv::Vec2d direction;             // unit vector along the line, from the crossing toward the segment
+  cv::Point2d centre;              // centre of gravity m of the segment (eq. 2.7)
+  cv::Matx22d covariance;          // covariance C of the segment (eq. 2.7), pixels^2
+  double weight = 0.0;             // k of eq. 2.7 (gradient energy of the segment in the window)
   double direction_angle() const;  // atan2 of `direction`, radians (image axes: x right, y down)
 };
 
 // A second-level feature: two line segments and their crossing (seed 2.1.4).
 struct SceneTensorFeature {
-  cv::Point2d position;    // crossing of the two lines: the sub-pixel feature position
-  cv::Point peak;          // pixel of the response peak (c2 times tensor norm)
-  double response = 0.0;   // c2 * |S22|
+  cv::Point2d position;   // crossing of the two lines: the sub-pixel feature position
+  cv::Point peak;         // pixel of the response peak (c2 times tensor norm)
+  double response = 0.0;  // c2 * |S22|
   RankMeasure rank;
-  double norm = 0.0;       // Frobenius norm of S22 at the peak
+  double norm = 0.0;  // Frobenius norm of S22 at the peak
   std::array<SceneTensorLine, 2> lines;
   double opening_angle() const;  // angle between the two segment directions, [0, pi]
 };
@@ -116,12 +128,12 @@ struct SceneTensorParams {
   // integrates already (and an extra blur mixes the orientations of the two lines
   // near a corner: at 30 degrees it loses the feature).
   OrientationTensorParams orientation{1.0, 0.0};
-  SceneTensorWindow window;             // sigma 2, x0 = 1, l0 = 50 (seed 4.2.1)
-  double threshold = 0.05;              // keep peaks with response >= threshold * max response
-  double max_crossing_distance = 8.0;   // pixels from the peak; farther: lines do not meet here
-  double min_line_angle = 0.25;         // radians between the lines; below: parallel, rejected
-  double min_separation = 1.5;          // pixels; weaker features with a closer crossing are merged
-  int max_features = 0;                 // strongest first; 0: all
+  SceneTensorWindow window;            // sigma 2, x0 = 1, l0 = 50 (seed 4.2.1)
+  double threshold = 0.05;             // keep peaks with response >= threshold * max response
+  double max_crossing_distance = 8.0;  // pixels from the peak; farther: lines do not meet here
+  double min_line_angle = 0.25;        // radians between the lines; below: parallel, rejected
+  double min_separation = 1.5;         // pixels; weaker features with a closer crossing are merged
+  int max_features = 0;                // strongest first; 0: all
   // Refit each line to the orientation tensor along its segment, leaving out the
   // blurred neighbourhood of the crossing (an addition to the seed's method: the
   // window around a corner mixes orientations there and biases the S22 lines by
@@ -160,9 +172,8 @@ bool extract_lines(const CompactSceneTensor& tensor, const SceneTensorWindow& wi
 // Refits the two lines to the orientation tensor (see refine_iterations) and updates
 // the crossing, centres, covariances and directions from `tensor` (S22 at `offset`).
 // False when a line loses its support.
-bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& tensor,
-                  const SceneTensorWindow& window, cv::Point2d offset, int iterations,
-                  std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing);
+bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& tensor, const SceneTensorWindow& window,
+                  cv::Point2d offset, int iterations, std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing);
 
 }  // namespace visatec::features
 
