@@ -82,6 +82,11 @@ struct RuntimeNode {
   const NodeDefinition* definition = nullptr;
   const NodeSpec* spec = nullptr;
   int index = 0;
+  // Copied out of the spec so the per-tick path touches one object.
+  std::size_t input_count = 0;
+  std::size_t output_count = 0;
+  std::size_t primary_input_count = 0;
+  std::vector<char> required;  // per input: not optional
   std::unique_ptr<Node> instance;
   std::vector<std::vector<Consumer>> consumers;  // per output port
   std::vector<bool> connected;                    // per input port
@@ -146,6 +151,9 @@ class GraphRun {
       n->index = int(nodes_.size());
       n->consumers.resize(def.spec->outputs().size());
       n->connected.assign(def.spec->inputs().size(), false);
+      n->input_count = def.spec->inputs().size();
+      n->output_count = def.spec->outputs().size();
+      for (const auto& in : def.spec->inputs()) n->required.push_back(in.optional ? 0 : 1);
       n->serial = !def.spec->is_concurrent();
       nodes_.push_back(std::move(n));
     }
@@ -184,6 +192,7 @@ class GraphRun {
         for (const Consumer& c : consumers)
           if (n->primary < 0 && !c.feedback && nodes_[c.node]->direct) {
             n->primary = c.node;
+            n->primary_input_count = nodes_[c.node]->input_count;
             n->primary_port = c.port;
           }
   }
@@ -271,7 +280,7 @@ class GraphRun {
   // A value (or the tick trigger, port -1) reaches node `to` for `tick`.
   void arrive(int to, std::int64_t tick, int port, Value value) {
     RuntimeNode& n = *nodes_[to];
-    const std::size_t inputs = n.spec->inputs().size();
+    const std::size_t inputs = n.input_count;
     if (n.direct) {
       Job job{tick, ValueArray(inputs)};
       if (port >= 0) job.inputs[port] = std::move(value);
@@ -301,7 +310,7 @@ class GraphRun {
   }
 
   Job process(RuntimeNode& n, const Job& job) {
-    const std::size_t outputs = n.spec->outputs().size();
+    const std::size_t outputs = n.output_count;
     OutputBuffer out(outputs);
     // Ticks after the last one are skipped, but not a node's earlier ticks:
     // a concurrent node may see tick 5 (and stop) before ticks 3 and 4.
@@ -328,7 +337,7 @@ class GraphRun {
       }
     }
     Job next;
-    if (n.primary >= 0) next = Job{job.tick, ValueArray(nodes_[n.primary]->spec->inputs().size())};
+    if (n.primary >= 0) next = Job{job.tick, ValueArray(n.primary_input_count)};
     for (std::size_t o = 0; o < outputs; ++o) {
       for (const Consumer& c : n.consumers[o]) {
         if (c.node == n.primary && c.port == n.primary_port && !c.feedback) next.inputs[c.port] = out[o];
@@ -340,9 +349,8 @@ class GraphRun {
   }
 
   bool has_required(const RuntimeNode& n, const Job& job) const {
-    const auto& inputs = n.spec->inputs();
-    for (std::size_t i = 0; i < inputs.size(); ++i)
-      if (!inputs[i].optional && job.inputs[i].empty()) return false;
+    for (std::size_t i = 0; i < n.input_count; ++i)
+      if (n.required[i] && job.inputs[i].empty()) return false;
     return true;
   }
 

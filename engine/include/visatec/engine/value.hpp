@@ -45,7 +45,8 @@ class Value {
   template <class T>
   bool holds() const {
     // Compared by name, not typeid, so values cross plugin boundaries safely.
-    return type_ && std::strcmp(type_, TypeName<T>::value) == 0;
+    // The same string literal is usually the same pointer: compare that first.
+    return type_ && (type_ == TypeName<T>::value || std::strcmp(type_, TypeName<T>::value) == 0);
   }
 
   template <class T>
