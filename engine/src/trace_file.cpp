@@ -38,6 +38,10 @@ void write_trace(const Trace& trace, const std::filesystem::path& file) {
               {"visatec", {{"graph", trace.graph_name}, {"nodes", trace.nodes}, {"edges", edges},
                            {"wall_us", trace.wall_us}}}};
   const auto temporary = file.string() + ".partial";
+  if (file.has_parent_path()) {
+    std::error_code ec;  // `--trace out/run/trace.json` should not need a mkdir first
+    std::filesystem::create_directories(file.parent_path(), ec);
+  }
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(file.string() + ": cannot write the trace file");

@@ -286,7 +286,9 @@ nodes:
   b: {type: test.Spin, params: {milliseconds: 0.2}, inputs: {value: count.value}}
   record: {type: test.Record, inputs: {value: a.value}}
 )");
-  const auto file = std::filesystem::temp_directory_path() / "visatec_test_trace.json";
+  std::filesystem::remove_all(std::filesystem::temp_directory_path() / "visatec_trace_dir");
+  // The folder does not exist yet: writing the trace creates it.
+  const auto file = std::filesystem::temp_directory_path() / "visatec_trace_dir" / "trace.json";
   RunOptions options;
   options.threads = 2;
   options.trace_file = file;
