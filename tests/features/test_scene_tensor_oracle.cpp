@@ -114,3 +114,39 @@ TEST_CASE("moments of a row strip equal those rows of the whole image's moments"
   }
   CHECK_THROWS_WITH(strip.compute_rows(planes, cv::Range(30, 40)), Catch::Contains("row range"));
 }
+
+TEST_CASE("moments on a grid of step 2 or 3 and in small tiles equal the whole image's moments at those pixels") {
+  cv::Mat image = scenes::render({41, 37}, 0.3, {{{{5.2, 4.1}, {33.7, 9.3}, {21.4, 30.8}}, 0.9}}, 4);
+  const cv::Mat tensor = orientation_tensor(image, {1.0, 0.0});
+  const SceneTensorMoments whole(tensor, SceneTensorWindow{});
+  std::array<cv::Mat, 3> planes;
+  cv::split(tensor, planes.data());
+  SceneTensorMoments grid(SceneTensorWindow{});
+  struct Case {
+    cv::Rect region;
+    int step;
+    cv::Size size;
+  };
+  // The whole image (odd sizes), a strip, tiles at the corners and inside, one pixel.
+  for (const Case& c : {Case{{0, 0, 41, 37}, 2, {21, 19}}, Case{{0, 8, 41, 10}, 2, {21, 5}},
+                        Case{{3, 5, 20, 17}, 3, {7, 6}}, Case{{0, 0, 3, 3}, 1, {3, 3}},
+                        Case{{38, 34, 3, 3}, 1, {3, 3}}, Case{{17, 12, 3, 3}, 1, {3, 3}}, Case{{40, 0, 1, 1}, 2, {1, 1}}}) {
+    grid.compute(planes, c.region, c.step);
+    REQUIRE(grid.size() == c.size);
+    CHECK(grid.origin() == c.region.tl());
+    CHECK(grid.step() == c.step);
+    for (int n = 0; n < SceneTensorMoments::kCount; ++n) {
+      const double scale = std::max(cv::norm(whole.image(n), cv::NORM_INF), 1e-12);
+      double worst = 0.0;
+      for (int j = 0; j < c.size.height; ++j)
+        for (int i = 0; i < c.size.width; ++i) {
+          const cv::Point pixel = c.region.tl() + c.step * cv::Point(i, j);
+          worst = std::max(worst, double(std::abs(grid.image(n).at<float>(j, i) - whole.image(n).at<float>(pixel))));
+        }
+      INFO("region " << c.region << " step " << c.step << " moment " << n);
+      CHECK(worst <= 1e-6 * scale);
+    }
+  }
+  CHECK_THROWS_WITH(grid.compute(planes, cv::Rect(30, 30, 20, 5), 2), Catch::Contains("region outside the image"));
+  CHECK_THROWS_WITH(grid.compute(planes, cv::Rect(0, 0, 5, 5), 0), Catch::Contains("grid step"));
+}

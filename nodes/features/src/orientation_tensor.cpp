@@ -19,7 +19,10 @@ cv::Mat gaussian_kernel(double sigma, int radius) {
   return kernel;
 }
 
-cv::Mat grey_float_image(const cv::Mat& image) {
+namespace {
+
+// grey_float_image into `out` (reused when of the right size and type).
+void grey_float_into(const cv::Mat& image, cv::Mat& out) {
   if (image.empty()) throw std::invalid_argument("grey_float_image: empty image");
   cv::Mat grey;
   if (image.channels() == 3)
@@ -34,15 +37,27 @@ cv::Mat grey_float_image(const cv::Mat& image) {
   double scale = 1.0;
   if (grey.depth() == CV_8U) scale = 1.0 / 255.0;
   if (grey.depth() == CV_16U) scale = 1.0 / 65535.0;
-  cv::Mat out;
   grey.convertTo(out, CV_32F, scale);
+}
+
+}  // namespace
+
+cv::Mat grey_float_image(const cv::Mat& image) {
+  cv::Mat out;
+  grey_float_into(image, out);
   return out;
 }
 
-cv::Mat orientation_tensor(const cv::Mat& image, const OrientationTensorParams& params) {
+void orientation_tensor_planes(const cv::Mat& image, const OrientationTensorParams& params,
+                               OrientationTensorPlanes& planes) {
   if (!(params.sigma_derivative > 0.0) || !(params.sigma_integration >= 0.0))
     throw std::invalid_argument("orientation_tensor: sigma_derivative must be positive, sigma_integration >= 0");
-  const cv::Mat grey = grey_float_image(image);
+  // A float grey image is used as it is; other images are converted into the reused buffer.
+  const bool float_grey = !image.empty() && image.channels() == 1 && image.depth() == CV_32F;
+  if (float_grey)
+    planes.grey = image;
+  else
+    grey_float_into(image, planes.grey);
 
   // Derivative of Gaussian as a correlation kernel: k(x) = x g(x), scaled so that
   // a unit ramp gives derivative one.
@@ -54,20 +69,25 @@ cv::Mat orientation_tensor(const cv::Mat& image, const OrientationTensorParams& 
   for (int i = -radius; i <= radius; ++i)
     derivative.at<float>(i + radius) = float(i * smooth.at<float>(i + radius) / moment);
 
-  cv::Mat ix, iy;
-  cv::sepFilter2D(grey, ix, CV_32F, derivative, smooth, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT_101);
-  cv::sepFilter2D(grey, iy, CV_32F, smooth, derivative, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT_101);
+  cv::sepFilter2D(planes.grey, planes.ix, CV_32F, derivative, smooth, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT_101);
+  cv::sepFilter2D(planes.grey, planes.iy, CV_32F, smooth, derivative, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT_101);
+  if (float_grey) planes.grey = cv::Mat();  // do not hold on to the caller's image
 
-  cv::Mat products[3];
-  cv::multiply(ix, ix, products[0]);
-  cv::multiply(ix, iy, products[1]);
-  cv::multiply(iy, iy, products[2]);
-  cv::Mat tensor;
-  cv::merge(products, 3, tensor);
-  if (params.sigma_integration == 0.0) return tensor;  // the S22 window integrates anyway
+  cv::multiply(planes.ix, planes.ix, planes.abc[0]);
+  cv::multiply(planes.ix, planes.iy, planes.abc[1]);
+  cv::multiply(planes.iy, planes.iy, planes.abc[2]);
+  if (params.sigma_integration == 0.0) return;  // the S22 window integrates anyway
   const int integration_radius = gaussian_radius(params.sigma_integration);
   const cv::Mat window = gaussian_kernel(params.sigma_integration, integration_radius);
-  cv::sepFilter2D(tensor, tensor, CV_32F, window, window, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT_101);
+  for (cv::Mat& plane : planes.abc)
+    cv::sepFilter2D(plane, plane, CV_32F, window, window, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT_101);
+}
+
+cv::Mat orientation_tensor(const cv::Mat& image, const OrientationTensorParams& params) {
+  OrientationTensorPlanes planes;
+  orientation_tensor_planes(image, params, planes);
+  cv::Mat tensor;
+  cv::merge(planes.abc.data(), 3, tensor);
   return tensor;
 }
 

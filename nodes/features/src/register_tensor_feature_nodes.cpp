@@ -1,4 +1,7 @@
 // Node adapters for the tensor features: thin wrappers over visatec::features.
+#include <memory>
+#include <mutex>
+#include <vector>
 #include <string>
 
 #include <spdlog/spdlog.h>
@@ -76,6 +79,10 @@ class SceneTensorNode : public Node {
         .range(0, 1e7)
         .param("refine_iterations", 3, "line refits to the orientation tensor; 0: S22 lines as they are")
         .range(0, 20)
+        .param("grid_step", 2,
+               "pixels between S22 evaluations of the detection pass; peaks are then climbed at full "
+               "resolution (1: every pixel, about 1.6x slower)")
+        .range(1, 4)
         .concurrent();
   }
   void open(const OpenContext& context) override {
@@ -90,10 +97,27 @@ class SceneTensorNode : public Node {
     params_.min_separation = p.get_float("min_separation");
     params_.max_features = int(p.get_int("max_features"));
     params_.refine_iterations = int(p.get_int("refine_iterations"));
+    params_.grid_step = int(p.get_int("grid_step"));
+    SceneTensorDetector check(params_);  // bad combinations fail at open
   }
   void process(ProcessContext& context) override {
+    // One detector per call running at once (the node is concurrent), each keeping
+    // its work buffers between frames.
+    std::unique_ptr<SceneTensorDetector> detector;
+    {
+      const std::lock_guard<std::mutex> lock(detectors_mutex_);
+      if (!detectors_.empty()) {
+        detector = std::move(detectors_.back());
+        detectors_.pop_back();
+      }
+    }
+    if (!detector) detector = std::make_unique<SceneTensorDetector>(params_);
     SceneTensorMaps maps;
-    SceneTensorFeatures features = detect_scene_tensor_features(context.input<cv::Mat>("image"), params_, &maps);
+    SceneTensorFeatures features = detector->detect(context.input<cv::Mat>("image"), &maps);
+    {
+      const std::lock_guard<std::mutex> lock(detectors_mutex_);
+      detectors_.push_back(std::move(detector));
+    }
     context.output("keypoints", to_keypoints(features));
     context.output("features", std::move(features));
     context.output("response", maps.response);
@@ -102,6 +126,8 @@ class SceneTensorNode : public Node {
 
  private:
   SceneTensorParams params_;
+  std::mutex detectors_mutex_;
+  std::vector<std::unique_ptr<SceneTensorDetector>> detectors_;
 };
 
 class TensorDoubletsNode : public Node {

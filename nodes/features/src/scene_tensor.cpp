@@ -83,7 +83,7 @@ std::vector<SceneTensorMoments::AssemblyTerm> assembly_terms(double x0, double l
 // g(k) k^p even or odd, so out_n = w_n(0) in(x) + sum_{k>0} w_n(k) (in(x+k) +- in(x-k)).
 // The sums and differences are shared by all outputs. `taps[k + radius]` points at
 // in(x + k) for x = 0 (a shifted row for a horizontal pass, a neighbouring row for a
-// vertical one); `weights[n]` holds w_n(0..radius). `scratch` has 2 radius kBlock floats.
+// vertical one); `weights[n]` holds w_n(0..radius). `scratch` has (2 radius + 1) kBlock floats.
 struct FoldedKernel {
   std::vector<float> half;  // w(0), ..., w(radius)
   bool odd = false;
@@ -94,6 +94,34 @@ constexpr int kLaneGroups = kBlock / 8;
 // Eight floats at any float-aligned address (GCC vector extension, an unaligned load or store).
 using UnalignedLanes = float __attribute__((vector_size(32), aligned(4)));
 
+// The outputs of one block of 8 Groups samples, from its centre samples and folded
+// sums and differences (rows of kBlock floats): Groups accumulators of eight lanes,
+// kept in registers over the taps. Only `width` outputs are stored.
+template <int Groups>
+[[gnu::always_inline]] inline void accumulate_block(const float* centre, const float* sums, const float* differences,
+                                                    int radius, const FoldedKernel* const* kernels, float* const* out,
+                                                    int outputs, int x0, int width) {
+  for (int n = 0; n < outputs; ++n) {
+    const FoldedKernel& kernel = *kernels[n];
+    const float* folded = kernel.odd ? differences : sums;
+    Lanes acc[Groups];
+    for (int v = 0; v < Groups; ++v) acc[v] = kernel.half[0] * *reinterpret_cast<const UnalignedLanes*>(centre + 8 * v);
+    for (int k = 1; k <= radius; ++k) {
+      const float w = kernel.half[std::size_t(k)];
+      const float* f = folded + (k - 1) * kBlock;
+      for (int v = 0; v < Groups; ++v) acc[v] += w * *reinterpret_cast<const UnalignedLanes*>(f + 8 * v);
+    }
+    float* __restrict o = out[n] + x0;
+    if (width == 8 * Groups) {
+      for (int v = 0; v < Groups; ++v) *reinterpret_cast<UnalignedLanes*>(o + 8 * v) = acc[v];
+    } else {
+      alignas(32) float lanes[8 * Groups];
+      for (int v = 0; v < Groups; ++v) *reinterpret_cast<Lanes*>(lanes + 8 * v) = acc[v];
+      std::copy(lanes, lanes + width, o);
+    }
+  }
+}
+
 __attribute__((target_clones("arch=x86-64-v3", "default"))) void correlate_folded(const float* const* taps, int radius,
                                                                                   int count,
                                                                                   const FoldedKernel* const* kernels,
@@ -101,8 +129,12 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void correlate_folde
                                                                                   float* scratch) {
   float* sums = scratch;  // [radius][kBlock]
   float* differences = scratch + radius * kBlock;
+  float* padded_centre = scratch + 2 * radius * kBlock;
   for (int x0 = 0; x0 < count; x0 += kBlock) {
     const int width = std::min(kBlock, count - x0);
+    // Lane groups that hold outputs; a partial block (the row's end, or a short row
+    // of a tile) is zero-padded to whole groups, reading no further than its inputs.
+    const int groups = (width + 7) / 8;
     for (int k = 1; k <= radius; ++k) {
       const float* __restrict plus = taps[radius + k] + x0;
       const float* __restrict minus = taps[radius - k] + x0;
@@ -112,31 +144,87 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void correlate_folde
         s[x] = plus[x] + minus[x];
         d[x] = plus[x] - minus[x];
       }
+      for (int x = width; x < 8 * groups; ++x) s[x] = d[x] = 0.0f;
     }
-    const float* __restrict centre = taps[radius] + x0;
-    for (int n = 0; n < outputs; ++n) {
-      const FoldedKernel& kernel = *kernels[n];
-      const float* folded = kernel.odd ? differences : sums;
-      float* __restrict o = out[n] + x0;
-      if (width == kBlock) {
-        // Eight accumulators of eight lanes, kept in registers over the taps.
-        Lanes acc[kLaneGroups];
-        for (int v = 0; v < kLaneGroups; ++v)
-          acc[v] = kernel.half[0] * *reinterpret_cast<const UnalignedLanes*>(centre + 8 * v);
-        for (int k = 1; k <= radius; ++k) {
-          const float w = kernel.half[std::size_t(k)];
-          const float* f = folded + (k - 1) * kBlock;
-          for (int v = 0; v < kLaneGroups; ++v) acc[v] += w * *reinterpret_cast<const UnalignedLanes*>(f + 8 * v);
-        }
-        for (int v = 0; v < kLaneGroups; ++v) *reinterpret_cast<UnalignedLanes*>(o + 8 * v) = acc[v];
-      } else {
-        for (int x = 0; x < width; ++x) {
-          float sum = kernel.half[0] * centre[x];
-          for (int k = 1; k <= radius; ++k) sum += kernel.half[std::size_t(k)] * folded[(k - 1) * kBlock + x];
-          o[x] = sum;
-        }
+    const float* centre = taps[radius] + x0;
+    if (width < 8 * groups) {
+      std::copy(centre, centre + width, padded_centre);
+      std::fill(padded_centre + width, padded_centre + 8 * groups, 0.0f);
+      centre = padded_centre;
+    }
+    switch (groups) {
+      case 1: accumulate_block<1>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
+      case 2: accumulate_block<2>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
+      case 3: accumulate_block<3>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
+      case 4: accumulate_block<4>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
+      case 5: accumulate_block<5>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
+      case 6: accumulate_block<6>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
+      case 7: accumulate_block<7>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
+      default: accumulate_block<kLaneGroups>(centre, sums, differences, radius, kernels, out, outputs, x0, width);
+    }
+  }
+}
+
+// Small regions (the peak climbs' 3x3 tiles): rows of a few pixels make the
+// row-wise passes above latency-bound, so a tile is computed by vertical passes
+// vectorised along the columns of its zero-padded patch (all its columns in at most
+// kTileGroups lane groups), then per moment and pixel one dot product along the row.
+constexpr int kTileGroups = 4;
+constexpr int kTileLanes = 8 * kTileGroups;
+constexpr int kTilePowers = 5;  // x2 powers 0..4
+
+struct TileChannel {
+  std::vector<int> powers_j;  // the x2 powers of the channel's moments
+  struct Moment {
+    int index, i, power_slot;  // moment image, x1 power, slot of its x2 power in powers_j
+  };
+  std::vector<Moment> moments;
+};
+
+// `patch` holds rows (height + 2 radius) of kTileLanes floats, column c = image column
+// x_first - radius + c; `vertical[p][v]` the weights g(v) v^p at v + radius;
+// `horizontal[i][q]` the row weights of output column q (g(u) u^i at column q + radius + u).
+template <int Groups>
+[[gnu::always_inline]] inline void tile_channel(const float* patch, int height, int width, int radius,
+                                                const TileChannel& channel, const float (*vertical)[kTileLanes],
+                                                const float (*const*horizontal)[kTileLanes],
+                                                const std::array<cv::Mat, 37>& images) {
+  const int powers = int(channel.powers_j.size());
+  for (int r = 0; r < height; ++r) {
+    Lanes acc[kTilePowers][Groups];
+    for (int p = 0; p < kTilePowers; ++p)
+      for (int v = 0; v < Groups; ++v) acc[p][v] = Lanes{};
+    for (int k = 0; k <= 2 * radius; ++k) {
+      const float* row = patch + (r + k) * kTileLanes;
+      Lanes samples[Groups];
+      for (int v = 0; v < Groups; ++v) samples[v] = *reinterpret_cast<const UnalignedLanes*>(row + 8 * v);
+      for (int p = 0; p < kTilePowers; ++p) {
+        if (p >= powers) break;
+        const float w = vertical[channel.powers_j[std::size_t(p)]][k];
+        for (int v = 0; v < Groups; ++v) acc[p][v] += w * samples[v];
       }
     }
+    for (const TileChannel::Moment& moment : channel.moments) {
+      float* out = const_cast<float*>(images[std::size_t(moment.index)].ptr<float>(r));
+      for (int q = 0; q < width; ++q) {
+        const float(&weights)[kTileLanes] = horizontal[moment.i][q];
+        Lanes sum = acc[moment.power_slot][0] * *reinterpret_cast<const UnalignedLanes*>(weights);
+        for (int v = 1; v < Groups; ++v) sum += acc[moment.power_slot][v] * *reinterpret_cast<const UnalignedLanes*>(weights + 8 * v);
+        out[q] = ((sum[0] + sum[4]) + (sum[1] + sum[5])) + ((sum[2] + sum[6]) + (sum[3] + sum[7]));
+      }
+    }
+  }
+}
+
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void compute_tile_channel(
+    const float* patch, int height, int width, int radius, const TileChannel& channel,
+    const float (*vertical)[kTileLanes], const float (*const*horizontal)[kTileLanes],
+    const std::array<cv::Mat, 37>& images) {
+  switch ((width + 2 * radius + 7) / 8) {
+    case 1: tile_channel<1>(patch, height, width, radius, channel, vertical, horizontal, images); break;
+    case 2: tile_channel<2>(patch, height, width, radius, channel, vertical, horizontal, images); break;
+    case 3: tile_channel<3>(patch, height, width, radius, channel, vertical, horizontal, images); break;
+    default: tile_channel<kTileGroups>(patch, height, width, radius, channel, vertical, horizontal, images);
   }
 }
 
@@ -151,6 +239,25 @@ FoldedKernel folded_kernel(const cv::Mat& gauss, int power) {
 
 }  // namespace
 
+// Per channel, the first pass runs along the axis whose powers are fewer, and its
+// results are shared by the second pass: a and b first vertically, c first
+// horizontally, 15 + 17 + 15 = 47 correlations (fig. 2.4).
+struct SceneTensorMoments::ChannelPlan {
+  bool vertical_first = true;
+  std::vector<FoldedKernel> first_kernels;
+  std::vector<const FoldedKernel*> first_pointers;
+  // Per first-pass kernel: the moments it feeds, and their second-pass kernels.
+  std::vector<std::vector<int>> groups;
+  std::vector<std::vector<FoldedKernel>> second_kernels;
+  std::vector<std::vector<const FoldedKernel*>> second_pointers;
+  TileChannel tile;  // the same moments for compute_tile
+  // Buffers reused between calls.
+  cv::Mat first_pass;
+  std::vector<float> scratch, zero, padded, phases;
+  std::vector<const float*> taps;
+  std::vector<float*> outputs;
+};
+
 int SceneTensorWindow::radius() const { return gaussian_radius(sigma, 4.0); }
 
 int SceneTensorMoments::index(int channel, int i, int j) {
@@ -159,6 +266,11 @@ int SceneTensorMoments::index(int channel, int i, int j) {
   const auto it = std::lower_bound(keys.begin(), keys.end(), key);
   return it != keys.end() && *it == key ? int(it - keys.begin()) : -1;
 }
+
+SceneTensorMoments::SceneTensorMoments() = default;
+SceneTensorMoments::~SceneTensorMoments() = default;
+SceneTensorMoments::SceneTensorMoments(SceneTensorMoments&&) noexcept = default;
+SceneTensorMoments& SceneTensorMoments::operator=(SceneTensorMoments&&) noexcept = default;
 
 SceneTensorMoments::SceneTensorMoments(const SceneTensorWindow& window)
     : window_(window), terms_(assembly_terms(window.x0, window.l0)) {
@@ -175,14 +287,107 @@ SceneTensorMoments::SceneTensorMoments(const cv::Mat& orientation_tensor, const 
   compute_rows(planes, cv::Range(0, orientation_tensor.rows));
 }
 
+void SceneTensorMoments::compute_tile(const std::array<cv::Mat, 3>& planes, cv::Rect region) {
+  const int radius = window_.radius();
+  const int image_rows = planes[0].rows, image_cols = planes[0].cols;
+  const int patch_rows = region.height + 2 * radius;
+  tile_patch_.resize(std::size_t(patch_rows * kTileLanes));
+  const int column_begin = std::max(0, region.x - radius);
+  const int column_end = std::min(image_cols, region.x + region.width + radius);
+  const auto* vertical = reinterpret_cast<const float(*)[kTileLanes]>(tile_vertical_.data());
+  const float(*horizontal[kTilePowers])[kTileLanes];
+  for (int p = 0; p < kTilePowers; ++p)
+    horizontal[p] = reinterpret_cast<const float(*)[kTileLanes]>(tile_horizontal_.data() + p * kTileLanes * kTileLanes);
+  for (int channel = 0; channel < 3; ++channel) {
+    // The zero-padded patch: zero outside the image.
+    std::fill(tile_patch_.begin(), tile_patch_.end(), 0.0f);
+    for (int r = 0; r < patch_rows; ++r) {
+      const int y = region.y - radius + r;
+      if (y < 0 || y >= image_rows) continue;
+      const float* source = planes[std::size_t(channel)].ptr<float>(y);
+      std::copy(source + column_begin, source + column_end,
+                tile_patch_.data() + r * kTileLanes + column_begin - (region.x - radius));
+    }
+    compute_tile_channel(tile_patch_.data(), region.height, region.width, radius,
+                         plans_[std::size_t(channel)]->tile, vertical, horizontal, images_);
+  }
+  // Per channel one vertical pass per x2 power (3 + 4 + 5), then one row pass per moment.
+  correlations_ = 12 + kCount;
+}
+
 void SceneTensorMoments::compute_rows(const std::array<cv::Mat, 3>& planes, cv::Range rows) {
+  if (planes[0].empty()) throw std::invalid_argument("SceneTensorMoments: the tensor planes must be non-empty CV_32F images of one size");
+  if (rows.start < 0 || rows.end > planes[0].rows || rows.start >= rows.end)
+    throw std::invalid_argument("SceneTensorMoments: row range outside the image");
+  compute(planes, cv::Rect(0, rows.start, planes[0].cols, rows.size()), 1);
+}
+
+void SceneTensorMoments::plan() {
+  const int radius = window_.radius();
+  const cv::Mat gauss = gaussian_kernel(window_.sigma, radius);
+  const auto& keys = moment_keys();
+  plans_.clear();
+  // Tile weights: vertical g(v) v^p, and per output column q the row weights.
+  tile_vertical_.assign(std::size_t(kTilePowers * kTileLanes), 0.0f);
+  tile_horizontal_.assign(std::size_t(kTilePowers * kTileLanes * kTileLanes), 0.0f);
+  for (int p = 0; p < kTilePowers; ++p)
+    for (int v = -radius; v <= radius && 2 * radius < kTileLanes; ++v) {
+      const float w = float(gauss.at<float>(v + radius) * std::pow(double(v), p));
+      tile_vertical_[std::size_t(p * kTileLanes + v + radius)] = w;
+      for (int q = 0; q + 2 * radius < kTileLanes; ++q)
+        tile_horizontal_[std::size_t((p * kTileLanes + q) * kTileLanes + q + radius + v)] = w;
+    }
+  for (int channel = 0; channel < 3; ++channel) {
+    auto plan = std::make_unique<ChannelPlan>();
+    std::set<int> powers_i, powers_j;
+    for (const MomentKey& key : keys)
+      if (key.channel == channel) {
+        powers_i.insert(key.i);
+        powers_j.insert(key.j);
+      }
+    plan->vertical_first = powers_j.size() <= powers_i.size();
+    for (const int power : plan->vertical_first ? powers_j : powers_i) {
+      plan->first_kernels.push_back(folded_kernel(gauss, power));
+      plan->groups.emplace_back();
+      plan->second_kernels.emplace_back();
+      for (std::size_t n = 0; n < keys.size(); ++n)
+        if (keys[n].channel == channel && (plan->vertical_first ? keys[n].j : keys[n].i) == power) {
+          plan->groups.back().push_back(int(n));
+          plan->second_kernels.back().push_back(folded_kernel(gauss, plan->vertical_first ? keys[n].i : keys[n].j));
+        }
+    }
+    for (const FoldedKernel& k : plan->first_kernels) plan->first_pointers.push_back(&k);
+    for (const auto& group : plan->second_kernels) {
+      plan->second_pointers.emplace_back();
+      for (const FoldedKernel& k : group) plan->second_pointers.back().push_back(&k);
+    }
+    for (int j = 0; j < kTilePowers; ++j)
+      for (std::size_t n = 0; n < keys.size(); ++n)
+        if (keys[n].channel == channel && keys[n].j == j) {
+          plan->tile.powers_j.push_back(j);
+          break;
+        }
+    for (std::size_t n = 0; n < keys.size(); ++n)
+      if (keys[n].channel == channel) {
+        const auto slot = std::find(plan->tile.powers_j.begin(), plan->tile.powers_j.end(), keys[n].j);
+        plan->tile.moments.push_back({int(n), keys[n].i, int(slot - plan->tile.powers_j.begin())});
+      }
+    plan->scratch.assign(std::size_t((2 * radius + 1) * kBlock), 0.0f);
+    plan->taps.resize(std::size_t(2 * radius + 1));
+    plans_.push_back(std::move(plan));
+  }
+}
+
+void SceneTensorMoments::compute(const std::array<cv::Mat, 3>& planes, cv::Rect region, int step) {
   for (const cv::Mat& plane : planes)
     if (plane.empty() || plane.type() != CV_32F || plane.size() != planes[0].size())
       throw std::invalid_argument("SceneTensorMoments: the tensor planes must be non-empty CV_32F images of one size");
-  const int image_rows = planes[0].rows, cols = planes[0].cols;
-  if (rows.start < 0 || rows.end > image_rows || rows.start >= rows.end)
-    throw std::invalid_argument("SceneTensorMoments: row range outside the image");
-  const cv::Size size(cols, rows.size());
+  const int image_rows = planes[0].rows, image_cols = planes[0].cols;
+  if (step < 1) throw std::invalid_argument("SceneTensorMoments: the grid step must be at least 1");
+  if (region.empty() || (region & cv::Rect(0, 0, image_cols, image_rows)) != region)
+    throw std::invalid_argument("SceneTensorMoments: region outside the image");
+  if (plans_.empty()) plan();
+  const cv::Size size((region.width + step - 1) / step, (region.height + step - 1) / step);
   if (size != size_ || storage_.empty()) {
     size_ = size;
     storage_.create(size_.height * kCount, size_.width, CV_32F);
@@ -190,118 +395,128 @@ void SceneTensorMoments::compute_rows(const std::array<cv::Mat, 3>& planes, cv::
       images_[std::size_t(n)] =
           cv::Mat(size_.height, size_.width, CV_32F, storage_.ptr<float>(n), storage_.step[0] * kCount);
   }
+  origin_ = region.tl();
+  step_ = step;
   const int radius = window_.radius();
-  const cv::Mat gauss = gaussian_kernel(window_.sigma, radius);
-  // Rows the first horizontal pass needs: the strip and the window's reach (zero beyond the image).
-  const cv::Range reach(std::max(0, rows.start - radius), std::min(image_rows, rows.end + radius));
-  // Per channel, the first pass runs along the axis whose powers are fewer, and its
-  // results are shared by the second pass: a and b first vertically, c first
-  // horizontally, 15 + 17 + 15 = 47 correlations (fig. 2.4).
-  const auto& keys = moment_keys();
+  if (step == 1 && region.width + 2 * radius <= kTileLanes) {
+    compute_tile(planes, region);
+    return;
+  }
+  // Grid pixel (i, j) is image pixel (x_first + step i, y_first + step j).
+  const int x_first = region.x, y_first = region.y;
+  const int x_last = x_first + step * (size_.width - 1), y_last = y_first + step * (size_.height - 1);
+  // A padded row spans the image columns [x_first - radius, x_last + radius], zero
+  // outside the image (structure ends at the border; reflection would invent lines).
+  const int padded_width = x_last - x_first + 1 + 2 * radius;
+  const int column_begin = std::max(0, x_first - radius), column_end = std::min(image_cols, x_last + radius + 1);
+  const int padded_offset = column_begin - (x_first - radius);
+  const cv::Range reach(std::max(0, y_first - radius), std::min(image_rows, y_last + radius + 1));
+  const int phase_width = (padded_width + step - 1) / step;
+
   // The channels are independent: OpenCV's thread pool may run them at once.
-  std::array<int, 3> counts{};
   cv::parallel_for_(cv::Range(0, 3), [&](const cv::Range& range) {
     for (int channel = range.start; channel < range.end; ++channel) {
-      std::vector<std::size_t> members;
-      std::set<int> powers_i, powers_j;
-      for (std::size_t n = 0; n < keys.size(); ++n)
-        if (keys[n].channel == channel) {
-          members.push_back(n);
-          powers_i.insert(keys[n].i);
-          powers_j.insert(keys[n].j);
-        }
-      const bool vertical_first = powers_j.size() <= powers_i.size();
-      const std::set<int>& first_powers = vertical_first ? powers_j : powers_i;
-      // Per first-pass power: its kernel, and the moments (with their second-pass kernels) it feeds.
-      std::vector<FoldedKernel> first_kernels;
-      std::vector<std::vector<std::size_t>> groups;
-      std::vector<std::vector<FoldedKernel>> second_kernels;
-      for (const int power : first_powers) {
-        first_kernels.push_back(folded_kernel(gauss, power));
-        groups.emplace_back();
-        second_kernels.emplace_back();
-        for (std::size_t n : members)
-          if ((vertical_first ? keys[n].j : keys[n].i) == power) {
-            groups.back().push_back(n);
-            second_kernels.back().push_back(folded_kernel(gauss, vertical_first ? keys[n].i : keys[n].j));
-          }
-        counts[std::size_t(channel)] += 1 + int(groups.back().size());
-      }
-      const int first_count = int(first_kernels.size());
-      std::vector<const FoldedKernel*> first_pointers;
-      for (const FoldedKernel& k : first_kernels) first_pointers.push_back(&k);
-      std::vector<float> scratch(std::size_t(2 * radius * kBlock));
-      std::vector<float> zero(std::size_t(cols + 2 * radius), 0.0f);
-      // Zero-padded copy of one row, for horizontal passes.
-      std::vector<float> padded(std::size_t(cols + 2 * radius), 0.0f);
-      std::vector<const float*> taps(std::size_t(2 * radius + 1));
-      auto horizontal_taps = [&](const float* row) {
-        std::copy(row, row + cols, padded.begin() + radius);
-        for (int k = -radius; k <= radius; ++k) taps[std::size_t(k + radius)] = padded.data() + radius + k;
-      };
+      ChannelPlan& plan = *plans_[std::size_t(channel)];
+      const int first_count = int(plan.first_kernels.size());
       const cv::Mat& plane = planes[std::size_t(channel)];
-      cv::Mat& first_pass = first_pass_[std::size_t(channel)];
-      std::vector<float*> outputs;
-      std::vector<const FoldedKernel*> kernels;
-      if (vertical_first) {
-        // Per row: the first (vertical) passes into rows of `first_pass`, then the
+      plan.zero.assign(std::size_t(std::max(padded_width, image_cols)), 0.0f);
+      plan.padded.resize(std::size_t(padded_width));
+      plan.phases.resize(std::size_t(step * phase_width));
+      std::vector<const float*>& taps = plan.taps;
+      std::vector<float*>& outputs = plan.outputs;
+      // Taps of a correlation along a padded row, for the outputs at the grid columns:
+      // the output i needs row[step i + radius + k]; with step > 1 the row is first
+      // split into its step phases, so that the taps are contiguous again.
+      auto horizontal_taps = [&](const float* row) {
+        if (step == 1) {
+          for (int k = -radius; k <= radius; ++k) taps[std::size_t(k + radius)] = row + radius + k;
+          return;
+        }
+        float* phases = plan.phases.data();
+        if (step == 2) {
+          float* even = phases;
+          float* odd = phases + phase_width;
+          for (int u = 0; u < padded_width / 2; ++u) {
+            even[u] = row[2 * u];
+            odd[u] = row[2 * u + 1];
+          }
+          if (padded_width % 2) even[padded_width / 2] = row[padded_width - 1];
+        } else {
+          for (int phase = 0; phase < step; ++phase)
+            for (int u = phase, at = 0; u < padded_width; u += step, ++at) phases[phase * phase_width + at] = row[u];
+        }
+        for (int k = -radius; k <= radius; ++k) {
+          const int t = radius + k;
+          taps[std::size_t(k + radius)] = plan.phases.data() + (t % step) * phase_width + t / step;
+        }
+      };
+      auto second_pass = [&](int f, int grid_row) {
+        outputs.clear();
+        for (const int n : plan.groups[std::size_t(f)]) outputs.push_back(images_[std::size_t(n)].ptr<float>(grid_row));
+        correlate_folded(taps.data(), radius, size_.width, plan.second_pointers[std::size_t(f)].data(), outputs.data(),
+                         int(outputs.size()), plan.scratch.data());
+      };
+      if (plan.vertical_first) {
+        // Per grid row: the vertical passes into padded rows of `first_pass`, then the
         // horizontal passes of each into the moments.
-        first_pass.create(first_count, cols, CV_32F);
-        for (int y = rows.start; y < rows.end; ++y) {
+        plan.first_pass.create(first_count, padded_width, CV_32F);
+        for (int f = 0; f < first_count; ++f) {
+          float* row = plan.first_pass.ptr<float>(f);
+          std::fill(row, row + padded_offset, 0.0f);
+          std::fill(row + padded_offset + (column_end - column_begin), row + padded_width, 0.0f);
+        }
+        for (int j = 0; j < size_.height; ++j) {
+          const int y = y_first + step * j;
           for (int k = -radius; k <= radius; ++k) {
             const int source = y + k;
-            taps[std::size_t(k + radius)] = source >= 0 && source < image_rows ? plane.ptr<float>(source) : zero.data();
+            taps[std::size_t(k + radius)] =
+                source >= 0 && source < image_rows ? plane.ptr<float>(source) + column_begin : plan.zero.data();
           }
           outputs.clear();
-          for (int f = 0; f < first_count; ++f) outputs.push_back(first_pass.ptr<float>(f));
-          correlate_folded(taps.data(), radius, cols, first_pointers.data(), outputs.data(), first_count,
-                           scratch.data());
+          for (int f = 0; f < first_count; ++f) outputs.push_back(plan.first_pass.ptr<float>(f) + padded_offset);
+          correlate_folded(taps.data(), radius, column_end - column_begin, plan.first_pointers.data(), outputs.data(),
+                           first_count, plan.scratch.data());
           for (int f = 0; f < first_count; ++f) {
-            horizontal_taps(first_pass.ptr<float>(f));
-            outputs.clear();
-            kernels.clear();
-            for (std::size_t g = 0; g < groups[std::size_t(f)].size(); ++g) {
-              outputs.push_back(images_[groups[std::size_t(f)][g]].ptr<float>(y - rows.start));
-              kernels.push_back(&second_kernels[std::size_t(f)][g]);
-            }
-            correlate_folded(taps.data(), radius, cols, kernels.data(), outputs.data(), int(outputs.size()),
-                             scratch.data());
+            horizontal_taps(plan.first_pass.ptr<float>(f));
+            second_pass(f, j);
           }
         }
       } else {
-        // The first (horizontal) passes of every row in reach, as first_count blocks of
-        // rows in `first_pass`, then the vertical passes of each into the moments.
+        // The horizontal passes of every row in reach, as first_count blocks of rows
+        // in `first_pass`, then the vertical passes of each into the moments.
         const int reach_rows = reach.size();
-        first_pass.create(first_count * reach_rows, cols, CV_32F);
+        plan.first_pass.create(first_count * reach_rows, size_.width, CV_32F);
+        std::fill(plan.padded.begin(), plan.padded.end(), 0.0f);
         for (int y = reach.start; y < reach.end; ++y) {
-          horizontal_taps(plane.ptr<float>(y));
+          const float* source = plane.ptr<float>(y);
+          std::copy(source + column_begin, source + column_end, plan.padded.begin() + padded_offset);
+          horizontal_taps(plan.padded.data());
           outputs.clear();
           for (int f = 0; f < first_count; ++f)
-            outputs.push_back(first_pass.ptr<float>(f * reach_rows + y - reach.start));
-          correlate_folded(taps.data(), radius, cols, first_pointers.data(), outputs.data(), first_count,
-                           scratch.data());
+            outputs.push_back(plan.first_pass.ptr<float>(f * reach_rows + y - reach.start));
+          correlate_folded(taps.data(), radius, size_.width, plan.first_pointers.data(), outputs.data(), first_count,
+                           plan.scratch.data());
         }
-        for (int y = rows.start; y < rows.end; ++y)
+        for (int j = 0; j < size_.height; ++j) {
+          const int y = y_first + step * j;
           for (int f = 0; f < first_count; ++f) {
             for (int k = -radius; k <= radius; ++k) {
               const int source = y + k;
               taps[std::size_t(k + radius)] = source >= reach.start && source < reach.end
-                                                  ? first_pass.ptr<float>(f * reach_rows + source - reach.start)
-                                                  : zero.data();
+                                                  ? plan.first_pass.ptr<float>(f * reach_rows + source - reach.start)
+                                                  : plan.zero.data();
             }
-            outputs.clear();
-            kernels.clear();
-            for (std::size_t g = 0; g < groups[std::size_t(f)].size(); ++g) {
-              outputs.push_back(images_[groups[std::size_t(f)][g]].ptr<float>(y - rows.start));
-              kernels.push_back(&second_kernels[std::size_t(f)][g]);
-            }
-            correlate_folded(taps.data(), radius, cols, kernels.data(), outputs.data(), int(outputs.size()),
-                             scratch.data());
+            second_pass(f, j);
           }
+        }
       }
     }
   });
-  correlations_ = counts[0] + counts[1] + counts[2];
+  correlations_ = 0;
+  for (const auto& plan : plans_) {
+    correlations_ += int(plan->first_kernels.size());
+    for (const auto& group : plan->groups) correlations_ += int(group.size());
+  }
 }
 
 CompactSceneTensor SceneTensorMoments::compact_at(int x, int y) const {
@@ -370,6 +585,13 @@ SceneTensorMatrix full_scene_tensor(const CompactSceneTensor& compact) {
       full(3 * j + i, 3 * l + k) = value;
     }
   return full;
+}
+
+float rank_measure_c2_bound(float rho) {
+  const float r = std::clamp(rho, 0.0f, 1.0f);
+  const float rank_two = r / (1.0f - r + r * r);                        // sigma3 = 0
+  const float equal = 2.0f * r * (1.0f - r) * (1.0f - r) / (1.0f + 2.0f * r * r * r);  // sigma3 = sigma2
+  return std::max(rank_two, equal);
 }
 
 RankMeasure rank_measure(double s1, double s2, double s3) {

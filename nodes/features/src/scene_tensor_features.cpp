@@ -2,6 +2,9 @@
 // c2 * |S22|, the two lines of each peak and their crossing.
 #include <algorithm>
 #include <atomic>
+#include <mutex>
+#include <tuple>
+#include <unordered_map>
 #include <cstring>
 #include <cmath>
 #include <stdexcept>
@@ -9,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "visatec/features/scene_tensor.hpp"
 
@@ -87,8 +91,10 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void assemble_block(
 
 // |S22| and an upper bound of the response c2 |S22| for one row. With
 // p1 = |M|^2 = sum lambda and p2 = |M M^T|^2 = sum lambda^2 (lambda = sigma^2),
-// lambda1 >= p2 / p1, so r = sqrt(p1^2 / p2 - 1) >= sigma2 / sigma1 >= sigma3 / sigma1,
-// and c2 <= 2 r (1 + r + r^2) (the numerator of eq. 2.16 over sigma1^3).
+// lambda1 >= p2 / p1, so r = sqrt(p1^2 / p2 - 1) >= sigma2 / sigma1 >= sigma3 / sigma1.
+// Over sigma3 / sigma1 in [0, rho], c2 of eq. 2.16 (sigma1 = 1, sigma2 = rho) is largest
+// at an end: rho / (1 - rho + rho^2) for sigma3 = 0, 2 rho (1 - rho)^2 / (1 + 2 rho^3)
+// for sigma3 = rho; the larger of the two increases with rho, so it bounds c2 at r.
 __attribute__((target_clones("arch=x86-64-v3", "default"))) void norm_and_bound(
     const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int cols,
     float* norm_row, float* bound_row) {
@@ -111,9 +117,9 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void norm_and_bound(
       const float n = std::sqrt(p1[x]);
       // float rounding: a small margin on r keeps the bound safe.
       const float ratio = p2[x] > 0.0f ? p1[x] * p1[x] / p2[x] - 1.0f : 0.0f;
-      const float r = std::sqrt(std::max(ratio, 0.0f)) + 1e-3f;
+      const float r = std::min(1.0f, std::sqrt(std::max(ratio, 0.0f)) + 1e-3f);
       norm_row[x0 + x] = n;
-      bound_row[x0 + x] = n * std::min(1.0f, 2.0f * r * (1.0f + r + r * r));
+      bound_row[x0 + x] = n * std::min(1.0f, 1e-4f + rank_measure_c2_bound(r));
     }
   }
 }
@@ -286,10 +292,12 @@ double SceneTensorFeature::opening_angle() const {
 //     from eq. 2.7.
 bool extract_lines(const CompactSceneTensor& tensor, const SceneTensorWindow& window, cv::Point2d offset,
                    std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing) {
-  Eigen::JacobiSVD<CompactSceneTensor> svd(tensor, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  if (!(svd.singularValues()(1) > 0.0)) return false;
-  const Eigen::Matrix3d b1 = symmetric_from_compact(svd.matrixV().col(0));
-  const Eigen::Matrix3d b2 = symmetric_from_compact(svd.matrixV().col(1));
+  // The leading right singular vectors: eigenvectors of M^T M (ascending eigenvalues),
+  // several times cheaper than a full SVD and as accurate for the two largest.
+  const Eigen::SelfAdjointEigenSolver<CompactSceneTensor> gram(tensor.transpose() * tensor);
+  if (gram.info() != Eigen::Success || !(gram.eigenvalues()(4) > 0.0)) return false;
+  const Eigen::Matrix3d b1 = symmetric_from_compact(gram.eigenvectors().col(5));
+  const Eigen::Matrix3d b2 = symmetric_from_compact(gram.eigenvectors().col(4));
 
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> null_solver(b1 * b1 + b2 * b2);
   const Eigen::Matrix3d basis = null_solver.eigenvectors();  // column 0: n; columns 1, 2: its complement
@@ -334,11 +342,59 @@ bool extract_lines(const CompactSceneTensor& tensor, const SceneTensorWindow& wi
   return segments_from_tensor(tensor, window, offset, lines, crossing);
 }
 
-// Each line is refitted to the pixels near it whose
-// tensor is dominated by its own normal, farther than a few pixels from the crossing.
-bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& tensor, const SceneTensorWindow& window,
-                  cv::Point2d offset, int iterations, std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing) {
+namespace {
+
+// Four doubles (GCC vector extension).
+using Doubles = double __attribute__((vector_size(32)));
+
+// One row of refine_lines' band: for x in [low, high], the pixels farther than
+// `exclusion` and closer than `reach` along the line from the crossing, within `band`
+// across it, whose tensor energy along the normal dominates, add (energy, energy x,
+// energy y, a, b, c) to `sums`. Four pixels at a time, branch-free.
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void accumulate_band_row(
+    const float* a_row, const float* b_row, const float* c_row, int low, int high, int y, int cols,
+    cv::Vec2d normal, double distance, cv::Vec2d along, cv::Point2d crossing, double exclusion, double reach,
+    double band, double dominance, double sums[6]) {
+  Doubles total_w{}, total_x{}, total_y{}, total_a{}, total_b{}, total_c{};
+  const double n0 = normal[0], n1 = normal[1];
+  const double qy = y - crossing.y;
+  const double along_y = along[1] * qy, normal_y = n1 * y - distance;
+  for (int x = low; x <= high; x += 4) {
+    Doubles xs, a, b, c;
+    for (int lane = 0; lane < 4; ++lane) {
+      const int at = std::min(x + lane, cols - 1);  // lanes past `high` are masked below
+      xs[lane] = double(x + lane);
+      a[lane] = a_row[at];
+      b[lane] = b_row[at];
+      c[lane] = c_row[at];
+    }
+    const Doubles s = along[0] * (xs - crossing.x) + along_y;
+    const Doubles across = n0 * xs + normal_y;
+    const Doubles abs_s = s < 0.0 ? -s : s;
+    const Doubles abs_across = across < 0.0 ? -across : across;
+    const Doubles trace = a + c;
+    const Doubles energy = n0 * n0 * a + 2 * n0 * n1 * b + n1 * n1 * c;
+    const auto valid = (abs_s >= exclusion) & (abs_s <= reach) & (abs_across <= band) & (trace > 0.0) &
+                       (energy >= dominance * trace) & (xs <= double(high));
+    const Doubles zero{};
+    const Doubles w = valid ? energy : zero;
+    total_w += w;
+    total_x += w * xs;
+    total_y += w * double(y);
+    total_a += valid ? a : zero;
+    total_b += valid ? b : zero;
+    total_c += valid ? c : zero;
+  }
+  const Doubles* totals[6] = {&total_w, &total_x, &total_y, &total_a, &total_b, &total_c};
+  for (int k = 0; k < 6; ++k) sums[k] += ((*totals[k])[0] + (*totals[k])[1]) + ((*totals[k])[2] + (*totals[k])[3]);
+}
+
+// refine_lines on the tensor's three planes (a, b, c).
+bool refine_lines_on_planes(const std::array<cv::Mat, 3>& planes, const CompactSceneTensor& tensor,
+                            const SceneTensorWindow& window, cv::Point2d offset, int iterations,
+                            std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing) {
   if (!crossing_of(lines, crossing)) return false;
+  const int rows = planes[0].rows, cols = planes[0].cols;
   const double reach = window.radius() + 4.0;  // pixels from the crossing
   const double band = 3.5;                     // pixels across the line
   for (int iteration = 0; iteration < iterations; ++iteration) {
@@ -353,11 +409,11 @@ bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& t
     for (int n = 0; n < 2; ++n) {
       const SceneTensorLine& line = lines[std::size_t(n)];
       const cv::Vec2d along(-line.normal[1], line.normal[0]);
-      double sum_w = 0, sx = 0, sy = 0, ta = 0, tb = 0, tc = 0;
+      double sums[6] = {};  // energy, energy x, energy y, a, b, c of the line's pixels
       const int x_min = std::max(0, int(std::floor(crossing.x - reach))),
-                x_max = std::min(orientation_tensor.cols - 1, int(std::ceil(crossing.x + reach)));
+                x_max = std::min(cols - 1, int(std::ceil(crossing.x + reach)));
       const int y_min = std::max(0, int(std::floor(crossing.y - reach))),
-                y_max = std::min(orientation_tensor.rows - 1, int(std::ceil(crossing.y + reach)));
+                y_max = std::min(rows - 1, int(std::ceil(crossing.y + reach)));
       for (int y = y_min; y <= y_max; ++y) {
         // Columns of this row that can be within the band (with a pixel of margin;
         // the exact tests below decide): the same pixels as scanning the whole box.
@@ -372,22 +428,13 @@ bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& t
           continue;
         }
         if (low > high) continue;
-        for (int x = int(low); x <= int(high); ++x) {
-          const cv::Vec2d q(x - crossing.x, y - crossing.y);
-          const double s = along.dot(q);
-          if (std::abs(s) < exclusion || std::abs(s) > reach) continue;
-          if (std::abs(line.normal.dot(cv::Vec2d(x, y)) - line.distance) > band) continue;
-          const cv::Vec3f t = orientation_tensor.at<cv::Vec3f>(y, x);
-          const double trace = double(t[0]) + double(t[2]);
-          if (!(trace > 0.0)) continue;
-          const double energy = line.normal[0] * line.normal[0] * t[0] + 2 * line.normal[0] * line.normal[1] * t[1] +
-                                line.normal[1] * line.normal[1] * t[2];
-          if (energy < dominance * trace) continue;
-          sum_w += energy;
-          sx += energy * x, sy += energy * y;
-          ta += t[0], tb += t[1], tc += t[2];
-        }
+        const float* a_row = planes[0].ptr<float>(y);
+        const float* b_row = planes[1].ptr<float>(y);
+        const float* c_row = planes[2].ptr<float>(y);
+        accumulate_band_row(a_row, b_row, c_row, int(low), int(high), y, cols, line.normal, line.distance, along,
+                            crossing, exclusion, reach, band, dominance, sums);
       }
+      const double sum_w = sums[0], sx = sums[1], sy = sums[2], ta = sums[3], tb = sums[4], tc = sums[5];
       if (!(sum_w > 0.0)) return false;
       const double mx = sx / sum_w, my = sy / sum_w;
       // The normal from the summed tensors (a positional fit of the pixels would be
@@ -409,100 +456,265 @@ bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& t
   return segments_from_tensor(tensor, window, offset, lines, crossing);
 }
 
-SceneTensorFeatures detect_scene_tensor_features(const cv::Mat& image, const SceneTensorParams& params,
-                                                 SceneTensorMaps* maps) {
-  return detect_scene_tensor_features_from_tensor(orientation_tensor(image, params.orientation), params, maps);
+// S22 analysed at one pixel.
+struct AnalysedPixel {
+  float response = 0.0f, norm = 0.0f;
+  cv::Vec3f rank;
+};
+
+// Analyses the pixel x0 + offset of an assembled block: the three largest singular
+// values (warm-started from `basis`), the rank measure and the response c2 |S22|.
+AnalysedPixel analyse_block_pixel(const float block[36][kChunk], int offset, float norm, double basis[18]) {
+  double m[36];
+  for (int e = 0; e < 36; ++e) m[e] = block[e][offset];
+  double s[3];
+  top_singular_values(m, basis, s);
+  const RankMeasure c = rank_measure(s[0], s[1], s[2]);
+  return {float(c.c2 * norm), norm, cv::Vec3f(float(c.c1), float(c.c2), float(c.c3))};
 }
 
-SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tensor, const SceneTensorParams& params,
-                                                             SceneTensorMaps* maps) {
+// |S22| of the block's pixel (the same float sum as norm_and_bound).
+float block_norm(const float block[36][kChunk], int offset) {
+  float p1 = 0.0f;
+  for (int e = 0; e < 36; ++e) p1 += block[e][offset] * block[e][offset];
+  return std::sqrt(p1);
+}
+
+// Grid pixels whose response is at least this share of every grid neighbour's start climbs.
+constexpr float kClimbRatio = 0.9f;
+
+// Whether no neighbour in the 3x3 neighbourhood of (x, y) exceeds ratio times its response.
+bool near_peak(const cv::Mat& response, int x, int y, float ratio) {
+  const float r = response.at<float>(y, x);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int xx = x + dx, yy = y + dy;
+      if ((!dx && !dy) || xx < 0 || yy < 0 || xx >= response.cols || yy >= response.rows) continue;
+      if (ratio * response.at<float>(yy, xx) > r) return false;
+    }
+  return true;
+}
+
+// Whether (x, y) of `response` is a peak: no neighbour in its 3x3 neighbourhood is
+// larger, ties going to the first pixel in raster order.
+bool is_peak(const cv::Mat& response, int x, int y) {
+  const float r = response.at<float>(y, x);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (!dx && !dy) continue;
+      const int xx = x + dx, yy = y + dy;
+      if (xx < 0 || yy < 0 || xx >= response.cols || yy >= response.rows) continue;
+      const float other = response.at<float>(yy, xx);
+      if (other > r || (other == r && (dy < 0 || (dy == 0 && dx < 0)))) return false;
+    }
+  return true;
+}
+
+// A grid pixel whose response may pass the final threshold, with its 37 moments.
+struct Candidate {
+  cv::Point pixel;
+  std::array<float, SceneTensorMoments::kCount> moments;
+};
+
+// A peak of the full-resolution response (or a pixel analysed on the way to one).
+struct Peak {
+  cv::Point pixel;
+  float response, norm;
+  cv::Vec3f rank;
+  std::array<float, SceneTensorMoments::kCount> moments;
+};
+
+// From `start`, moves to the largest response of the 3x3 full-resolution
+// neighbourhood (ties to the first in raster order) until the pixel itself is the
+// largest: a peak of the full-resolution response, as is_peak defines it.
+Peak climb(SceneTensorMoments& tile, const std::array<cv::Mat, 3>& planes,
+           const std::vector<SceneTensorMoments::AssemblyTerm>& terms, cv::Point start,
+           std::unordered_map<long long, Peak>& evaluated) {
+  const int rows = planes[0].rows, cols = planes[0].cols;
+  const cv::Rect image(0, 0, cols, rows);
+  alignas(64) float block[36][kChunk];
+  const float* moment_rows[SceneTensorMoments::kCount];
+  double basis[18] = {};
+  for (int c = 0; c < 3; ++c) basis[c * 6 + c] = 1.0;
+  auto key_of = [cols](cv::Point p) { return (long long)p.y * cols + p.x; };
+  cv::Point at = start;
+  // Each move raises the response: the climb ends; the bound only guards against a bug.
+  for (int move = 0; move < rows * cols; ++move) {
+    const cv::Rect neighbourhood = cv::Rect(at.x - 1, at.y - 1, 3, 3) & image;
+    bool missing = false;
+    for (int y = neighbourhood.y; y < neighbourhood.y + neighbourhood.height && !missing; ++y)
+      for (int x = neighbourhood.x; x < neighbourhood.x + neighbourhood.width && !missing; ++x)
+        missing = !evaluated.count(key_of({x, y}));
+    if (missing) {
+      tile.compute(planes, neighbourhood, 1);
+      for (int j = 0; j < neighbourhood.height; ++j) {
+        for (int n = 0; n < SceneTensorMoments::kCount; ++n) moment_rows[n] = tile.image(n).ptr<float>(j);
+        assemble_block(terms, moment_rows, 0, neighbourhood.width, block);
+        for (int i = 0; i < neighbourhood.width; ++i) {
+          const cv::Point pixel(neighbourhood.x + i, neighbourhood.y + j);
+          if (evaluated.count(key_of(pixel))) continue;
+          const AnalysedPixel analysed = analyse_block_pixel(block, i, block_norm(block, i), basis);
+          Peak peak{pixel, analysed.response, analysed.norm, analysed.rank, {}};
+          for (int n = 0; n < SceneTensorMoments::kCount; ++n) peak.moments[std::size_t(n)] = moment_rows[n][i];
+          evaluated.emplace(key_of(pixel), peak);
+        }
+      }
+    }
+    cv::Point best = at;
+    float best_response = evaluated.at(key_of(at)).response;
+    for (int y = neighbourhood.y; y < neighbourhood.y + neighbourhood.height; ++y)
+      for (int x = neighbourhood.x; x < neighbourhood.x + neighbourhood.width; ++x) {
+        const float r = evaluated.at(key_of({x, y})).response;
+        // Raster order: an earlier pixel wins a tie.
+        const bool earlier = y < best.y || (y == best.y && x < best.x);
+        if (r > best_response || (r == best_response && earlier)) best = {x, y}, best_response = r;
+      }
+    if (best == at) break;
+    at = best;
+  }
+  return evaluated.at(key_of(at));
+}
+
+}  // namespace
+
+// Each line is refitted to the pixels near it whose
+// tensor is dominated by its own normal, farther than a few pixels from the crossing.
+bool refine_lines(const cv::Mat& orientation_tensor, const CompactSceneTensor& tensor, const SceneTensorWindow& window,
+                  cv::Point2d offset, int iterations, std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing) {
+  if (orientation_tensor.empty() || orientation_tensor.type() != CV_32FC3)
+    throw std::invalid_argument("refine_lines: the orientation tensor must be a non-empty CV_32FC3 image");
+  std::array<cv::Mat, 3> planes;
+  cv::split(orientation_tensor, planes.data());
+  return refine_lines_on_planes(planes, tensor, window, offset, iterations, lines, crossing);
+}
+
+struct SceneTensorDetector::Workspace {
+  OrientationTensorPlanes tensor;
+  // On the analysis grid.
+  cv::Mat norm, bound, rank, response;
+  cv::Mat analysed;  // CV_8U
+  // Moment buffers for the strips (one per strip running at once) and for the tiles of the peak climbs.
+  std::mutex pool_mutex;
+  std::vector<std::unique_ptr<SceneTensorMoments>> pool;
+  SceneTensorMoments tile;
+};
+
+SceneTensorDetector::SceneTensorDetector(const SceneTensorParams& params)
+    : params_(params), workspace_(std::make_unique<Workspace>()) {
   if (!(params.threshold >= 0.0 && params.threshold < 1.0))
     throw std::invalid_argument("detect_scene_tensor_features: threshold must be in [0, 1)");
-  if (tensor.empty() || tensor.type() != CV_32FC3)
+  if (params.grid_step < 1 || params.grid_step > 4)
+    throw std::invalid_argument("detect_scene_tensor_features: grid_step must be 1 to 4");
+  workspace_->tile = SceneTensorMoments(params.window);
+}
+SceneTensorDetector::~SceneTensorDetector() = default;
+SceneTensorDetector::SceneTensorDetector(SceneTensorDetector&&) noexcept = default;
+SceneTensorDetector& SceneTensorDetector::operator=(SceneTensorDetector&&) noexcept = default;
+
+SceneTensorFeatures SceneTensorDetector::detect(const cv::Mat& image, SceneTensorMaps* maps) {
+  orientation_tensor_planes(image, params_.orientation, workspace_->tensor);
+  return detect_on_planes(workspace_->tensor.abc, maps);
+}
+
+SceneTensorFeatures SceneTensorDetector::detect_from_tensor(const cv::Mat& orientation_tensor, SceneTensorMaps* maps) {
+  if (orientation_tensor.empty() || orientation_tensor.type() != CV_32FC3)
     throw std::invalid_argument(
         "detect_scene_tensor_features: the orientation tensor must be a non-empty CV_32FC3 image");
+  cv::split(orientation_tensor, workspace_->tensor.abc.data());
+  return detect_on_planes(workspace_->tensor.abc, maps);
+}
+
+SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::Mat, 3>& planes,
+                                                          SceneTensorMaps* maps) {
+  const SceneTensorParams& params = params_;
+  Workspace& work = *workspace_;
   const SceneTensorMoments assembly(params.window);  // the table 2.2 terms
   const std::vector<SceneTensorMoments::AssemblyTerm>& terms = assembly.terms();
-  const int rows = tensor.rows, cols = tensor.cols;
-  std::array<cv::Mat, 3> planes;
-  cv::split(tensor, planes.data());
+  const int rows = planes[0].rows, cols = planes[0].cols;
+  const int step = params.grid_step;
+  // The analysis grid: image pixel step (i, j).
+  const int grid_rows = (rows + step - 1) / step, grid_cols = (cols + step - 1) / step;
 
-  // The image is processed in strips of rows, each from its 37 moment images to its
-  // analysed pixels while the moments are in cache (the 37 full-size images would be
-  // 45 MB at 640x480, written and read twice, with a page fault every 4 kB).
-  constexpr int kStripRows = 32;
-  const int strips = (rows + kStripRows - 1) / kStripRows;
-  cv::Mat norm(rows, cols, CV_32F, cv::Scalar::all(0));
-  cv::Mat bound(rows, cols, CV_32F, cv::Scalar::all(0));
-  cv::Mat rank(rows, cols, CV_32FC3, cv::Scalar::all(0));
-  cv::Mat response(rows, cols, CV_32F, cv::Scalar::all(0));
+  // The image is processed in strips of grid rows, each from its 37 moment images to
+  // its analysed pixels while the moments are in cache (the 37 full-size images would
+  // be 45 MB at 640x480, written and read twice).
+  const int strip_rows = step == 1 ? 32 : 16;
+  const int strips = (grid_rows + strip_rows - 1) / strip_rows;
+  work.norm.create(grid_rows, grid_cols, CV_32F);
+  work.bound.create(grid_rows, grid_cols, CV_32F);
+  work.rank.create(grid_rows, grid_cols, CV_32FC3);
+  work.response.create(grid_rows, grid_cols, CV_32F);
+  work.response.setTo(cv::Scalar::all(0));
+  work.analysed.create(grid_rows, grid_cols, CV_8U);
+  work.analysed.setTo(cv::Scalar::all(0));
+  cv::Mat& norm = work.norm;
+  cv::Mat& bound = work.bound;
+  cv::Mat& rank = work.rank;
+  cv::Mat& response = work.response;
   // Running maxima over the strips done so far. Pixels whose bound is below
   // threshold * (the largest response found so far) cannot pass threshold * (the
   // image's largest response), which is at least as large: analysing the others gives
   // the result of analysing every pixel. Per strip a first cut at threshold * (the
   // largest bound so far) finds strong responses quickly, a second cut analyses the rest.
   std::atomic<double> max_bound{0.0}, max_response{0.0};
-  // Pixels whose response may pass the final threshold keep their 37 moments, for
-  // the lines of the peaks.
-  struct Candidate {
-    int x, y;
-    std::array<float, SceneTensorMoments::kCount> moments;
-  };
+  // Grid pixels whose response may pass the final threshold, with their 37 moments.
   std::vector<std::vector<Candidate>> strip_candidates(static_cast<std::size_t>(strips));
   cv::parallel_for_(cv::Range(0, strips), [&](const cv::Range& range) {
-    SceneTensorMoments moments(params.window);
-    std::vector<uchar> analysed;
+    std::unique_ptr<SceneTensorMoments> moments;
+    {
+      const std::lock_guard<std::mutex> lock(work.pool_mutex);
+      if (!work.pool.empty()) {
+        moments = std::move(work.pool.back());
+        work.pool.pop_back();
+      }
+    }
+    if (!moments) moments = std::make_unique<SceneTensorMoments>(params.window);
     alignas(64) float block[36][kChunk];
     const float* moment_rows[SceneTensorMoments::kCount];
     double basis[18] = {};
     for (int c = 0; c < 3; ++c) basis[c * 6 + c] = 1.0;
     for (int strip = range.start; strip < range.end; ++strip) {
-      const int y_begin = strip * kStripRows, y_end = std::min(rows, y_begin + kStripRows);
-      moments.compute_rows(planes, cv::Range(y_begin, y_end));
+      const int y_begin = strip * strip_rows, y_end = std::min(grid_rows, y_begin + strip_rows);
+      moments->compute(planes, cv::Rect(0, step * y_begin, cols, step * (y_end - 1 - y_begin) + 1), step);
       auto rows_of = [&](int y) {
-        for (int n = 0; n < SceneTensorMoments::kCount; ++n) moment_rows[n] = moments.image(n).ptr<float>(y - y_begin);
+        for (int n = 0; n < SceneTensorMoments::kCount; ++n)
+          moment_rows[n] = moments->image(n).ptr<float>(y - y_begin);
       };
       // Pass 1: |S22| and an upper bound of the response (see norm_and_bound).
       float strip_max_bound = 0.0f;
       for (int y = y_begin; y < y_end; ++y) {
         rows_of(y);
         float* u = bound.ptr<float>(y);
-        norm_and_bound(terms, moment_rows, cols, norm.ptr<float>(y), u);
-        for (int x = 0; x < cols; ++x) strip_max_bound = std::max(strip_max_bound, u[x]);
+        norm_and_bound(terms, moment_rows, grid_cols, norm.ptr<float>(y), u);
+        for (int x = 0; x < grid_cols; ++x) strip_max_bound = std::max(strip_max_bound, u[x]);
       }
       atomic_max(max_bound, double(strip_max_bound));
-      analysed.assign(std::size_t((y_end - y_begin) * cols), 0);
       auto analyse = [&](bool by_bound) {
         for (int y = y_begin; y < y_end; ++y) {
           const double minimum_bound = params.threshold * (by_bound ? max_bound.load() : max_response.load());
           const float* n = norm.ptr<float>(y);
           const float* u = bound.ptr<float>(y);
-          uchar* done = analysed.data() + std::size_t((y - y_begin) * cols);
+          uchar* done = work.analysed.ptr<uchar>(y);
           bool any = false;
-          for (int x = 0; x < cols && !any; ++x) any = !done[x] && u[x] >= minimum_bound && u[x] > 0.0f;
+          for (int x = 0; x < grid_cols && !any; ++x) any = !done[x] && u[x] >= minimum_bound && u[x] > 0.0f;
           if (!any) continue;
           rows_of(y);
           int assembled = -1;  // first pixel of the block in `block`
           double row_max = 0.0;
-          for (int x = 0; x < cols; ++x) {
+          for (int x = 0; x < grid_cols; ++x) {
             if (done[x] || u[x] < minimum_bound || !(u[x] > 0.0f)) continue;
             done[x] = 1;
             const int x0 = x - x % kChunk;
             if (assembled != x0) {
-              assemble_block(terms, moment_rows, x0, std::min(kChunk, cols - x0), block);
+              assemble_block(terms, moment_rows, x0, std::min(kChunk, grid_cols - x0), block);
               assembled = x0;
             }
-            double m[36];
-            for (int e = 0; e < 36; ++e) m[e] = block[e][x - x0];
-            double s[3];
-            top_singular_values(m, basis, s);
-            const RankMeasure c = rank_measure(s[0], s[1], s[2]);
-            rank.at<cv::Vec3f>(y, x) = cv::Vec3f(float(c.c1), float(c.c2), float(c.c3));
-            const float r = float(c.c2 * n[x]);
-            response.at<float>(y, x) = r;
-            row_max = std::max(row_max, double(r));
-            if (r >= params.threshold * std::max(row_max, max_response.load()) && r > 0.0f) {
-              Candidate candidate{x, y, {}};
+            const AnalysedPixel pixel = analyse_block_pixel(block, x - x0, n[x], basis);
+            rank.at<cv::Vec3f>(y, x) = pixel.rank;
+            response.at<float>(y, x) = pixel.response;
+            row_max = std::max(row_max, double(pixel.response));
+            if (pixel.response >= params.threshold * std::max(row_max, max_response.load()) && pixel.response > 0.0f) {
+              Candidate candidate{{x, y}, {}};
               for (int k = 0; k < SceneTensorMoments::kCount; ++k)
                 candidate.moments[std::size_t(k)] = moment_rows[k][x];
               strip_candidates[std::size_t(strip)].push_back(candidate);
@@ -514,61 +726,103 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
       analyse(true);
       analyse(false);
     }
+    const std::lock_guard<std::mutex> lock(work.pool_mutex);
+    work.pool.push_back(std::move(moments));
   });
   if (!std::isfinite(max_bound.load()) || !cv::checkRange(norm))
     throw std::invalid_argument("detect_scene_tensor_features: non-finite values (NaN or inf) in the image");
+
+  // The peaks: on a grid of step 1 the grid's peaks themselves; on a coarser grid each
+  // grid peak climbs at full resolution to a peak of the full-resolution response.
+  std::vector<Peak> peaks;
+  const double grid_cut = std::max(params.threshold * max_response.load(), 1e-300);
+  std::unordered_map<long long, Peak> evaluated;  // full-resolution pixels analysed by the climbs
+  for (const std::vector<Candidate>& strip : strip_candidates)
+    for (const Candidate& candidate : strip) {
+      const int x = candidate.pixel.x, y = candidate.pixel.y;
+      const float r = response.at<float>(y, x);
+      if (r < grid_cut) continue;
+      if (step == 1) {
+        if (!is_peak(response, x, y)) continue;
+        peaks.push_back({candidate.pixel, r, norm.at<float>(y, x), rank.at<cv::Vec3f>(y, x), candidate.moments});
+        continue;
+      }
+      // A peak of the full-resolution response may lie between grid pixels that are
+      // all exceeded by a grid neighbour (on a ridge of c2 |S22| with several maxima):
+      // every grid pixel close to the largest of its neighbourhood starts a climb.
+      if (!near_peak(response, x, y, kClimbRatio)) continue;
+      const Peak peak = climb(work.tile, planes, terms, cv::Point(step * x, step * y), evaluated);
+      peaks.push_back(peak);
+    }
+  if (step > 1) {
+    // Climbs that met end on the same pixel: keep one.
+    std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) {
+      return std::tie(a.pixel.y, a.pixel.x) < std::tie(b.pixel.y, b.pixel.x);
+    });
+    peaks.erase(std::unique(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return a.pixel == b.pixel; }),
+                peaks.end());
+  }
+  double max_peak = max_response.load();
+  for (const Peak& peak : peaks) max_peak = std::max(max_peak, double(peak.response));
+  const double minimum_response = std::max(params.threshold * max_peak, 1e-300);
+
   // Which pixels beyond those that matter were analysed depends on the order the
   // strips ran in (threads): the maps keep only the pixels whose bound reaches the
-  // final cut, the same set whatever the order.
+  // grid's cut, the same set whatever the order, and the pixels the climbs analysed.
   if (maps) {
+    cv::Mat grid_rank = rank.clone(), grid_response = response.clone();
     const float cut = float(params.threshold * max_response.load());
-    for (int y = 0; y < rows; ++y) {
+    for (int y = 0; y < grid_rows; ++y) {
       const float* u = bound.ptr<float>(y);
-      float* r = response.ptr<float>(y);
-      cv::Vec3f* c = rank.ptr<cv::Vec3f>(y);
-      for (int x = 0; x < cols; ++x)
-        if (!(u[x] >= cut && u[x] > 0.0f)) r[x] = 0.0f, c[x] = cv::Vec3f(0.0f, 0.0f, 0.0f);
+      const uchar* done = work.analysed.ptr<uchar>(y);
+      float* r = grid_response.ptr<float>(y);
+      cv::Vec3f* c = grid_rank.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < grid_cols; ++x)
+        if (!(done[x] && u[x] >= cut && u[x] > 0.0f)) r[x] = 0.0f, c[x] = cv::Vec3f(0.0f, 0.0f, 0.0f);
+    }
+    if (step == 1) {
+      *maps = {grid_rank, grid_response, norm.clone()};
+    } else {
+      // Each grid value over its step x step block, then the climbs' pixels.
+      const cv::Rect image_rect(0, 0, cols, rows);
+      auto full = [&](const cv::Mat& grid) {
+        cv::Mat out;
+        cv::resize(grid, out, cv::Size(grid_cols * step, grid_rows * step), 0, 0, cv::INTER_NEAREST);
+        return out(image_rect).clone();
+      };
+      *maps = {full(grid_rank), full(grid_response), full(norm)};
+      for (const auto& [key, pixel] : evaluated) {
+        maps->rank.at<cv::Vec3f>(pixel.pixel) = pixel.rank;
+        maps->response.at<float>(pixel.pixel) = pixel.response;
+        maps->norm.at<float>(pixel.pixel) = pixel.norm;
+      }
     }
   }
 
   SceneTensorFeatures candidates;
-  const double minimum_response = std::max(params.threshold * max_response.load(), 1e-300);
-  for (const std::vector<Candidate>& strip : strip_candidates)
-    for (const Candidate& candidate : strip) {
-      const int x = candidate.x, y = candidate.y;
-      const float r = response.at<float>(y, x);
-      if (r < minimum_response) continue;
-      bool peak = true;
-      for (int dy = -1; dy <= 1 && peak; ++dy)
-        for (int dx = -1; dx <= 1 && peak; ++dx) {
-          if (!dx && !dy) continue;
-          const int xx = x + dx, yy = y + dy;
-          if (xx < 0 || yy < 0 || xx >= cols || yy >= rows) continue;
-          const float other = response.at<float>(yy, xx);
-          // Ties go to the first pixel in raster order.
-          if (other > r || (other == r && (dy < 0 || (dy == 0 && dx < 0)))) peak = false;
-        }
-      if (!peak) continue;
-      SceneTensorFeature feature;
-      feature.peak = cv::Point(x, y);
-      feature.response = r;
-      feature.norm = norm.at<float>(y, x);
-      const cv::Vec3f c = rank.at<cv::Vec3f>(y, x);
-      feature.rank = {c[0], c[1], c[2]};
-      const CompactSceneTensor s22 = assembly.compact_from(candidate.moments.data());
-      if (!extract_lines(s22, params.window, cv::Point2d(x, y), feature.lines, feature.position)) continue;
-      if (params.refine_iterations > 0 && !refine_lines(tensor, s22, params.window, cv::Point2d(x, y),
-                                                        params.refine_iterations, feature.lines, feature.position))
-        continue;
-      const cv::Point2d shift = feature.position - cv::Point2d(x, y);
-      if (std::hypot(shift.x, shift.y) > params.max_crossing_distance) continue;
-      const double cosine = std::abs(feature.lines[0].normal.dot(feature.lines[1].normal));
-      if (std::acos(std::min(1.0, cosine)) < params.min_line_angle) continue;
-      candidates.push_back(feature);
-    }
+  for (const Peak& peak : peaks) {
+    if (peak.response < minimum_response) continue;
+    const int x = peak.pixel.x, y = peak.pixel.y;
+    SceneTensorFeature feature;
+    feature.peak = peak.pixel;
+    feature.response = peak.response;
+    feature.norm = peak.norm;
+    feature.rank = {peak.rank[0], peak.rank[1], peak.rank[2]};
+    const CompactSceneTensor s22 = assembly.compact_from(peak.moments.data());
+    if (!extract_lines(s22, params.window, cv::Point2d(x, y), feature.lines, feature.position)) continue;
+    if (params.refine_iterations > 0 &&
+        !refine_lines_on_planes(planes, s22, params.window, cv::Point2d(x, y), params.refine_iterations,
+                                feature.lines, feature.position))
+      continue;
+    const cv::Point2d shift = feature.position - cv::Point2d(x, y);
+    if (std::hypot(shift.x, shift.y) > params.max_crossing_distance) continue;
+    const double cosine = std::abs(feature.lines[0].normal.dot(feature.lines[1].normal));
+    if (std::acos(std::min(1.0, cosine)) < params.min_line_angle) continue;
+    candidates.push_back(feature);
+  }
 
-  std::sort(candidates.begin(), candidates.end(),
-            [](const SceneTensorFeature& a, const SceneTensorFeature& b) { return a.response > b.response; });
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const SceneTensorFeature& a, const SceneTensorFeature& b) { return a.response > b.response; });
   SceneTensorFeatures features;
   for (const SceneTensorFeature& candidate : candidates) {
     bool duplicate = false;
@@ -580,8 +834,19 @@ SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tens
     features.push_back(candidate);
     if (params.max_features > 0 && int(features.size()) >= params.max_features) break;
   }
-  if (maps) *maps = {rank, response, norm};
   return features;
+}
+
+SceneTensorFeatures detect_scene_tensor_features(const cv::Mat& image, const SceneTensorParams& params,
+                                                 SceneTensorMaps* maps) {
+  SceneTensorDetector detector(params);
+  return detector.detect(image, maps);
+}
+
+SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tensor, const SceneTensorParams& params,
+                                                             SceneTensorMaps* maps) {
+  SceneTensorDetector detector(params);
+  return detector.detect_from_tensor(tensor, maps);
 }
 
 }  // namespace visatec::features

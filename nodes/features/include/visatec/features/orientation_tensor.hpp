@@ -2,6 +2,8 @@
 // Orientation tensor T = g_i * (grad I grad I^T): the outer product of Gaussian
 // derivative gradients, integrated with a Gaussian (seed 4.2.1: "an outer product
 // of gradient vectors and a Gaussian window function with sigma = 1").
+#include <array>
+
 #include <opencv2/core/mat.hpp>
 
 namespace visatec::features {
@@ -19,6 +21,15 @@ cv::Mat grey_float_image(const cv::Mat& image);
 // T = [a b; b c], a = Ix^2, b = Ix Iy, c = Iy^2 (x to the right, y down; eq. 2.10).
 // Throws std::invalid_argument for an empty image or non-positive sigmas.
 cv::Mat orientation_tensor(const cv::Mat& image, const OrientationTensorParams& params = {});
+
+// The same as three CV_32F planes (a, b, c), with the work images of the filters:
+// the Mats are reused when a call of the same size has run (no allocation in a stream).
+struct OrientationTensorPlanes {
+  std::array<cv::Mat, 3> abc;
+  cv::Mat grey, ix, iy;  // work images
+};
+void orientation_tensor_planes(const cv::Mat& image, const OrientationTensorParams& params,
+                               OrientationTensorPlanes& planes);
 
 // Sampled 1D Gaussian weights on [-radius, radius], normalised to sum one.
 cv::Mat gaussian_kernel(double sigma, int radius);

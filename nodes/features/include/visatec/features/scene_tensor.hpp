@@ -12,6 +12,7 @@
 // form uses the orthonormal basis of symmetric 3x3 matrices (off-diagonal
 // entries times sqrt 2): it has the same singular values as the 9x9 form.
 #include <array>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -40,26 +41,41 @@ struct SceneTensorWindow {
 class SceneTensorMoments {
  public:
   static constexpr int kCount = 37;
-  SceneTensorMoments() = default;
+  SceneTensorMoments();
   // `orientation_tensor` is CV_32FC3 (a, b, c). 47 1D correlations.
   SceneTensorMoments(const cv::Mat& orientation_tensor, const SceneTensorWindow& window);
-  // No moments yet: fill them with compute_rows (a reusable buffer for row strips).
+  // No moments yet: fill them with compute or compute_rows (a reusable buffer).
   explicit SceneTensorMoments(const SceneTensorWindow& window);
-  // The moments of the image rows [rows.start, rows.end) only, from the tensor's three
-  // CV_32F planes (a, b, c) of the whole image: image row y of the moments is row
-  // y - rows.start here (the window still reaches the rows outside the strip). The
-  // buffers are reused between calls of equal size (no allocation per strip).
+  ~SceneTensorMoments();
+  SceneTensorMoments(SceneTensorMoments&&) noexcept;
+  SceneTensorMoments& operator=(SceneTensorMoments&&) noexcept;
+  SceneTensorMoments(const SceneTensorMoments&) = delete;  // holds per-channel work buffers
+  SceneTensorMoments& operator=(const SceneTensorMoments&) = delete;
+
+  // The moments on a grid of `step` pixels inside `region` of the image: grid pixel
+  // (i, j) is image pixel region.tl() + step (i, j), i < ceil(width / step),
+  // j < ceil(height / step). `planes` are the tensor's three CV_32F planes (a, b, c) of
+  // the whole image: the window reaches outside the region (zero beyond the image).
+  // Exactly the values of the whole image's moments at those pixels: a grid of step 2
+  // costs about a third of step 1. The buffers are reused between calls (no
+  // allocation once a call of the same size has run).
+  void compute(const std::array<cv::Mat, 3>& planes, cv::Rect region, int step = 1);
+  // The moments of the image rows [rows.start, rows.end) at every pixel: compute() of
+  // those full rows with step 1, so image row y is row y - rows.start here.
   void compute_rows(const std::array<cv::Mat, 3>& planes, cv::Range rows);
 
   const SceneTensorWindow& window() const { return window_; }
+  // The grid: its size, the image pixel of grid pixel (0, 0) and the step.
   cv::Size size() const { return size_; }
+  cv::Point origin() const { return origin_; }
+  int step() const { return step_; }
   const cv::Mat& image(int index) const { return images_[std::size_t(index)]; }
   // Index of the moment of channel (0 a, 1 b, 2 c) with powers i (x1) and j (x2), -1 if unused.
   static int index(int channel, int i, int j);
-  // The 1D correlations performed by the constructor (47).
+  // The 1D correlations performed per grid row set (47).
   int correlation_count() const { return correlations_; }
 
-  // S22 at pixel (x, y) from the moments (table 2.2).
+  // S22 at grid pixel (x, y) from the moments (table 2.2).
   CompactSceneTensor compact_at(int x, int y) const;
   SceneTensorMatrix at(int x, int y) const;
   // The same from the 37 values of the moments at one pixel (for dense loops).
@@ -73,14 +89,22 @@ class SceneTensorMoments {
   const std::vector<AssemblyTerm>& terms() const { return terms_; }
 
  private:
+  struct ChannelPlan;  // kernels and buffers of one channel's 1D correlations
+  void plan();
+  // compute() of a region a few pixels wide, step 1 (storage already sized).
+  void compute_tile(const std::array<cv::Mat, 3>& planes, cv::Rect region);
+
   SceneTensorWindow window_;
   std::vector<AssemblyTerm> terms_;
   cv::Size size_;
+  cv::Point origin_;
+  int step_ = 1;
   // The 37 images row-interleaved in one buffer (row y of image n at buffer row
   // 37 y + n), so that one pixel row of all moments is contiguous in memory.
   cv::Mat storage_;
   std::array<cv::Mat, kCount> images_;
-  std::array<cv::Mat, 3> first_pass_;  // per channel, reused
+  std::vector<std::unique_ptr<ChannelPlan>> plans_;
+  std::vector<float> tile_vertical_, tile_horizontal_, tile_patch_;  // compute_tile's weights and patch
   int correlations_ = 0;
 };
 
@@ -97,6 +121,9 @@ struct RankMeasure {
   double c1 = 0.0, c2 = 0.0, c3 = 0.0;
 };
 RankMeasure rank_measure(double s1, double s2, double s3);
+// The largest c2 of any s1 >= s2 >= s3 >= 0 with s2 <= rho s1 (rho in [0, 1]): the
+// detection analyses only pixels whose |S22| times this bound may pass the threshold.
+float rank_measure_c2_bound(float rho);
 
 // One line segment of a second-level feature (seed 2.1.5), absolute image coordinates.
 struct SceneTensorLine {
@@ -139,13 +166,42 @@ struct SceneTensorParams {
   // window around a corner mixes orientations there and biases the S22 lines by
   // several degrees). 0 iterations: the lines of S22 as they are.
   int refine_iterations = 3;
+  // Pixels between the S22 evaluations of the detection pass, 1 to 4. With 1 every
+  // pixel is analysed. With 2 the moments, bound and rank measure are evaluated on
+  // every other row and column (a third of the correlations, a quarter of the rest:
+  // S22 is smooth at the window's scale, sigma 2), and each peak of that grid then
+  // climbs at full resolution to a peak of the full-resolution response, so features
+  // are still full-resolution peaks (tests compare the two on every scene).
+  int grid_step = 2;
 };
 
-// Dense maps of the detection, optional output.
+// Dense maps of the detection, optional output, the size of the image. With a grid
+// step above 1 each grid value fills its step x step block, and the pixels the peak
+// climbs analysed hold their own values.
 struct SceneTensorMaps {
   cv::Mat rank;      // CV_32FC3 (c1, c2, c3); zero where S22 was not analysed
   cv::Mat response;  // CV_32F, c2 * |S22|
   cv::Mat norm;      // CV_32F, |S22| (Frobenius)
+};
+
+// The detection with its work buffers kept between calls: a stream of images of one
+// size then runs without allocating (the node keeps one). One call at a time.
+class SceneTensorDetector {
+ public:
+  explicit SceneTensorDetector(const SceneTensorParams& params = {});  // throws for bad parameters
+  ~SceneTensorDetector();
+  SceneTensorDetector(SceneTensorDetector&&) noexcept;
+  SceneTensorDetector& operator=(SceneTensorDetector&&) noexcept;
+
+  const SceneTensorParams& params() const { return params_; }
+  SceneTensorFeatures detect(const cv::Mat& image, SceneTensorMaps* maps = nullptr);
+  SceneTensorFeatures detect_from_tensor(const cv::Mat& orientation_tensor, SceneTensorMaps* maps = nullptr);
+
+ private:
+  struct Workspace;
+  SceneTensorFeatures detect_on_planes(const std::array<cv::Mat, 3>& planes, SceneTensorMaps* maps);
+  SceneTensorParams params_;
+  std::unique_ptr<Workspace> workspace_;
 };
 
 // Full pipeline: orientation tensor, S22 by the separable correlator, rank measure,
