@@ -480,8 +480,12 @@ float block_norm(const float block[36][kChunk], int offset) {
   return std::sqrt(p1);
 }
 
-// Grid pixels whose response is at least this share of every grid neighbour's start climbs.
-constexpr float kClimbRatio = 0.9f;
+// Grid pixels whose response is at least this share of every grid neighbour's start
+// climbs. Measured against grid_step 1 on OpenCV's aero1, building, graf1 and left01
+// (threshold 0.05 and 0.01): 0.9 finds 85-92 % of the features, 0.7 finds 98-100 %
+// (at the same cost on the benchmark image), 0.5 and below 98-99 % (the rest are peaks
+// that no grid pixel climbs to).
+constexpr float kClimbRatio = 0.7f;
 
 // Whether no neighbour in the 3x3 neighbourhood of (x, y) exceeds ratio times its response.
 bool near_peak(const cv::Mat& response, int x, int y, float ratio) {
@@ -657,6 +661,11 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   // the result of analysing every pixel. Per strip a first cut at threshold * (the
   // largest bound so far) finds strong responses quickly, a second cut analyses the rest.
   std::atomic<double> max_bound{0.0}, max_response{0.0};
+  // On a coarser grid a full-resolution peak just above the threshold may have every
+  // grid neighbour just below it, and is missed. Analysing the grid down to a lower
+  // threshold finds those too, but measured 40 % slower on the benchmark image for
+  // peaks within a few per cent of the threshold, which are fragile anyway.
+  const double grid_threshold = params.threshold;
   // Grid pixels whose response may pass the final threshold, with their 37 moments.
   std::vector<std::vector<Candidate>> strip_candidates(static_cast<std::size_t>(strips));
   cv::parallel_for_(cv::Range(0, strips), [&](const cv::Range& range) {
@@ -691,7 +700,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
       atomic_max(max_bound, double(strip_max_bound));
       auto analyse = [&](bool by_bound) {
         for (int y = y_begin; y < y_end; ++y) {
-          const double minimum_bound = params.threshold * (by_bound ? max_bound.load() : max_response.load());
+          const double minimum_bound = grid_threshold * (by_bound ? max_bound.load() : max_response.load());
           const float* n = norm.ptr<float>(y);
           const float* u = bound.ptr<float>(y);
           uchar* done = work.analysed.ptr<uchar>(y);
@@ -713,7 +722,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
             rank.at<cv::Vec3f>(y, x) = pixel.rank;
             response.at<float>(y, x) = pixel.response;
             row_max = std::max(row_max, double(pixel.response));
-            if (pixel.response >= params.threshold * std::max(row_max, max_response.load()) && pixel.response > 0.0f) {
+            if (pixel.response >= grid_threshold * std::max(row_max, max_response.load()) && pixel.response > 0.0f) {
               Candidate candidate{{x, y}, {}};
               for (int k = 0; k < SceneTensorMoments::kCount; ++k)
                 candidate.moments[std::size_t(k)] = moment_rows[k][x];
@@ -735,7 +744,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   // The peaks: on a grid of step 1 the grid's peaks themselves; on a coarser grid each
   // grid peak climbs at full resolution to a peak of the full-resolution response.
   std::vector<Peak> peaks;
-  const double grid_cut = std::max(params.threshold * max_response.load(), 1e-300);
+  const double grid_cut = std::max(grid_threshold * max_response.load(), 1e-300);
   std::unordered_map<long long, Peak> evaluated;  // full-resolution pixels analysed by the climbs
   for (const std::vector<Candidate>& strip : strip_candidates)
     for (const Candidate& candidate : strip) {
@@ -771,7 +780,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   // grid's cut, the same set whatever the order, and the pixels the climbs analysed.
   if (maps) {
     cv::Mat grid_rank = rank.clone(), grid_response = response.clone();
-    const float cut = float(params.threshold * max_response.load());
+    const float cut = float(grid_threshold * max_response.load());
     for (int y = 0; y < grid_rows; ++y) {
       const float* u = bound.ptr<float>(y);
       const uchar* done = work.analysed.ptr<uchar>(y);
