@@ -184,35 +184,55 @@ struct TileChannel {
 // `patch` holds rows (height + 2 radius) of kTileLanes floats, column c = image column
 // x_first - radius + c; `vertical[p][v]` the weights g(v) v^p at v + radius;
 // `horizontal[i][q]` the row weights of output column q (g(u) u^i at column q + radius + u).
-template <int Groups>
+template <int Groups, int Powers>
 [[gnu::always_inline]] inline void tile_channel(const float* patch, int height, int width, int radius,
                                                 const TileChannel& channel, const float (*vertical)[kTileLanes],
                                                 const float (*const*horizontal)[kTileLanes],
                                                 const std::array<cv::Mat, 37>& images) {
-  const int powers = int(channel.powers_j.size());
+  const float* weights[Powers];
+  for (int p = 0; p < Powers; ++p) weights[p] = vertical[channel.powers_j[std::size_t(p)]];
   for (int r = 0; r < height; ++r) {
-    Lanes acc[kTilePowers][Groups];
-    for (int p = 0; p < kTilePowers; ++p)
+    Lanes acc[Powers][Groups];
+    for (int p = 0; p < Powers; ++p)
       for (int v = 0; v < Groups; ++v) acc[p][v] = Lanes{};
     for (int k = 0; k <= 2 * radius; ++k) {
       const float* row = patch + (r + k) * kTileLanes;
       Lanes samples[Groups];
       for (int v = 0; v < Groups; ++v) samples[v] = *reinterpret_cast<const UnalignedLanes*>(row + 8 * v);
-      for (int p = 0; p < kTilePowers; ++p) {
-        if (p >= powers) break;
-        const float w = vertical[channel.powers_j[std::size_t(p)]][k];
+      for (int p = 0; p < Powers; ++p) {
+        const float w = weights[p][k];
         for (int v = 0; v < Groups; ++v) acc[p][v] += w * samples[v];
       }
     }
+    // Indexed by a run-time slot below: a copy, so that `acc` stays in registers.
+    alignas(32) float stored[Powers][8 * Groups];
+    for (int p = 0; p < Powers; ++p)
+      for (int v = 0; v < Groups; ++v) *reinterpret_cast<Lanes*>(stored[p] + 8 * v) = acc[p][v];
     for (const TileChannel::Moment& moment : channel.moments) {
       float* out = const_cast<float*>(images[std::size_t(moment.index)].ptr<float>(r));
+      const float* values = stored[moment.power_slot];
       for (int q = 0; q < width; ++q) {
-        const float(&weights)[kTileLanes] = horizontal[moment.i][q];
-        Lanes sum = acc[moment.power_slot][0] * *reinterpret_cast<const UnalignedLanes*>(weights);
-        for (int v = 1; v < Groups; ++v) sum += acc[moment.power_slot][v] * *reinterpret_cast<const UnalignedLanes*>(weights + 8 * v);
+        const float* row_weights = horizontal[moment.i][q];
+        Lanes sum = *reinterpret_cast<const Lanes*>(values) * *reinterpret_cast<const UnalignedLanes*>(row_weights);
+        for (int v = 1; v < Groups; ++v)
+          sum += *reinterpret_cast<const Lanes*>(values + 8 * v) * *reinterpret_cast<const UnalignedLanes*>(row_weights + 8 * v);
         out[q] = ((sum[0] + sum[4]) + (sum[1] + sum[5])) + ((sum[2] + sum[6]) + (sum[3] + sum[7]));
       }
     }
+  }
+}
+
+template <int Groups>
+[[gnu::always_inline]] inline void tile_channel_groups(const float* patch, int height, int width, int radius,
+                                                       const TileChannel& channel, const float (*vertical)[kTileLanes],
+                                                       const float (*const*horizontal)[kTileLanes],
+                                                       const std::array<cv::Mat, 37>& images) {
+  switch (channel.powers_j.size()) {
+    case 1: tile_channel<Groups, 1>(patch, height, width, radius, channel, vertical, horizontal, images); break;
+    case 2: tile_channel<Groups, 2>(patch, height, width, radius, channel, vertical, horizontal, images); break;
+    case 3: tile_channel<Groups, 3>(patch, height, width, radius, channel, vertical, horizontal, images); break;
+    case 4: tile_channel<Groups, 4>(patch, height, width, radius, channel, vertical, horizontal, images); break;
+    default: tile_channel<Groups, kTilePowers>(patch, height, width, radius, channel, vertical, horizontal, images);
   }
 }
 
@@ -221,10 +241,10 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void compute_tile_ch
     const float (*vertical)[kTileLanes], const float (*const*horizontal)[kTileLanes],
     const std::array<cv::Mat, 37>& images) {
   switch ((width + 2 * radius + 7) / 8) {
-    case 1: tile_channel<1>(patch, height, width, radius, channel, vertical, horizontal, images); break;
-    case 2: tile_channel<2>(patch, height, width, radius, channel, vertical, horizontal, images); break;
-    case 3: tile_channel<3>(patch, height, width, radius, channel, vertical, horizontal, images); break;
-    default: tile_channel<kTileGroups>(patch, height, width, radius, channel, vertical, horizontal, images);
+    case 1: tile_channel_groups<1>(patch, height, width, radius, channel, vertical, horizontal, images); break;
+    case 2: tile_channel_groups<2>(patch, height, width, radius, channel, vertical, horizontal, images); break;
+    case 3: tile_channel_groups<3>(patch, height, width, radius, channel, vertical, horizontal, images); break;
+    default: tile_channel_groups<kTileGroups>(patch, height, width, radius, channel, vertical, horizontal, images);
   }
 }
 
@@ -390,7 +410,11 @@ void SceneTensorMoments::compute(const std::array<cv::Mat, 3>& planes, cv::Rect 
   const cv::Size size((region.width + step - 1) / step, (region.height + step - 1) / step);
   if (size != size_ || storage_.empty()) {
     size_ = size;
-    storage_.create(size_.height * kCount, size_.width, CV_32F);
+    // Rows padded with zeros to a multiple of kRowPadding floats (and one more row),
+    // so that blocks of pixels can be read whole at a row's end.
+    const int padded = (size_.width + kRowPadding - 1) / kRowPadding * kRowPadding;
+    storage_.create(size_.height * kCount + 1, padded, CV_32F);
+    storage_.setTo(cv::Scalar::all(0));
     for (int n = 0; n < kCount; ++n)
       images_[std::size_t(n)] =
           cv::Mat(size_.height, size_.width, CV_32F, storage_.ptr<float>(n), storage_.step[0] * kCount);
@@ -585,13 +609,6 @@ SceneTensorMatrix full_scene_tensor(const CompactSceneTensor& compact) {
       full(3 * j + i, 3 * l + k) = value;
     }
   return full;
-}
-
-float rank_measure_c2_bound(float rho) {
-  const float r = std::clamp(rho, 0.0f, 1.0f);
-  const float rank_two = r / (1.0f - r + r * r);                        // sigma3 = 0
-  const float equal = 2.0f * r * (1.0f - r) * (1.0f - r) / (1.0f + 2.0f * r * r * r);  // sigma3 = sigma2
-  return std::max(rank_two, equal);
 }
 
 RankMeasure rank_measure(double s1, double s2, double s3) {

@@ -4,7 +4,6 @@
 #include <atomic>
 #include <mutex>
 #include <tuple>
-#include <unordered_map>
 #include <cstring>
 #include <cmath>
 #include <stdexcept>
@@ -49,44 +48,37 @@ using UnalignedLanes = float __attribute__((vector_size(32), aligned(4)));
 
 // S22 of a block of kChunk pixels of one row (from x0), entry by entry: the 60
 // products of table 2.2, each entry's terms (consecutive in `terms`) summed in
-// registers. At the row's end the moments are first copied into a zero-padded block.
+// registers. The moment rows are read whole (SceneTensorMoments pads them to
+// kRowPadding floats with zeros).
+static_assert(kChunk == SceneTensorMoments::kRowPadding, "blocks are read whole from padded rows");
 __attribute__((target_clones("arch=x86-64-v3", "default"))) void assemble_block(
-    const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int x0, int width,
+    const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int x0,
     float block[36][kChunk]) {
   static_assert(kChunk == 16, "two lanes of eight floats");
-  alignas(64) float padded[SceneTensorMoments::kCount][kChunk];
-  const float* sources[SceneTensorMoments::kCount];
-  for (int n = 0; n < SceneTensorMoments::kCount; ++n) {
-    if (width == kChunk) {
-      sources[n] = moment_rows[n] + x0;
-    } else {
-      for (int x = 0; x < kChunk; ++x) padded[n][x] = x < width ? moment_rows[n][x0 + x] : 0.0f;
-      sources[n] = padded[n];
-    }
-  }
-  for (int e = 0; e < 36; ++e) std::fill(block[e], block[e] + kChunk, 0.0f);
+  bool written[36] = {};
   Lanes low = {}, high = {};
   int entry = -1;
+  auto store = [&] {
+    *reinterpret_cast<UnalignedLanes*>(block[entry]) = low;
+    *reinterpret_cast<UnalignedLanes*>(block[entry] + 8) = high;
+    written[entry] = true;
+  };
   for (const SceneTensorMoments::AssemblyTerm& t : terms) {
     const int e = t.row * 6 + t.column;
     if (e != entry) {
-      if (entry >= 0) {
-        *reinterpret_cast<UnalignedLanes*>(block[entry]) += low;
-        *reinterpret_cast<UnalignedLanes*>(block[entry] + 8) += high;
-      }
+      if (entry >= 0) store();
       low = Lanes{};
       high = Lanes{};
       entry = e;
     }
     const float c = float(t.coefficient);
-    const float* m = sources[t.moment];
+    const float* m = moment_rows[t.moment] + x0;
     low += c * *reinterpret_cast<const UnalignedLanes*>(m);
     high += c * *reinterpret_cast<const UnalignedLanes*>(m + 8);
   }
-  if (entry >= 0) {
-    *reinterpret_cast<UnalignedLanes*>(block[entry]) += low;
-    *reinterpret_cast<UnalignedLanes*>(block[entry] + 8) += high;
-  }
+  if (entry >= 0) store();
+  for (int e = 0; e < 36; ++e)
+    if (!written[e]) std::fill(block[e], block[e] + kChunk, 0.0f);
 }
 
 // |S22| and an upper bound of the response c2 |S22| for one row. With
@@ -101,7 +93,7 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void norm_and_bound(
   alignas(64) float block[36][kChunk];
   for (int x0 = 0; x0 < cols; x0 += kChunk) {
     const int width = std::min(kChunk, cols - x0);
-    assemble_block(terms, moment_rows, x0, width, block);
+    assemble_block(terms, moment_rows, x0, block);
     float p1[kChunk] = {}, p2[kChunk] = {};
     for (int e = 0; e < 36; ++e)
       for (int x = 0; x < kChunk; ++x) p1[x] += block[e][x] * block[e][x];
@@ -144,92 +136,126 @@ void symmetric3_eigenvalues(const double h[6], double out[3]) {
   out[1] = 3.0 * q - out[0] - out[2];
 }
 
-// The three largest singular values of a compact S22 `m` (row-major 6x6): block
-// subspace iteration on N = M M^T with Rayleigh-Ritz, warm-started from the basis of
-// the previous pixel (`basis`, 6x3 column-major, updated), until the Ritz values
-// settle. Ritz values converge quadratically; where the third and fourth are close
-// (a rank-two tensor) the third lies between them, which changes c1, c2, c3 by less
-// than their gap. Much cheaper than a full 6x6 eigen decomposition per pixel.
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void top_singular_values(const double m[36],
-                                                                                     double basis[18], double out[3]) {
-  double n[36];
+// Four doubles (GCC vector extension), one pixel per lane.
+using Doubles = double __attribute__((vector_size(32)));
+using DoubleMask = long long __attribute__((vector_size(32)));
+
+// The three largest singular values of up to four compact S22 at once, one per lane:
+// block subspace iteration on N = M M^T with Rayleigh-Ritz, each lane warm-started
+// from its own basis (the previous pixel's), much cheaper than a full 6x6 eigen
+// decomposition per pixel. Where the third and fourth eigenvalues are close (a
+// rank-two tensor) the third Ritz value lies between them, which changes c1, c2, c3
+// by less than their gap.
+// `m[e]` holds entry e of the four compact S22 (row-major 6x6), `basis[18]` the four
+// bases (6x3 column-major, updated). A lane stops when the residual of its Ritz
+// pairs, |N B - B H| (Frobenius), is at most 1e-7 |H|: every Ritz value is then
+// within 1e-7 |H| of an eigenvalue (sigma_3 to about 3e-4 sigma_1, as the scalar
+// form). `count` lanes are used; the singular values go to out[lane][0..2].
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void top_singular_values_lanes(const Doubles m[36],
+                                                                                           Doubles basis[18],
+                                                                                           int count,
+                                                                                           double out[4][3]) {
+  Doubles n[36];
   for (int i = 0; i < 6; ++i)
     for (int j = i; j < 6; ++j) {
-      double sum = 0.0;
-      for (int k = 0; k < 6; ++k) sum += m[i * 6 + k] * m[j * 6 + k];
+      Doubles sum = m[i * 6] * m[j * 6];
+      for (int k = 1; k < 6; ++k) sum += m[i * 6 + k] * m[j * 6 + k];
       n[i * 6 + j] = n[j * 6 + i] = sum;
     }
-  const double trace = n[0] + n[7] + n[14] + n[21] + n[28] + n[35];
-  if (!(trace > 0.0)) {
-    out[0] = out[1] = out[2] = 0.0;
-    return;
-  }
-  // The closed-form eigenvalues (acos, cos) are only computed where the Ritz values
-  // may have settled: their change is bounded by the change of their sum, the trace of
-  // h, so |d trace| <= 3 tolerance is necessary (tolerance <= 1e-7 |h| >= 1e-7 lambda1).
-  // The iterations stop exactly where comparing the eigenvalues every time would.
-  double previous[3] = {-1.0, -1.0, -1.0}, values[3] = {0.0, 0.0, 0.0};
-  double previous_h[6] = {}, previous_trace = 0.0;
-  bool previous_known = false, values_known = false;
+  const Doubles trace = n[0] + n[7] + n[14] + n[21] + n[28] + n[35];
+  DoubleMask done = trace > 0.0 ? DoubleMask{0, 0, 0, 0} : DoubleMask{-1, -1, -1, -1};
+  for (int lane = count; lane < 4; ++lane) done[lane] = -1;
+  const DoubleMask unused = done;
+  Doubles h[6] = {}, final_h[6] = {};
   for (int iteration = 0; iteration < 12; ++iteration) {
-    double z[18];
+    Doubles z[18];
     for (int c = 0; c < 3; ++c)
       for (int i = 0; i < 6; ++i) {
-        double sum = 0.0;
-        for (int k = 0; k < 6; ++k) sum += n[i * 6 + k] * basis[c * 6 + k];
+        Doubles sum = n[i * 6] * basis[c * 6];
+        for (int k = 1; k < 6; ++k) sum += n[i * 6 + k] * basis[c * 6 + k];
         z[c * 6 + i] = sum;
       }
-    double h[6];
     int at = 0;
     for (int a = 0; a < 3; ++a)
       for (int b = a; b < 3; ++b) {
-        double sum = 0.0;
-        for (int k = 0; k < 6; ++k) sum += basis[a * 6 + k] * z[b * 6 + k];
+        Doubles sum = basis[a * 6] * z[b * 6];
+        for (int k = 1; k < 6; ++k) sum += basis[a * 6 + k] * z[b * 6 + k];
         h[at++] = sum;
       }
-    const double h_trace = h[0] + h[3] + h[5];
-    const double h_norm =
-        std::sqrt(h[0] * h[0] + h[3] * h[3] + h[5] * h[5] + 2.0 * (h[1] * h[1] + h[2] * h[2] + h[4] * h[4]));
-    values_known = false;
-    bool settled = false;
-    if (iteration >= 1 && std::abs(h_trace - previous_trace) <= 3e-7 * h_norm * (1.0 + 1e-6) + 1e-12 * h_norm) {
-      if (!previous_known) symmetric3_eigenvalues(previous_h, previous);
-      symmetric3_eigenvalues(h, values);
-      values_known = true;
-      const double tolerance = 1e-7 * values[0];  // sigma_3 to about 3e-4 sigma_1
-      settled = std::abs(values[0] - previous[0]) <= tolerance && std::abs(values[1] - previous[1]) <= tolerance &&
-                std::abs(values[2] - previous[2]) <= tolerance;
-    }
-    // Next basis: z orthonormalised (modified Gram-Schmidt); a column that vanishes
+    // Residual R = Z - B H (H symmetric, entries h00 h01 h02 h11 h12 h22).
+    const Doubles* hc[3][3] = {{&h[0], &h[1], &h[2]}, {&h[1], &h[3], &h[4]}, {&h[2], &h[4], &h[5]}};
+    Doubles residual = {};
+    for (int c = 0; c < 3; ++c)
+      for (int i = 0; i < 6; ++i) {
+        const Doubles r = z[c * 6 + i] - basis[i] * *hc[0][c] - basis[6 + i] * *hc[1][c] - basis[12 + i] * *hc[2][c];
+        residual += r * r;
+      }
+    const Doubles h_norm = h[0] * h[0] + h[3] * h[3] + h[5] * h[5] + 2.0 * (h[1] * h[1] + h[2] * h[2] + h[4] * h[4]);
+    const DoubleMask settled = residual <= 1e-14 * h_norm;
+    const DoubleMask newly = settled & ~done;
+    for (int e = 0; e < 6; ++e) final_h[e] = newly ? h[e] : final_h[e];
+    done |= settled;
+    // Next basis: Z orthonormalised (modified Gram-Schmidt); a column that vanishes
     // (rank below three) is replaced by a unit vector orthogonal to the others.
     for (int c = 0; c < 3; ++c) {
-      double* v = z + c * 6;
+      Doubles* v = z + c * 6;
       for (int attempt = 0; attempt < 7; ++attempt) {
         for (int p = 0; p < c; ++p) {
-          double dot = 0.0;
-          for (int k = 0; k < 6; ++k) dot += z[p * 6 + k] * v[k];
+          Doubles dot = z[p * 6] * v[0];
+          for (int k = 1; k < 6; ++k) dot += z[p * 6 + k] * v[k];
           for (int k = 0; k < 6; ++k) v[k] -= dot * z[p * 6 + k];
         }
-        double norm = 0.0;
-        for (int k = 0; k < 6; ++k) norm += v[k] * v[k];
-        if (norm > 1e-24 * trace * trace) {
-          norm = 1.0 / std::sqrt(norm);
-          for (int k = 0; k < 6; ++k) v[k] *= norm;
-          break;
-        }
-        for (int k = 0; k < 6; ++k) v[k] = k == attempt % 6 ? 1.0 : 0.0;
+        Doubles norm = v[0] * v[0];
+        for (int k = 1; k < 6; ++k) norm += v[k] * v[k];
+        const DoubleMask vanished = (norm <= 1e-24 * trace * trace) & ~unused;
+        const Doubles scale = 1.0 / (vanished ? Doubles{1, 1, 1, 1} : Doubles{std::sqrt(norm[0]), std::sqrt(norm[1]),
+                                                                           std::sqrt(norm[2]), std::sqrt(norm[3])});
+        for (int k = 0; k < 6; ++k) v[k] *= scale;
+        bool any = false;
+        for (int lane = 0; lane < 4; ++lane) any = any || vanished[lane];
+        if (!any) break;
+        for (int k = 0; k < 6; ++k) v[k] = vanished ? (k == attempt % 6 ? Doubles{1, 1, 1, 1} : Doubles{}) : v[k];
       }
     }
-    std::copy(z, z + 18, basis);
-    if (settled) break;
-    std::copy(h, h + 6, previous_h);
-    previous_trace = h_trace;
-    previous_known = values_known;
-    if (values_known) std::copy(values, values + 3, previous);
+    for (int e = 0; e < 18; ++e) basis[e] = unused ? basis[e] : z[e];
+    bool all = true;
+    for (int lane = 0; lane < 4; ++lane) all = all && done[lane];
+    if (all) break;
   }
-  if (!values_known) symmetric3_eigenvalues(previous_h, values);  // no convergence: the last Ritz values
-  for (int i = 0; i < 3; ++i) out[i] = std::sqrt(std::max(0.0, values[i]));
+  for (int e = 0; e < 6; ++e) final_h[e] = done ? final_h[e] : h[e];  // no convergence: the last Ritz values
+  for (int lane = 0; lane < count; ++lane) {
+    if (!(trace[lane] > 0.0)) {
+      out[lane][0] = out[lane][1] = out[lane][2] = 0.0;
+      continue;
+    }
+    const double lane_h[6] = {final_h[0][lane], final_h[1][lane], final_h[2][lane],
+                              final_h[3][lane], final_h[4][lane], final_h[5][lane]};
+    double values[3];
+    symmetric3_eigenvalues(lane_h, values);
+    for (int i = 0; i < 3; ++i) out[lane][i] = std::sqrt(std::max(0.0, values[i]));
+  }
 }
+
+// Pixels waiting for their singular values, analysed four at a time.
+struct PixelBatch {
+  Doubles m[36];
+  Doubles basis[18];
+  int count = 0;
+  PixelBatch() {
+    for (int e = 0; e < 18; ++e) basis[e] = Doubles{};
+    for (int c = 0; c < 3; ++c) basis[c * 6 + c] = Doubles{1, 1, 1, 1};
+  }
+  // Adds the pixel `offset` of an assembled block.
+  void add(const float block[36][kChunk], int offset) {
+    for (int e = 0; e < 36; ++e) m[e][count] = block[e][offset];
+    ++count;
+  }
+  // Singular values of the pixels added, in order; empties the batch.
+  void run(double out[4][3]) {
+    top_singular_values_lanes(m, basis, count, out);
+    count = 0;
+  }
+};
 
 // Crossing of the two lines; false when they are parallel.
 bool crossing_of(const std::array<SceneTensorLine, 2>& lines, cv::Point2d& crossing) {
@@ -343,9 +369,6 @@ bool extract_lines(const CompactSceneTensor& tensor, const SceneTensorWindow& wi
 }
 
 namespace {
-
-// Four doubles (GCC vector extension).
-using Doubles = double __attribute__((vector_size(32)));
 
 // One row of refine_lines' band: for x in [low, high], the pixels farther than
 // `exclusion` and closer than `reach` along the line from the crossing, within `band`
@@ -462,13 +485,7 @@ struct AnalysedPixel {
   cv::Vec3f rank;
 };
 
-// Analyses the pixel x0 + offset of an assembled block: the three largest singular
-// values (warm-started from `basis`), the rank measure and the response c2 |S22|.
-AnalysedPixel analyse_block_pixel(const float block[36][kChunk], int offset, float norm, double basis[18]) {
-  double m[36];
-  for (int e = 0; e < 36; ++e) m[e] = block[e][offset];
-  double s[3];
-  top_singular_values(m, basis, s);
+AnalysedPixel analysed_from(const double s[3], float norm) {
   const RankMeasure c = rank_measure(s[0], s[1], s[2]);
   return {float(c.c2 * norm), norm, cv::Vec3f(float(c.c1), float(c.c2), float(c.c3))};
 }
@@ -531,16 +548,43 @@ struct Peak {
 // From `start`, moves to the largest response of the 3x3 full-resolution
 // neighbourhood (ties to the first in raster order) until the pixel itself is the
 // largest: a peak of the full-resolution response, as is_peak defines it.
+// The full-resolution pixels the climbs analysed, found by pixel through an index
+// image kept between calls (entries reset after use, not per call).
+class EvaluatedPixels {
+ public:
+  // Forgets the previous call's pixels (also after an exception).
+  void start(cv::Size size) {
+    if (size != size_) {
+      size_ = size;
+      index_.assign(std::size_t(size.area()), -1);
+    } else {
+      for (const Peak& p : pixels_) index_[std::size_t(p.pixel.y * size_.width + p.pixel.x)] = -1;
+    }
+    pixels_.clear();
+  }
+  const Peak* find(cv::Point p) const {
+    const int at = index_[std::size_t(p.y * size_.width + p.x)];
+    return at < 0 ? nullptr : &pixels_[std::size_t(at)];
+  }
+  void add(const Peak& peak) {
+    index_[std::size_t(peak.pixel.y * size_.width + peak.pixel.x)] = int(pixels_.size());
+    pixels_.push_back(peak);
+  }
+  const std::vector<Peak>& pixels() const { return pixels_; }
+
+ private:
+  cv::Size size_;
+  std::vector<int> index_;
+  std::vector<Peak> pixels_;
+};
+
 Peak climb(SceneTensorMoments& tile, const std::array<cv::Mat, 3>& planes,
-           const std::vector<SceneTensorMoments::AssemblyTerm>& terms, cv::Point start,
-           std::unordered_map<long long, Peak>& evaluated) {
+           const std::vector<SceneTensorMoments::AssemblyTerm>& terms, cv::Point start, EvaluatedPixels& evaluated) {
   const int rows = planes[0].rows, cols = planes[0].cols;
   const cv::Rect image(0, 0, cols, rows);
   alignas(64) float block[36][kChunk];
   const float* moment_rows[SceneTensorMoments::kCount];
-  double basis[18] = {};
-  for (int c = 0; c < 3; ++c) basis[c * 6 + c] = 1.0;
-  auto key_of = [cols](cv::Point p) { return (long long)p.y * cols + p.x; };
+  PixelBatch batch;
   cv::Point at = start;
   // Each move raises the response: the climb ends; the bound only guards against a bug.
   for (int move = 0; move < rows * cols; ++move) {
@@ -548,27 +592,42 @@ Peak climb(SceneTensorMoments& tile, const std::array<cv::Mat, 3>& planes,
     bool missing = false;
     for (int y = neighbourhood.y; y < neighbourhood.y + neighbourhood.height && !missing; ++y)
       for (int x = neighbourhood.x; x < neighbourhood.x + neighbourhood.width && !missing; ++x)
-        missing = !evaluated.count(key_of({x, y}));
+        missing = !evaluated.find({x, y});
     if (missing) {
       tile.compute(planes, neighbourhood, 1);
+      Peak pending[4];
+      auto flush = [&] {
+        double values[4][3];
+        const int count = batch.count;
+        batch.run(values);
+        for (int k = 0; k < count; ++k) {
+          const AnalysedPixel analysed = analysed_from(values[k], pending[k].norm);
+          pending[k].response = analysed.response;
+          pending[k].rank = analysed.rank;
+          evaluated.add(pending[k]);
+        }
+      };
       for (int j = 0; j < neighbourhood.height; ++j) {
         for (int n = 0; n < SceneTensorMoments::kCount; ++n) moment_rows[n] = tile.image(n).ptr<float>(j);
-        assemble_block(terms, moment_rows, 0, neighbourhood.width, block);
+        assemble_block(terms, moment_rows, 0, block);
         for (int i = 0; i < neighbourhood.width; ++i) {
           const cv::Point pixel(neighbourhood.x + i, neighbourhood.y + j);
-          if (evaluated.count(key_of(pixel))) continue;
-          const AnalysedPixel analysed = analyse_block_pixel(block, i, block_norm(block, i), basis);
-          Peak peak{pixel, analysed.response, analysed.norm, analysed.rank, {}};
+          if (evaluated.find(pixel)) continue;
+          Peak& peak = pending[batch.count];
+          peak.pixel = pixel;
+          peak.norm = block_norm(block, i);
           for (int n = 0; n < SceneTensorMoments::kCount; ++n) peak.moments[std::size_t(n)] = moment_rows[n][i];
-          evaluated.emplace(key_of(pixel), peak);
+          batch.add(block, i);
+          if (batch.count == 4) flush();
         }
       }
+      if (batch.count > 0) flush();
     }
     cv::Point best = at;
-    float best_response = evaluated.at(key_of(at)).response;
+    float best_response = evaluated.find(at)->response;
     for (int y = neighbourhood.y; y < neighbourhood.y + neighbourhood.height; ++y)
       for (int x = neighbourhood.x; x < neighbourhood.x + neighbourhood.width; ++x) {
-        const float r = evaluated.at(key_of({x, y})).response;
+        const float r = evaluated.find({x, y})->response;
         // Raster order: an earlier pixel wins a tie.
         const bool earlier = y < best.y || (y == best.y && x < best.x);
         if (r > best_response || (r == best_response && earlier)) best = {x, y}, best_response = r;
@@ -576,7 +635,7 @@ Peak climb(SceneTensorMoments& tile, const std::array<cv::Mat, 3>& planes,
     if (best == at) break;
     at = best;
   }
-  return evaluated.at(key_of(at));
+  return *evaluated.find(at);
 }
 
 }  // namespace
@@ -601,6 +660,7 @@ struct SceneTensorDetector::Workspace {
   std::mutex pool_mutex;
   std::vector<std::unique_ptr<SceneTensorMoments>> pool;
   SceneTensorMoments tile;
+  EvaluatedPixels evaluated;
 };
 
 SceneTensorDetector::SceneTensorDetector(const SceneTensorParams& params)
@@ -680,8 +740,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
     if (!moments) moments = std::make_unique<SceneTensorMoments>(params.window);
     alignas(64) float block[36][kChunk];
     const float* moment_rows[SceneTensorMoments::kCount];
-    double basis[18] = {};
-    for (int c = 0; c < 3; ++c) basis[c * 6 + c] = 1.0;
+    PixelBatch batch;  // its lanes' bases carry over from pixel to pixel
     for (int strip = range.start; strip < range.end; ++strip) {
       const int y_begin = strip * strip_rows, y_end = std::min(grid_rows, y_begin + strip_rows);
       moments->compute(planes, cv::Rect(0, step * y_begin, cols, step * (y_end - 1 - y_begin) + 1), step);
@@ -710,25 +769,39 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
           rows_of(y);
           int assembled = -1;  // first pixel of the block in `block`
           double row_max = 0.0;
+          int pending[4];
+          auto flush = [&] {
+            double values[4][3];
+            const int count = batch.count;
+            batch.run(values);
+            for (int k = 0; k < count; ++k) {
+              const int x = pending[k];
+              const AnalysedPixel pixel = analysed_from(values[k], n[x]);
+              rank.at<cv::Vec3f>(y, x) = pixel.rank;
+              response.at<float>(y, x) = pixel.response;
+              row_max = std::max(row_max, double(pixel.response));
+              if (pixel.response >= grid_threshold * std::max(row_max, max_response.load()) &&
+                  pixel.response > 0.0f) {
+                Candidate candidate{{x, y}, {}};
+                for (int i = 0; i < SceneTensorMoments::kCount; ++i)
+                  candidate.moments[std::size_t(i)] = moment_rows[i][x];
+                strip_candidates[std::size_t(strip)].push_back(candidate);
+              }
+            }
+          };
           for (int x = 0; x < grid_cols; ++x) {
             if (done[x] || u[x] < minimum_bound || !(u[x] > 0.0f)) continue;
             done[x] = 1;
             const int x0 = x - x % kChunk;
             if (assembled != x0) {
-              assemble_block(terms, moment_rows, x0, std::min(kChunk, grid_cols - x0), block);
+              assemble_block(terms, moment_rows, x0, block);
               assembled = x0;
             }
-            const AnalysedPixel pixel = analyse_block_pixel(block, x - x0, n[x], basis);
-            rank.at<cv::Vec3f>(y, x) = pixel.rank;
-            response.at<float>(y, x) = pixel.response;
-            row_max = std::max(row_max, double(pixel.response));
-            if (pixel.response >= grid_threshold * std::max(row_max, max_response.load()) && pixel.response > 0.0f) {
-              Candidate candidate{{x, y}, {}};
-              for (int k = 0; k < SceneTensorMoments::kCount; ++k)
-                candidate.moments[std::size_t(k)] = moment_rows[k][x];
-              strip_candidates[std::size_t(strip)].push_back(candidate);
-            }
+            pending[batch.count] = x;
+            batch.add(block, x - x0);
+            if (batch.count == 4) flush();
           }
+          if (batch.count > 0) flush();
           atomic_max(max_response, row_max);
         }
       };
@@ -745,7 +818,8 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   // grid peak climbs at full resolution to a peak of the full-resolution response.
   std::vector<Peak> peaks;
   const double grid_cut = std::max(grid_threshold * max_response.load(), 1e-300);
-  std::unordered_map<long long, Peak> evaluated;  // full-resolution pixels analysed by the climbs
+  EvaluatedPixels& evaluated = work.evaluated;  // full-resolution pixels analysed by the climbs
+  evaluated.start(cv::Size(cols, rows));
   for (const std::vector<Candidate>& strip : strip_candidates)
     for (const Candidate& candidate : strip) {
       const int x = candidate.pixel.x, y = candidate.pixel.y;
@@ -800,7 +874,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
         return out(image_rect).clone();
       };
       *maps = {full(grid_rank), full(grid_response), full(norm)};
-      for (const auto& [key, pixel] : evaluated) {
+      for (const Peak& pixel : evaluated.pixels()) {
         maps->rank.at<cv::Vec3f>(pixel.pixel) = pixel.rank;
         maps->response.at<float>(pixel.pixel) = pixel.response;
         maps->norm.at<float>(pixel.pixel) = pixel.norm;
@@ -835,9 +909,13 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   SceneTensorFeatures features;
   for (const SceneTensorFeature& candidate : candidates) {
     bool duplicate = false;
+    const double separation_squared = params.min_separation * params.min_separation;
     for (const SceneTensorFeature& kept : features) {
       const cv::Point2d d = kept.position - candidate.position;
-      if (std::hypot(d.x, d.y) < params.min_separation) duplicate = true;
+      if (d.x * d.x + d.y * d.y < separation_squared) {
+        duplicate = true;
+        break;
+      }
     }
     if (duplicate) continue;
     features.push_back(candidate);

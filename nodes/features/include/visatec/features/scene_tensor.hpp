@@ -69,7 +69,10 @@ class SceneTensorMoments {
   cv::Size size() const { return size_; }
   cv::Point origin() const { return origin_; }
   int step() const { return step_; }
+  // Moment image `index` on the grid. Its rows may be read (not written) up to a
+  // multiple of kRowPadding floats: the padding holds zeros.
   const cv::Mat& image(int index) const { return images_[std::size_t(index)]; }
+  static constexpr int kRowPadding = 16;
   // Index of the moment of channel (0 a, 1 b, 2 c) with powers i (x1) and j (x2), -1 if unused.
   static int index(int channel, int i, int j);
   // The 1D correlations performed per grid row set (47).
@@ -123,7 +126,12 @@ struct RankMeasure {
 RankMeasure rank_measure(double s1, double s2, double s3);
 // The largest c2 of any s1 >= s2 >= s3 >= 0 with s2 <= rho s1 (rho in [0, 1]): the
 // detection analyses only pixels whose |S22| times this bound may pass the threshold.
-float rank_measure_c2_bound(float rho);
+inline float rank_measure_c2_bound(float rho) {
+  const float r = rho < 0.0f ? 0.0f : (rho > 1.0f ? 1.0f : rho);
+  const float rank_two = r / (1.0f - r + r * r);                                        // s3 = 0
+  const float equal = 2.0f * r * (1.0f - r) * (1.0f - r) / (1.0f + 2.0f * r * r * r);  // s3 = s2
+  return rank_two > equal ? rank_two : equal;
+}
 
 // One line segment of a second-level feature (seed 2.1.5), absolute image coordinates.
 struct SceneTensorLine {
