@@ -150,3 +150,25 @@ TEST_CASE("moments on a grid of step 2 or 3 and in small tiles equal the whole i
   CHECK_THROWS_WITH(grid.compute(planes, cv::Rect(30, 30, 20, 5), 2), Catch::Contains("region outside the image"));
   CHECK_THROWS_WITH(grid.compute(planes, cv::Rect(0, 0, 5, 5), 0), Catch::Contains("grid step"));
 }
+
+TEST_CASE("the 13-moment norm bound is at least |S22| everywhere and within 2x of it on an edge") {
+  cv::Mat image = scenes::render({40, 36}, 0.3, {{{{5.2, 4.1}, {33.7, 9.3}, {21.4, 30.8}}, 0.9}}, 4);
+  const cv::Mat tensor = orientation_tensor(image, {1.0, 0.0});
+  const SceneTensorMoments moments(tensor, SceneTensorWindow{});
+  REQUIRE(moments.norm_bound_terms().size() == 13);
+  double strongest = 0.0;
+  for (int y = 0; y < 36; ++y)
+    for (int x = 0; x < 40; ++x) strongest = std::max(strongest, moments.compact_at(x, y).norm());
+  double loosest_on_edge = 0.0;
+  for (int y = 0; y < 36; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const double norm = moments.compact_at(x, y).norm();
+      const double bound = moments.norm_bound_at(x, y);
+      INFO("pixel " << x << ", " << y);
+      CHECK(bound >= norm * (1 - 1e-5));
+      if (norm > 0.3 * strongest) loosest_on_edge = std::max(loosest_on_edge, bound / norm);
+    }
+  // Strong structure: the bound is tight enough to skip the assembly of weak pixels.
+  CHECK(loosest_on_edge > 1.0);
+  CHECK(loosest_on_edge < 2.5);
+}

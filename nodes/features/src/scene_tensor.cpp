@@ -294,6 +294,15 @@ SceneTensorMoments& SceneTensorMoments::operator=(SceneTensorMoments&&) noexcept
 
 SceneTensorMoments::SceneTensorMoments(const SceneTensorWindow& window)
     : window_(window), terms_(assembly_terms(window.x0, window.l0)) {
+  // (x0^2 + x1^2 + x2^2) (a x1^2 + 2 b x1 x2 + c x2^2 + l0^2 (a + c)), term by term.
+  const double x0 = window.x0 * window.x0, l0 = window.l0 * window.l0;
+  const struct {
+    int channel, i, j;
+    double coefficient;
+  } bound[] = {{0, 0, 0, x0 * l0}, {2, 0, 0, x0 * l0}, {0, 2, 0, l0 + x0}, {0, 0, 2, l0}, {2, 2, 0, l0},
+               {2, 0, 2, l0 + x0}, {1, 1, 1, 2 * x0}, {0, 4, 0, 1}, {0, 2, 2, 1},   {1, 3, 1, 2},
+               {1, 1, 3, 2},      {2, 2, 2, 1},      {2, 0, 4, 1}};
+  for (const auto& term : bound) norm_bound_terms_.push_back({index(term.channel, term.i, term.j), term.coefficient});
   if (!(window.sigma > 0.0)) throw std::invalid_argument("SceneTensorMoments: window sigma must be positive");
   if (int(moment_keys().size()) != kCount) throw std::logic_error("SceneTensorMoments: table 2.2 has 37 moments");
 }
@@ -553,6 +562,12 @@ CompactSceneTensor SceneTensorMoments::compact_from(const float* moments) const 
   CompactSceneTensor m = CompactSceneTensor::Zero();
   for (const AssemblyTerm& t : terms_) m(t.row, t.column) += t.coefficient * double(moments[t.moment]);
   return m;
+}
+
+double SceneTensorMoments::norm_bound_at(int x, int y) const {
+  double sum = 0.0;
+  for (const NormBoundTerm& t : norm_bound_terms_) sum += t.coefficient * double(images_[std::size_t(t.moment)].at<float>(y, x));
+  return sum;
 }
 
 SceneTensorMatrix SceneTensorMoments::at(int x, int y) const { return full_scene_tensor(compact_at(x, y)); }

@@ -87,32 +87,56 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void assemble_block(
 // Over sigma3 / sigma1 in [0, rho], c2 of eq. 2.16 (sigma1 = 1, sigma2 = rho) is largest
 // at an end: rho / (1 - rho + rho^2) for sigma3 = 0, 2 rho (1 - rho)^2 / (1 + 2 rho^3)
 // for sigma3 = rho; the larger of the two increases with rho, so it bounds c2 at r.
+// |S22| and the response bound of the `width` first pixels of an assembled block.
+[[gnu::always_inline]] inline void block_norm_and_bound(const float block[36][kChunk], int width, float* norm,
+                                                        float* bound) {
+  float p1[kChunk] = {}, p2[kChunk] = {};
+  for (int e = 0; e < 36; ++e)
+    for (int x = 0; x < kChunk; ++x) p1[x] += block[e][x] * block[e][x];
+  for (int i = 0; i < 6; ++i)
+    for (int j = i; j < 6; ++j) {
+      float product[kChunk] = {};
+      for (int k = 0; k < 6; ++k)
+        for (int x = 0; x < kChunk; ++x) product[x] += block[i * 6 + k][x] * block[j * 6 + k][x];
+      const float weight = i == j ? 1.0f : 2.0f;
+      for (int x = 0; x < kChunk; ++x) p2[x] += weight * product[x] * product[x];
+    }
+  for (int x = 0; x < width; ++x) {
+    const float n = std::sqrt(p1[x]);
+    // float rounding: a small margin on r keeps the bound safe.
+    const float ratio = p2[x] > 0.0f ? p1[x] * p1[x] / p2[x] - 1.0f : 0.0f;
+    const float r = std::min(1.0f, std::sqrt(std::max(ratio, 0.0f)) + 1e-3f);
+    norm[x] = n;
+    bound[x] = n * std::min(1.0f, 1e-4f + rank_measure_c2_bound(r));
+  }
+}
+
+// |S22| and the response bound for one row. Blocks whose norm bound from 13 moments
+// (SceneTensorMoments::norm_bound_terms) is below `skip_below` everywhere cannot
+// reach the cut: their norm is left at zero and their bound is that norm bound.
 __attribute__((target_clones("arch=x86-64-v3", "default"))) void norm_and_bound(
-    const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int cols,
-    float* norm_row, float* bound_row) {
+    const std::vector<SceneTensorMoments::AssemblyTerm>& terms,
+    const std::vector<SceneTensorMoments::NormBoundTerm>& norm_bound_terms, const float* const* moment_rows,
+    int cols, float skip_below, float* norm_row, float* bound_row) {
   alignas(64) float block[36][kChunk];
   for (int x0 = 0; x0 < cols; x0 += kChunk) {
     const int width = std::min(kChunk, cols - x0);
-    assemble_block(terms, moment_rows, x0, block);
-    float p1[kChunk] = {}, p2[kChunk] = {};
-    for (int e = 0; e < 36; ++e)
-      for (int x = 0; x < kChunk; ++x) p1[x] += block[e][x] * block[e][x];
-    for (int i = 0; i < 6; ++i)
-      for (int j = i; j < 6; ++j) {
-        float product[kChunk] = {};
-        for (int k = 0; k < 6; ++k)
-          for (int x = 0; x < kChunk; ++x) product[x] += block[i * 6 + k][x] * block[j * 6 + k][x];
-        const float weight = i == j ? 1.0f : 2.0f;
-        for (int x = 0; x < kChunk; ++x) p2[x] += weight * product[x] * product[x];
+    if (skip_below > 0.0f) {
+      float cheap[kChunk] = {};
+      for (const SceneTensorMoments::NormBoundTerm& t : norm_bound_terms) {
+        const float c = float(t.coefficient);
+        const float* m = moment_rows[t.moment] + x0;
+        for (int x = 0; x < kChunk; ++x) cheap[x] += c * m[x];
       }
-    for (int x = 0; x < width; ++x) {
-      const float n = std::sqrt(p1[x]);
-      // float rounding: a small margin on r keeps the bound safe.
-      const float ratio = p2[x] > 0.0f ? p1[x] * p1[x] / p2[x] - 1.0f : 0.0f;
-      const float r = std::min(1.0f, std::sqrt(std::max(ratio, 0.0f)) + 1e-3f);
-      norm_row[x0 + x] = n;
-      bound_row[x0 + x] = n * std::min(1.0f, 1e-4f + rank_measure_c2_bound(r));
+      bool below = true;  // false for NaN as well
+      for (int x = 0; x < width; ++x) below = below && cheap[x] * 1.001f < skip_below;
+      if (below) {
+        for (int x = 0; x < width; ++x) norm_row[x0 + x] = 0.0f, bound_row[x0 + x] = cheap[x] * 1.001f;
+        continue;
+      }
     }
+    assemble_block(terms, moment_rows, x0, block);
+    block_norm_and_bound(block, width, norm_row + x0, bound_row + x0);
   }
 }
 
@@ -694,6 +718,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   Workspace& work = *workspace_;
   const SceneTensorMoments assembly(params.window);  // the table 2.2 terms
   const std::vector<SceneTensorMoments::AssemblyTerm>& terms = assembly.terms();
+  const std::vector<SceneTensorMoments::NormBoundTerm>& norm_bound_terms = assembly.norm_bound_terms();
   const int rows = planes[0].rows, cols = planes[0].cols;
   const int step = params.grid_step;
   // The analysis grid: image pixel step (i, j).
@@ -753,7 +778,9 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
       for (int y = y_begin; y < y_end; ++y) {
         rows_of(y);
         float* u = bound.ptr<float>(y);
-        norm_and_bound(terms, moment_rows, grid_cols, norm.ptr<float>(y), u);
+        // Blocks that cannot reach the cut already known are not assembled.
+        const float skip_below = float(grid_threshold * max_response.load());
+        norm_and_bound(terms, norm_bound_terms, moment_rows, grid_cols, skip_below, norm.ptr<float>(y), u);
         for (int x = 0; x < grid_cols; ++x) strip_max_bound = std::max(strip_max_bound, u[x]);
       }
       atomic_max(max_bound, double(strip_max_bound));
@@ -882,9 +909,21 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
     }
   }
 
-  SceneTensorFeatures candidates;
+  // Strongest first (ties in raster order), each kept unless a stronger feature's
+  // crossing lies within min_separation: the same as building every feature and
+  // then merging, but max_features ends the work early.
+  std::stable_sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return a.response > b.response; });
+  SceneTensorFeatures features;
+  auto separated = [&](cv::Point2d position, double separation) {
+    for (const SceneTensorFeature& kept : features) {
+      const cv::Point2d d = kept.position - position;
+      if (d.x * d.x + d.y * d.y < separation * separation) return false;
+    }
+    return true;
+  };
   for (const Peak& peak : peaks) {
-    if (peak.response < minimum_response) continue;
+    if (peak.response < minimum_response) break;
+    if (params.max_features > 0 && int(features.size()) >= params.max_features) break;
     const int x = peak.pixel.x, y = peak.pixel.y;
     SceneTensorFeature feature;
     feature.peak = peak.pixel;
@@ -901,25 +940,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
     if (std::hypot(shift.x, shift.y) > params.max_crossing_distance) continue;
     const double cosine = std::abs(feature.lines[0].normal.dot(feature.lines[1].normal));
     if (std::acos(std::min(1.0, cosine)) < params.min_line_angle) continue;
-    candidates.push_back(feature);
-  }
-
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const SceneTensorFeature& a, const SceneTensorFeature& b) { return a.response > b.response; });
-  SceneTensorFeatures features;
-  for (const SceneTensorFeature& candidate : candidates) {
-    bool duplicate = false;
-    const double separation_squared = params.min_separation * params.min_separation;
-    for (const SceneTensorFeature& kept : features) {
-      const cv::Point2d d = kept.position - candidate.position;
-      if (d.x * d.x + d.y * d.y < separation_squared) {
-        duplicate = true;
-        break;
-      }
-    }
-    if (duplicate) continue;
-    features.push_back(candidate);
-    if (params.max_features > 0 && int(features.size()) >= params.max_features) break;
+    if (separated(feature.position, params.min_separation)) features.push_back(feature);
   }
   return features;
 }

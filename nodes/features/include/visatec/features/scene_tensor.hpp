@@ -91,6 +91,16 @@ class SceneTensorMoments {
   };
   const std::vector<AssemblyTerm>& terms() const { return terms_; }
 
+  // An upper bound of |S22| (Frobenius) from 13 moments, |S22| <= sum_x g |S20| |S02|
+  // <= sum_x g (x0^2 + |x|^2) (x^T T x + l0^2 tr T) (S02 is positive semi-definite):
+  // about 1.6 |S22| on an edge, 13 products instead of 60 and the norm.
+  struct NormBoundTerm {
+    int moment;
+    double coefficient;
+  };
+  const std::vector<NormBoundTerm>& norm_bound_terms() const { return norm_bound_terms_; }
+  double norm_bound_at(int x, int y) const;
+
  private:
   struct ChannelPlan;  // kernels and buffers of one channel's 1D correlations
   void plan();
@@ -99,6 +109,7 @@ class SceneTensorMoments {
 
   SceneTensorWindow window_;
   std::vector<AssemblyTerm> terms_;
+  std::vector<NormBoundTerm> norm_bound_terms_;
   cv::Size size_;
   cv::Point origin_;
   int step_ = 1;
