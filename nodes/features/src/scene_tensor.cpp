@@ -94,7 +94,13 @@ constexpr int kLaneGroups = kBlock / 8;
 // Eight floats at any float-aligned address (GCC vector extension, an unaligned load or store).
 using UnalignedLanes = float __attribute__((vector_size(32), aligned(4)));
 
-// The outputs of one block of 8 Groups samples, from its centre samples and folded
+// Sixteen floats (one AVX-512 register, two AVX2 registers), aligned or not.
+using WideLanes = float __attribute__((vector_size(64)));
+using UnalignedWideLanes = float __attribute__((vector_size(64), aligned(4)));
+constexpr int kWide = 16;
+constexpr int kWideGroups = kBlock / kWide;
+
+// The outputs of one block of 16 Groups samples, from its centre samples and folded
 // sums and differences (rows of kBlock floats): Groups accumulators of eight lanes,
 // kept in registers over the taps. Only `width` outputs are stored.
 template <int Groups>
@@ -104,25 +110,26 @@ template <int Groups>
   for (int n = 0; n < outputs; ++n) {
     const FoldedKernel& kernel = *kernels[n];
     const float* folded = kernel.odd ? differences : sums;
-    Lanes acc[Groups];
-    for (int v = 0; v < Groups; ++v) acc[v] = kernel.half[0] * *reinterpret_cast<const UnalignedLanes*>(centre + 8 * v);
+    WideLanes acc[Groups];
+    for (int v = 0; v < Groups; ++v)
+      acc[v] = kernel.half[0] * *reinterpret_cast<const UnalignedWideLanes*>(centre + kWide * v);
     for (int k = 1; k <= radius; ++k) {
       const float w = kernel.half[std::size_t(k)];
       const float* f = folded + (k - 1) * kBlock;
-      for (int v = 0; v < Groups; ++v) acc[v] += w * *reinterpret_cast<const UnalignedLanes*>(f + 8 * v);
+      for (int v = 0; v < Groups; ++v) acc[v] += w * *reinterpret_cast<const UnalignedWideLanes*>(f + kWide * v);
     }
     float* __restrict o = out[n] + x0;
-    if (width == 8 * Groups) {
-      for (int v = 0; v < Groups; ++v) *reinterpret_cast<UnalignedLanes*>(o + 8 * v) = acc[v];
+    if (width == kWide * Groups) {
+      for (int v = 0; v < Groups; ++v) *reinterpret_cast<UnalignedWideLanes*>(o + kWide * v) = acc[v];
     } else {
-      alignas(32) float lanes[8 * Groups];
-      for (int v = 0; v < Groups; ++v) *reinterpret_cast<Lanes*>(lanes + 8 * v) = acc[v];
+      alignas(64) float lanes[kWide * Groups];
+      for (int v = 0; v < Groups; ++v) *reinterpret_cast<WideLanes*>(lanes + kWide * v) = acc[v];
       std::copy(lanes, lanes + width, o);
     }
   }
 }
 
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void correlate_folded(const float* const* taps, int radius,
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void correlate_folded(const float* const* taps, int radius,
                                                                                   int count,
                                                                                   const FoldedKernel* const* kernels,
                                                                                   float* const* out, int outputs,
@@ -134,7 +141,7 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void correlate_folde
     const int width = std::min(kBlock, count - x0);
     // Lane groups that hold outputs; a partial block (the row's end, or a short row
     // of a tile) is zero-padded to whole groups, reading no further than its inputs.
-    const int groups = (width + 7) / 8;
+    const int groups = (width + kWide - 1) / kWide;
     for (int k = 1; k <= radius; ++k) {
       const float* __restrict plus = taps[radius + k] + x0;
       const float* __restrict minus = taps[radius - k] + x0;
@@ -144,23 +151,19 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void correlate_folde
         s[x] = plus[x] + minus[x];
         d[x] = plus[x] - minus[x];
       }
-      for (int x = width; x < 8 * groups; ++x) s[x] = d[x] = 0.0f;
+      for (int x = width; x < kWide * groups; ++x) s[x] = d[x] = 0.0f;
     }
     const float* centre = taps[radius] + x0;
-    if (width < 8 * groups) {
+    if (width < kWide * groups) {
       std::copy(centre, centre + width, padded_centre);
-      std::fill(padded_centre + width, padded_centre + 8 * groups, 0.0f);
+      std::fill(padded_centre + width, padded_centre + kWide * groups, 0.0f);
       centre = padded_centre;
     }
     switch (groups) {
       case 1: accumulate_block<1>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
       case 2: accumulate_block<2>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
       case 3: accumulate_block<3>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
-      case 4: accumulate_block<4>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
-      case 5: accumulate_block<5>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
-      case 6: accumulate_block<6>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
-      case 7: accumulate_block<7>(centre, sums, differences, radius, kernels, out, outputs, x0, width); break;
-      default: accumulate_block<kLaneGroups>(centre, sums, differences, radius, kernels, out, outputs, x0, width);
+      default: accumulate_block<kWideGroups>(centre, sums, differences, radius, kernels, out, outputs, x0, width);
     }
   }
 }
@@ -236,7 +239,7 @@ template <int Groups>
   }
 }
 
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void compute_tile_channel(
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void compute_tile_channel(
     const float* patch, int height, int width, int radius, const TileChannel& channel,
     const float (*vertical)[kTileLanes], const float (*const*horizontal)[kTileLanes],
     const std::array<cv::Mat, 37>& images) {

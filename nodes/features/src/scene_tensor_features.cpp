@@ -51,7 +51,7 @@ using UnalignedLanes = float __attribute__((vector_size(32), aligned(4)));
 // registers. The moment rows are read whole (SceneTensorMoments pads them to
 // kRowPadding floats with zeros).
 static_assert(kChunk == SceneTensorMoments::kRowPadding, "blocks are read whole from padded rows");
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void assemble_block(
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void assemble_block(
     const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int x0,
     float block[36][kChunk]) {
   static_assert(kChunk == 16, "two lanes of eight floats");
@@ -114,7 +114,7 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void assemble_block(
 // |S22| and the response bound for one row. Blocks whose norm bound from 13 moments
 // (SceneTensorMoments::norm_bound_terms) is below `skip_below` everywhere cannot
 // reach the cut: their norm is left at zero and their bound is that norm bound.
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void norm_and_bound(
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void norm_and_bound(
     const std::vector<SceneTensorMoments::AssemblyTerm>& terms,
     const std::vector<SceneTensorMoments::NormBoundTerm>& norm_bound_terms, const float* const* moment_rows,
     int cols, float skip_below, float* norm_row, float* bound_row) {
@@ -160,11 +160,13 @@ void symmetric3_eigenvalues(const double h[6], double out[3]) {
   out[1] = 3.0 * q - out[0] - out[2];
 }
 
-// Four doubles (GCC vector extension), one pixel per lane.
-using Doubles = double __attribute__((vector_size(32)));
-using DoubleMask = long long __attribute__((vector_size(32)));
+// Pixels analysed at once, one per lane of a vector of doubles (GCC vector
+// extension: one AVX-512 register, two AVX2 registers).
+constexpr int kPixelLanes = 8;
+using PixelDoubles = double __attribute__((vector_size(8 * kPixelLanes)));
+using PixelMask = long long __attribute__((vector_size(8 * kPixelLanes)));
 
-// The three largest singular values of up to four compact S22 at once, one per lane:
+// The three largest singular values of up to kPixelLanes compact S22 at once, one per lane:
 // block subspace iteration on N = M M^T with Rayleigh-Ritz, each lane warm-started
 // from its own basis (the previous pixel's), much cheaper than a full 6x6 eigen
 // decomposition per pixel. Where the third and fourth eigenvalues are close (a
@@ -175,75 +177,77 @@ using DoubleMask = long long __attribute__((vector_size(32)));
 // pairs, |N B - B H| (Frobenius), is at most 1e-7 |H|: every Ritz value is then
 // within 1e-7 |H| of an eigenvalue (sigma_3 to about 3e-4 sigma_1, as the scalar
 // form). `count` lanes are used; the singular values go to out[lane][0..2].
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void top_singular_values_lanes(const Doubles m[36],
-                                                                                           Doubles basis[18],
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void top_singular_values_lanes(const PixelDoubles m[36],
+                                                                                           PixelDoubles basis[18],
                                                                                            int count,
-                                                                                           double out[4][3]) {
-  Doubles n[36];
+                                                                                           double out[kPixelLanes][3]) {
+  PixelDoubles n[36];
   for (int i = 0; i < 6; ++i)
     for (int j = i; j < 6; ++j) {
-      Doubles sum = m[i * 6] * m[j * 6];
+      PixelDoubles sum = m[i * 6] * m[j * 6];
       for (int k = 1; k < 6; ++k) sum += m[i * 6 + k] * m[j * 6 + k];
       n[i * 6 + j] = n[j * 6 + i] = sum;
     }
-  const Doubles trace = n[0] + n[7] + n[14] + n[21] + n[28] + n[35];
-  DoubleMask done = trace > 0.0 ? DoubleMask{0, 0, 0, 0} : DoubleMask{-1, -1, -1, -1};
-  for (int lane = count; lane < 4; ++lane) done[lane] = -1;
-  const DoubleMask unused = done;
-  Doubles h[6] = {}, final_h[6] = {};
+  const PixelDoubles trace = n[0] + n[7] + n[14] + n[21] + n[28] + n[35];
+  PixelMask done = trace > 0.0 ? PixelMask{} : ~PixelMask{};
+  for (int lane = count; lane < kPixelLanes; ++lane) done[lane] = -1;
+  const PixelMask unused = done;
+  PixelDoubles h[6] = {}, final_h[6] = {};
   for (int iteration = 0; iteration < 12; ++iteration) {
-    Doubles z[18];
+    PixelDoubles z[18];
     for (int c = 0; c < 3; ++c)
       for (int i = 0; i < 6; ++i) {
-        Doubles sum = n[i * 6] * basis[c * 6];
+        PixelDoubles sum = n[i * 6] * basis[c * 6];
         for (int k = 1; k < 6; ++k) sum += n[i * 6 + k] * basis[c * 6 + k];
         z[c * 6 + i] = sum;
       }
     int at = 0;
     for (int a = 0; a < 3; ++a)
       for (int b = a; b < 3; ++b) {
-        Doubles sum = basis[a * 6] * z[b * 6];
+        PixelDoubles sum = basis[a * 6] * z[b * 6];
         for (int k = 1; k < 6; ++k) sum += basis[a * 6 + k] * z[b * 6 + k];
         h[at++] = sum;
       }
     // Residual R = Z - B H (H symmetric, entries h00 h01 h02 h11 h12 h22).
-    const Doubles* hc[3][3] = {{&h[0], &h[1], &h[2]}, {&h[1], &h[3], &h[4]}, {&h[2], &h[4], &h[5]}};
-    Doubles residual = {};
+    const PixelDoubles* hc[3][3] = {{&h[0], &h[1], &h[2]}, {&h[1], &h[3], &h[4]}, {&h[2], &h[4], &h[5]}};
+    PixelDoubles residual = {};
     for (int c = 0; c < 3; ++c)
       for (int i = 0; i < 6; ++i) {
-        const Doubles r = z[c * 6 + i] - basis[i] * *hc[0][c] - basis[6 + i] * *hc[1][c] - basis[12 + i] * *hc[2][c];
+        const PixelDoubles r = z[c * 6 + i] - basis[i] * *hc[0][c] - basis[6 + i] * *hc[1][c] - basis[12 + i] * *hc[2][c];
         residual += r * r;
       }
-    const Doubles h_norm = h[0] * h[0] + h[3] * h[3] + h[5] * h[5] + 2.0 * (h[1] * h[1] + h[2] * h[2] + h[4] * h[4]);
-    const DoubleMask settled = residual <= 1e-14 * h_norm;
-    const DoubleMask newly = settled & ~done;
+    const PixelDoubles h_norm = h[0] * h[0] + h[3] * h[3] + h[5] * h[5] + 2.0 * (h[1] * h[1] + h[2] * h[2] + h[4] * h[4]);
+    const PixelMask settled = residual <= 1e-14 * h_norm;
+    const PixelMask newly = settled & ~done;
     for (int e = 0; e < 6; ++e) final_h[e] = newly ? h[e] : final_h[e];
     done |= settled;
     // Next basis: Z orthonormalised (modified Gram-Schmidt); a column that vanishes
     // (rank below three) is replaced by a unit vector orthogonal to the others.
     for (int c = 0; c < 3; ++c) {
-      Doubles* v = z + c * 6;
+      PixelDoubles* v = z + c * 6;
       for (int attempt = 0; attempt < 7; ++attempt) {
         for (int p = 0; p < c; ++p) {
-          Doubles dot = z[p * 6] * v[0];
+          PixelDoubles dot = z[p * 6] * v[0];
           for (int k = 1; k < 6; ++k) dot += z[p * 6 + k] * v[k];
           for (int k = 0; k < 6; ++k) v[k] -= dot * z[p * 6 + k];
         }
-        Doubles norm = v[0] * v[0];
+        PixelDoubles norm = v[0] * v[0];
         for (int k = 1; k < 6; ++k) norm += v[k] * v[k];
-        const DoubleMask vanished = (norm <= 1e-24 * trace * trace) & ~unused;
-        const Doubles scale = 1.0 / (vanished ? Doubles{1, 1, 1, 1} : Doubles{std::sqrt(norm[0]), std::sqrt(norm[1]),
-                                                                           std::sqrt(norm[2]), std::sqrt(norm[3])});
+        const PixelMask vanished = (norm <= 1e-24 * trace * trace) & ~unused;
+        PixelDoubles root;
+        for (int lane = 0; lane < kPixelLanes; ++lane) root[lane] = std::sqrt(norm[lane]);
+        const PixelDoubles one = PixelDoubles{} + 1.0;
+        const PixelDoubles scale = 1.0 / (vanished ? one : root);
         for (int k = 0; k < 6; ++k) v[k] *= scale;
         bool any = false;
-        for (int lane = 0; lane < 4; ++lane) any = any || vanished[lane];
+        for (int lane = 0; lane < kPixelLanes; ++lane) any = any || vanished[lane];
         if (!any) break;
-        for (int k = 0; k < 6; ++k) v[k] = vanished ? (k == attempt % 6 ? Doubles{1, 1, 1, 1} : Doubles{}) : v[k];
+        for (int k = 0; k < 6; ++k) v[k] = vanished ? (k == attempt % 6 ? one : PixelDoubles{}) : v[k];
       }
     }
     for (int e = 0; e < 18; ++e) basis[e] = unused ? basis[e] : z[e];
     bool all = true;
-    for (int lane = 0; lane < 4; ++lane) all = all && done[lane];
+    for (int lane = 0; lane < kPixelLanes; ++lane) all = all && done[lane];
     if (all) break;
   }
   for (int e = 0; e < 6; ++e) final_h[e] = done ? final_h[e] : h[e];  // no convergence: the last Ritz values
@@ -260,14 +264,14 @@ __attribute__((target_clones("arch=x86-64-v3", "default"))) void top_singular_va
   }
 }
 
-// Pixels waiting for their singular values, analysed four at a time.
+// Pixels waiting for their singular values, analysed kPixelLanes at a time.
 struct PixelBatch {
-  Doubles m[36];
-  Doubles basis[18];
+  PixelDoubles m[36];
+  PixelDoubles basis[18];
   int count = 0;
   PixelBatch() {
-    for (int e = 0; e < 18; ++e) basis[e] = Doubles{};
-    for (int c = 0; c < 3; ++c) basis[c * 6 + c] = Doubles{1, 1, 1, 1};
+    for (int e = 0; e < 18; ++e) basis[e] = PixelDoubles{};
+    for (int c = 0; c < 3; ++c) basis[c * 6 + c] = PixelDoubles{} + 1.0;
   }
   // Adds the pixel `offset` of an assembled block.
   void add(const float block[36][kChunk], int offset) {
@@ -275,7 +279,7 @@ struct PixelBatch {
     ++count;
   }
   // Singular values of the pixels added, in order; empties the batch.
-  void run(double out[4][3]) {
+  void run(double out[kPixelLanes][3]) {
     top_singular_values_lanes(m, basis, count, out);
     count = 0;
   }
@@ -394,11 +398,14 @@ bool extract_lines(const CompactSceneTensor& tensor, const SceneTensorWindow& wi
 
 namespace {
 
+// Four doubles (GCC vector extension).
+using Doubles = double __attribute__((vector_size(32)));
+
 // One row of refine_lines' band: for x in [low, high], the pixels farther than
 // `exclusion` and closer than `reach` along the line from the crossing, within `band`
 // across it, whose tensor energy along the normal dominates, add (energy, energy x,
 // energy y, a, b, c) to `sums`. Four pixels at a time, branch-free.
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void accumulate_band_row(
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void accumulate_band_row(
     const float* a_row, const float* b_row, const float* c_row, int low, int high, int y, int cols,
     cv::Vec2d normal, double distance, cv::Vec2d along, cv::Point2d crossing, double exclusion, double reach,
     double band, double dominance, double sums[6]) {
@@ -555,7 +562,8 @@ bool is_peak(const cv::Mat& response, int x, int y) {
   return true;
 }
 
-// A grid pixel whose response may pass the final threshold, with its 37 moments.
+// A grid pixel whose response may pass the final threshold, with its 37 moments
+// (grid step 1 only).
 struct Candidate {
   cv::Point pixel;
   std::array<float, SceneTensorMoments::kCount> moments;
@@ -567,6 +575,7 @@ struct Peak {
   float response, norm;
   cv::Vec3f rank;
   std::array<float, SceneTensorMoments::kCount> moments;
+  cv::Point destination{-1, -1};  // where a climb through this pixel ends, once known
 };
 
 // From `start`, moves to the largest response of the 3x3 full-resolution
@@ -595,23 +604,35 @@ class EvaluatedPixels {
     pixels_.push_back(peak);
   }
   const std::vector<Peak>& pixels() const { return pixels_; }
+  Peak& at(cv::Point p) { return pixels_[std::size_t(index_[std::size_t(p.y * size_.width + p.x)])]; }
+  std::vector<cv::Point>& path() { return path_; }  // a reused buffer for climb()
 
  private:
   cv::Size size_;
   std::vector<int> index_;
   std::vector<Peak> pixels_;
+  std::vector<cv::Point> path_;
 };
 
 Peak climb(SceneTensorMoments& tile, const std::array<cv::Mat, 3>& planes,
-           const std::vector<SceneTensorMoments::AssemblyTerm>& terms, cv::Point start, EvaluatedPixels& evaluated) {
+           const std::vector<SceneTensorMoments::AssemblyTerm>& terms, cv::Point start, EvaluatedPixels& evaluated,
+           PixelBatch& batch) {
   const int rows = planes[0].rows, cols = planes[0].cols;
   const cv::Rect image(0, 0, cols, rows);
   alignas(64) float block[36][kChunk];
   const float* moment_rows[SceneTensorMoments::kCount];
-  PixelBatch batch;
   cv::Point at = start;
+  // The climb is deterministic: once it reaches a pixel an earlier climb passed, it
+  // ends where that one did. The pixels passed learn where they lead.
+  std::vector<cv::Point>& path = evaluated.path();
+  path.clear();
   // Each move raises the response: the climb ends; the bound only guards against a bug.
   for (int move = 0; move < rows * cols; ++move) {
+    if (const Peak* known = evaluated.find(at); known && known->destination.x >= 0) {
+      at = known->destination;
+      break;
+    }
+    path.push_back(at);
     const cv::Rect neighbourhood = cv::Rect(at.x - 1, at.y - 1, 3, 3) & image;
     bool missing = false;
     for (int y = neighbourhood.y; y < neighbourhood.y + neighbourhood.height && !missing; ++y)
@@ -619,9 +640,9 @@ Peak climb(SceneTensorMoments& tile, const std::array<cv::Mat, 3>& planes,
         missing = !evaluated.find({x, y});
     if (missing) {
       tile.compute(planes, neighbourhood, 1);
-      Peak pending[4];
+      Peak pending[kPixelLanes];
       auto flush = [&] {
-        double values[4][3];
+        double values[kPixelLanes][3];
         const int count = batch.count;
         batch.run(values);
         for (int k = 0; k < count; ++k) {
@@ -642,7 +663,7 @@ Peak climb(SceneTensorMoments& tile, const std::array<cv::Mat, 3>& planes,
           peak.norm = block_norm(block, i);
           for (int n = 0; n < SceneTensorMoments::kCount; ++n) peak.moments[std::size_t(n)] = moment_rows[n][i];
           batch.add(block, i);
-          if (batch.count == 4) flush();
+          if (batch.count == kPixelLanes) flush();
         }
       }
       if (batch.count > 0) flush();
@@ -659,6 +680,7 @@ Peak climb(SceneTensorMoments& tile, const std::array<cv::Mat, 3>& planes,
     if (best == at) break;
     at = best;
   }
+  for (const cv::Point p : path) evaluated.at(p).destination = at;
   return *evaluated.find(at);
 }
 
@@ -796,9 +818,9 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
           rows_of(y);
           int assembled = -1;  // first pixel of the block in `block`
           double row_max = 0.0;
-          int pending[4];
+          int pending[kPixelLanes];
           auto flush = [&] {
-            double values[4][3];
+            double values[kPixelLanes][3];
             const int count = batch.count;
             batch.run(values);
             for (int k = 0; k < count; ++k) {
@@ -810,8 +832,9 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
               if (pixel.response >= grid_threshold * std::max(row_max, max_response.load()) &&
                   pixel.response > 0.0f) {
                 Candidate candidate{{x, y}, {}};
-                for (int i = 0; i < SceneTensorMoments::kCount; ++i)
-                  candidate.moments[std::size_t(i)] = moment_rows[i][x];
+                if (step == 1)  // on a coarser grid the climbs compute their own moments
+                  for (int i = 0; i < SceneTensorMoments::kCount; ++i)
+                    candidate.moments[std::size_t(i)] = moment_rows[i][x];
                 strip_candidates[std::size_t(strip)].push_back(candidate);
               }
             }
@@ -826,7 +849,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
             }
             pending[batch.count] = x;
             batch.add(block, x - x0);
-            if (batch.count == 4) flush();
+            if (batch.count == kPixelLanes) flush();
           }
           if (batch.count > 0) flush();
           atomic_max(max_response, row_max);
@@ -847,6 +870,8 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   const double grid_cut = std::max(grid_threshold * max_response.load(), 1e-300);
   EvaluatedPixels& evaluated = work.evaluated;  // full-resolution pixels analysed by the climbs
   evaluated.start(cv::Size(cols, rows));
+  PixelBatch climb_batch;  // warm starts carry over from climb to climb (mostly neighbours)
+  std::vector<cv::Point> starts;  // grid pixels that climb
   for (const std::vector<Candidate>& strip : strip_candidates)
     for (const Candidate& candidate : strip) {
       const int x = candidate.pixel.x, y = candidate.pixel.y;
@@ -860,10 +885,14 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
       // A peak of the full-resolution response may lie between grid pixels that are
       // all exceeded by a grid neighbour (on a ridge of c2 |S22| with several maxima):
       // every grid pixel close to the largest of its neighbourhood starts a climb.
-      if (!near_peak(response, x, y, kClimbRatio)) continue;
-      const Peak peak = climb(work.tile, planes, terms, cv::Point(step * x, step * y), evaluated);
-      peaks.push_back(peak);
+      if (near_peak(response, x, y, kClimbRatio)) starts.push_back(candidate.pixel);
     }
+  // Weakest first: a climb from a stronger start often lies on a weaker one's path and
+  // then costs nothing.
+  std::stable_sort(starts.begin(), starts.end(),
+                   [&](cv::Point a, cv::Point b) { return response.at<float>(a) < response.at<float>(b); });
+  for (const cv::Point g : starts)
+    peaks.push_back(climb(work.tile, planes, terms, step * g, evaluated, climb_batch));
   if (step > 1) {
     // Climbs that met end on the same pixel: keep one.
     std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) {
