@@ -4,12 +4,14 @@
 // Goals: the separable pipeline >= 20x faster than the direct form, and <= 10x the
 // time of cornerHarris. The direct form runs on an 80x60 crop (1/64 of the frame)
 // and is scaled per pixel to the full frame (counter `frame_ms`); the ratios are
-// measured inside one benchmark (BM_SceneTensorRatios) so they share the machine state,
-// as thread CPU time (the build machine is shared; wall time swings with its load).
+// measured inside one benchmark (BM_SceneTensorRatios), interleaved so they share the
+// machine state, as thread CPU time (wall time swings with the machine's load).
 // Single-threaded (cv::setNumThreads(1)) for a like-for-like comparison.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <ctime>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -61,13 +63,6 @@ double harris_once() {
   const double start = thread_seconds();
   cv::cornerHarris(bench_image(), response, 2, 3, 0.04);
   benchmark::DoNotOptimize(response.data);
-  return thread_seconds() - start;
-}
-
-double separable_once() {
-  const double start = thread_seconds();
-  auto features = visatec::features::detect_scene_tensor_features(bench_image());
-  benchmark::DoNotOptimize(features.data());
   return thread_seconds() - start;
 }
 
@@ -149,23 +144,41 @@ void BM_SceneTensorDirectS22(benchmark::State& state) {
 }
 BENCHMARK(BM_SceneTensorDirectS22)->Unit(benchmark::kMillisecond);
 
-// The goals as ratios, all three measured in the same loop.
+// The goals as ratios, measured in the same run, interleaved so that both sides see
+// the same machine state: per round five cornerHarris calls and one scene-tensor
+// detection (each as a stream would call it: cornerHarris into a fresh output, the
+// detector keeping its buffers, as the node does), every fifth round the direct form.
+// Ratios of medians; on a virtual machine one call in a few can take several times
+// its usual time (page faults of fresh allocations), which medians ignore.
 void BM_SceneTensorRatios(benchmark::State& state) {
   cv::setNumThreads(1);
   const cv::Mat tensor = visatec::features::orientation_tensor(bench_image(), {1.0, 0.0});
-  double harris = 0.0, separable = 0.0, direct = 0.0;
+  visatec::features::SceneTensorDetector detector;
+  auto detect_once = [&] {
+    const double start = thread_seconds();
+    benchmark::DoNotOptimize(detector.detect(bench_image()).size());
+    return thread_seconds() - start;
+  };
+  std::vector<double> harris, separable, direct;
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  for (int warm = 0; warm < 3; ++warm) harris_once(), detect_once();
   for (auto _ : state) {
-    harris += harris_once();
-    separable += separable_once();
-    direct += kCropScale * direct_crop_once(tensor);
+    for (int round = 0; round < 20; ++round) {
+      for (int k = 0; k < 5; ++k) harris.push_back(harris_once());
+      separable.push_back(detect_once());
+      if (round % 5 == 0) direct.push_back(kCropScale * direct_crop_once(tensor));
+    }
   }
-  const double n = double(state.iterations());
-  state.counters["harris_ms"] = 1e3 * harris / n;
-  state.counters["scene_tensor_ms"] = 1e3 * separable / n;
-  state.counters["direct_frame_ms"] = 1e3 * direct / n;
-  state.counters["scene_tensor_over_harris"] = separable / harris;  // goal <= 10
-  state.counters["direct_over_scene_tensor"] = direct / separable;  // goal >= 20
+  const double h = median(harris), s = median(separable), d = median(direct);
+  state.counters["harris_ms"] = 1e3 * h;
+  state.counters["scene_tensor_ms"] = 1e3 * s;
+  state.counters["direct_frame_ms"] = 1e3 * d;
+  state.counters["scene_tensor_over_harris"] = s / h;  // goal <= 10
+  state.counters["direct_over_scene_tensor"] = d / s;  // goal >= 20
 }
-BENCHMARK(BM_SceneTensorRatios)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SceneTensorRatios)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
