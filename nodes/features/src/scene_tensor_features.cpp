@@ -2,6 +2,7 @@
 // c2 * |S22|, the two lines of each peak and their crossing.
 #include <algorithm>
 #include <atomic>
+#include <functional>
 #include <mutex>
 #include <tuple>
 #include <cstring>
@@ -140,26 +141,6 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
   }
 }
 
-// Eigenvalues of a symmetric 3x3 matrix (h00, h01, h02, h11, h12, h22), decreasing
-// (the trigonometric closed form).
-void symmetric3_eigenvalues(const double h[6], double out[3]) {
-  const double q = (h[0] + h[3] + h[5]) / 3.0;
-  const double off = h[1] * h[1] + h[2] * h[2] + h[4] * h[4];
-  const double d0 = h[0] - q, d1 = h[3] - q, d2 = h[5] - q;
-  const double p2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * off;
-  if (!(p2 > 1e-30 * q * q)) {
-    out[0] = out[1] = out[2] = q;
-    return;
-  }
-  const double p = std::sqrt(p2 / 6.0);
-  const double b0 = d0 / p, b1 = h[1] / p, b2 = h[2] / p, b3 = d1 / p, b4 = h[4] / p, b5 = d2 / p;
-  const double det = b0 * (b3 * b5 - b4 * b4) - b1 * (b1 * b5 - b4 * b2) + b2 * (b1 * b4 - b3 * b2);
-  const double phi = std::acos(std::clamp(0.5 * det, -1.0, 1.0)) / 3.0;
-  out[0] = q + 2.0 * p * std::cos(phi);
-  out[2] = q + 2.0 * p * std::cos(phi + 2.0943951023931957);
-  out[1] = 3.0 * q - out[0] - out[2];
-}
-
 // Pixels analysed at once, one per lane of a vector of doubles (GCC vector
 // extension: one AVX-512 register, two AVX2 registers).
 constexpr int kPixelLanes = 8;
@@ -251,15 +232,42 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
     if (all) break;
   }
   for (int e = 0; e < 6; ++e) final_h[e] = done ? final_h[e] : h[e];  // no convergence: the last Ritz values
+  // Eigenvalues of the 3x3 H, all lanes at once: cyclic Jacobi rotations (the basis
+  // has nearly diagonalised H already, and five sweeps reach double precision from
+  // any H: the convergence is quadratic).
+  PixelDoubles a[3][3] = {{final_h[0], final_h[1], final_h[2]},
+                          {final_h[1], final_h[3], final_h[4]},
+                          {final_h[2], final_h[4], final_h[5]}};
+  const PixelDoubles zero{}, one = PixelDoubles{} + 1.0;
+  for (int sweep = 0; sweep < 5; ++sweep)
+    for (const auto& [p, q] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}}) {
+      const PixelDoubles apq = a[p][q];
+      const auto rotate = apq != 0.0;
+      const PixelDoubles theta = (a[q][q] - a[p][p]) / (2.0 * (rotate ? apq : one));
+      PixelDoubles root;
+      for (int lane = 0; lane < kPixelLanes; ++lane) root[lane] = std::sqrt(theta[lane] * theta[lane] + 1.0);
+      const PixelDoubles magnitude = theta < 0.0 ? -theta : theta;
+      PixelDoubles t = 1.0 / (magnitude + root);
+      t = theta < 0.0 ? -t : t;
+      t = rotate ? t : zero;
+      PixelDoubles c;
+      for (int lane = 0; lane < kPixelLanes; ++lane) c[lane] = 1.0 / std::sqrt(t[lane] * t[lane] + 1.0);
+      const PixelDoubles sn = t * c;
+      const int r = 3 - p - q;  // the third index
+      const PixelDoubles arp = a[r][p], arq = a[r][q];
+      a[p][p] = a[p][p] - t * apq;
+      a[q][q] = a[q][q] + t * apq;
+      a[p][q] = a[q][p] = zero;
+      a[r][p] = a[p][r] = c * arp - sn * arq;
+      a[r][q] = a[q][r] = sn * arp + c * arq;
+    }
   for (int lane = 0; lane < count; ++lane) {
     if (!(trace[lane] > 0.0)) {
       out[lane][0] = out[lane][1] = out[lane][2] = 0.0;
       continue;
     }
-    const double lane_h[6] = {final_h[0][lane], final_h[1][lane], final_h[2][lane],
-                              final_h[3][lane], final_h[4][lane], final_h[5][lane]};
-    double values[3];
-    symmetric3_eigenvalues(lane_h, values);
+    double values[3] = {a[0][0][lane], a[1][1][lane], a[2][2][lane]};
+    std::sort(values, values + 3, std::greater<double>());
     for (int i = 0; i < 3; ++i) out[lane][i] = std::sqrt(std::max(0.0, values[i]));
   }
 }
