@@ -129,18 +129,60 @@ template <int Groups>
   }
 }
 
+// Sixteen outputs of up to Outputs kernels at x, the folded sums and differences
+// formed in registers (no scratch): the path of every whole group of sixteen.
+template <int Outputs>
+[[gnu::always_inline]] inline void correlate_group(const float* const* taps, int radius, const float* const* half,
+                                                   const bool* odd, float* const* out, int x) {
+  WideLanes acc[Outputs];
+  const WideLanes centre = *reinterpret_cast<const UnalignedWideLanes*>(taps[radius] + x);
+  for (int n = 0; n < Outputs; ++n) acc[n] = half[n][0] * centre;
+  for (int k = 1; k <= radius; ++k) {
+    const WideLanes plus = *reinterpret_cast<const UnalignedWideLanes*>(taps[radius + k] + x);
+    const WideLanes minus = *reinterpret_cast<const UnalignedWideLanes*>(taps[radius - k] + x);
+    const WideLanes sum = plus + minus, difference = plus - minus;
+    for (int n = 0; n < Outputs; ++n) acc[n] += half[n][k] * (odd[n] ? difference : sum);
+  }
+  for (int n = 0; n < Outputs; ++n) *reinterpret_cast<UnalignedWideLanes*>(out[n] + x) = acc[n];
+}
+
+template <int Outputs>
+[[gnu::always_inline]] inline void correlate_groups(const float* const* taps, int radius,
+                                                    const FoldedKernel* const* kernels, float* const* out,
+                                                    int whole) {
+  const float* half[Outputs];
+  bool odd[Outputs];
+  for (int n = 0; n < Outputs; ++n) half[n] = kernels[n]->half.data(), odd[n] = kernels[n]->odd;
+  for (int x = 0; x < whole; x += kWide) correlate_group<Outputs>(taps, radius, half, odd, out, x);
+}
+
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void correlate_folded(const float* const* taps, int radius,
                                                                                   int count,
                                                                                   const FoldedKernel* const* kernels,
                                                                                   float* const* out, int outputs,
                                                                                   float* scratch) {
+  // Whole groups of sixteen outputs in registers, up to six kernels at a time.
+  const int whole = count / kWide * kWide;
+  for (int first = 0; first < outputs && whole > 0; first += 6) {
+    const int n = std::min(6, outputs - first);
+    const FoldedKernel* const* k = kernels + first;
+    float* const* o = out + first;
+    switch (n) {
+      case 1: correlate_groups<1>(taps, radius, k, o, whole); break;
+      case 2: correlate_groups<2>(taps, radius, k, o, whole); break;
+      case 3: correlate_groups<3>(taps, radius, k, o, whole); break;
+      case 4: correlate_groups<4>(taps, radius, k, o, whole); break;
+      case 5: correlate_groups<5>(taps, radius, k, o, whole); break;
+      default: correlate_groups<6>(taps, radius, k, o, whole);
+    }
+  }
+  // The rest (fewer than sixteen): folded into the zero-padded scratch block, read
+  // no further than the inputs.
   float* sums = scratch;  // [radius][kBlock]
   float* differences = scratch + radius * kBlock;
   float* padded_centre = scratch + 2 * radius * kBlock;
-  for (int x0 = 0; x0 < count; x0 += kBlock) {
+  for (int x0 = whole; x0 < count; x0 += kBlock) {
     const int width = std::min(kBlock, count - x0);
-    // Lane groups that hold outputs; a partial block (the row's end, or a short row
-    // of a tile) is zero-padded to whole groups, reading no further than its inputs.
     const int groups = (width + kWide - 1) / kWide;
     for (int k = 1; k <= radius; ++k) {
       const float* __restrict plus = taps[radius + k] + x0;
