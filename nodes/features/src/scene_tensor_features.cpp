@@ -409,43 +409,61 @@ namespace {
 // Four doubles (GCC vector extension).
 using Doubles = double __attribute__((vector_size(32)));
 
-// One row of refine_lines' band: for x in [low, high], the pixels farther than
-// `exclusion` and closer than `reach` along the line from the crossing, within `band`
-// across it, whose tensor energy along the normal dominates, add (energy, energy x,
-// energy y, a, b, c) to `sums`. Four pixels at a time, branch-free.
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void accumulate_band_row(
-    const float* a_row, const float* b_row, const float* c_row, int low, int high, int y, int cols,
-    cv::Vec2d normal, double distance, cv::Vec2d along, cv::Point2d crossing, double exclusion, double reach,
-    double band, double dominance, double sums[6]) {
+// refine_lines' band in the box [x_min, x_max] x [y_min, y_max]: the pixels farther
+// than `exclusion` and closer than `reach` along the line from the crossing, within
+// `band` across it, whose tensor energy along the normal dominates, add (energy,
+// energy x, energy y, a, b, c) to `sums`. Per row only the columns that can be within
+// the band (with a pixel of margin; the exact tests decide) are tested, four at a
+// time, branch-free.
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void accumulate_band(
+    const std::array<cv::Mat, 3>& planes, int x_min, int x_max, int y_min, int y_max, cv::Vec2d normal,
+    double distance, cv::Vec2d along, cv::Point2d crossing, double exclusion, double reach, double band,
+    double dominance, double sums[6]) {
+  const int cols = planes[0].cols;
   Doubles total_w{}, total_x{}, total_y{}, total_a{}, total_b{}, total_c{};
   const double n0 = normal[0], n1 = normal[1];
-  const double qy = y - crossing.y;
-  const double along_y = along[1] * qy, normal_y = n1 * y - distance;
-  for (int x = low; x <= high; x += 4) {
-    Doubles xs, a, b, c;
-    for (int lane = 0; lane < 4; ++lane) {
-      const int at = std::min(x + lane, cols - 1);  // lanes past `high` are masked below
-      xs[lane] = double(x + lane);
-      a[lane] = a_row[at];
-      b[lane] = b_row[at];
-      c[lane] = c_row[at];
+  for (int y = y_min; y <= y_max; ++y) {
+    double low = x_min, high = x_max;
+    const double rest = distance - n1 * y;
+    if (std::abs(n0) > 1e-12) {
+      double a = (rest - band) / n0, b = (rest + band) / n0;
+      if (a > b) std::swap(a, b);
+      low = std::max(low, std::floor(a) - 1.0);
+      high = std::min(high, std::ceil(b) + 1.0);
+    } else if (std::abs(rest) > band + 1.0) {
+      continue;
     }
-    const Doubles s = along[0] * (xs - crossing.x) + along_y;
-    const Doubles across = n0 * xs + normal_y;
-    const Doubles abs_s = s < 0.0 ? -s : s;
-    const Doubles abs_across = across < 0.0 ? -across : across;
-    const Doubles trace = a + c;
-    const Doubles energy = n0 * n0 * a + 2 * n0 * n1 * b + n1 * n1 * c;
-    const auto valid = (abs_s >= exclusion) & (abs_s <= reach) & (abs_across <= band) & (trace > 0.0) &
-                       (energy >= dominance * trace) & (xs <= double(high));
-    const Doubles zero{};
-    const Doubles w = valid ? energy : zero;
-    total_w += w;
-    total_x += w * xs;
-    total_y += w * double(y);
-    total_a += valid ? a : zero;
-    total_b += valid ? b : zero;
-    total_c += valid ? c : zero;
+    if (low > high) continue;
+    const float* a_row = planes[0].ptr<float>(y);
+    const float* b_row = planes[1].ptr<float>(y);
+    const float* c_row = planes[2].ptr<float>(y);
+    const double along_y = along[1] * (y - crossing.y), normal_y = n1 * y - distance;
+    for (int x = int(low); x <= int(high); x += 4) {
+      Doubles xs, a, b, c;
+      for (int lane = 0; lane < 4; ++lane) {
+        const int at = std::min(x + lane, cols - 1);  // lanes past `high` are masked below
+        xs[lane] = double(x + lane);
+        a[lane] = a_row[at];
+        b[lane] = b_row[at];
+        c[lane] = c_row[at];
+      }
+      const Doubles s = along[0] * (xs - crossing.x) + along_y;
+      const Doubles across = n0 * xs + normal_y;
+      const Doubles abs_s = s < 0.0 ? -s : s;
+      const Doubles abs_across = across < 0.0 ? -across : across;
+      const Doubles trace = a + c;
+      const Doubles energy = n0 * n0 * a + 2 * n0 * n1 * b + n1 * n1 * c;
+      const auto valid = (abs_s >= exclusion) & (abs_s <= reach) & (abs_across <= band) & (trace > 0.0) &
+                         (energy >= dominance * trace) & (xs <= high);
+      const Doubles zero{};
+      const Doubles w = valid ? energy : zero;
+      total_w += w;
+      total_x += w * xs;
+      total_y += w * double(y);
+      total_a += valid ? a : zero;
+      total_b += valid ? b : zero;
+      total_c += valid ? c : zero;
+    }
   }
   const Doubles* totals[6] = {&total_w, &total_x, &total_y, &total_a, &total_b, &total_c};
   for (int k = 0; k < 6; ++k) sums[k] += ((*totals[k])[0] + (*totals[k])[1]) + ((*totals[k])[2] + (*totals[k])[3]);
@@ -476,26 +494,8 @@ bool refine_lines_on_planes(const std::array<cv::Mat, 3>& planes, const CompactS
                 x_max = std::min(cols - 1, int(std::ceil(crossing.x + reach)));
       const int y_min = std::max(0, int(std::floor(crossing.y - reach))),
                 y_max = std::min(rows - 1, int(std::ceil(crossing.y + reach)));
-      for (int y = y_min; y <= y_max; ++y) {
-        // Columns of this row that can be within the band (with a pixel of margin;
-        // the exact tests below decide): the same pixels as scanning the whole box.
-        double low = x_min, high = x_max;
-        const double rest = line.distance - line.normal[1] * y;
-        if (std::abs(line.normal[0]) > 1e-12) {
-          double a = (rest - band) / line.normal[0], b = (rest + band) / line.normal[0];
-          if (a > b) std::swap(a, b);
-          low = std::max(low, std::floor(a) - 1.0);
-          high = std::min(high, std::ceil(b) + 1.0);
-        } else if (std::abs(rest) > band + 1.0) {
-          continue;
-        }
-        if (low > high) continue;
-        const float* a_row = planes[0].ptr<float>(y);
-        const float* b_row = planes[1].ptr<float>(y);
-        const float* c_row = planes[2].ptr<float>(y);
-        accumulate_band_row(a_row, b_row, c_row, int(low), int(high), y, cols, line.normal, line.distance, along,
-                            crossing, exclusion, reach, band, dominance, sums);
-      }
+      accumulate_band(planes, x_min, x_max, y_min, y_max, line.normal, line.distance, along, crossing, exclusion,
+                      reach, band, dominance, sums);
       const double sum_w = sums[0], sx = sums[1], sy = sums[2], ta = sums[3], tb = sums[4], tc = sums[5];
       if (!(sum_w > 0.0)) return false;
       const double mx = sx / sum_w, my = sy / sum_w;
