@@ -3,6 +3,8 @@
 
 #include <random>
 
+#include <Eigen/SVD>
+
 #include "test_tensor_scenes.hpp"
 #include "visatec/features/scene_tensor.hpp"
 
@@ -171,4 +173,31 @@ TEST_CASE("the 13-moment norm bound is at least |S22| everywhere and within 2x o
   // Strong structure: the bound is tight enough to skip the assembly of weak pixels.
   CHECK(loosest_on_edge > 1.0);
   CHECK(loosest_on_edge < 2.5);
+}
+
+TEST_CASE("the rank measure of the detection equals that of a full SVD of S22 at every analysed pixel") {
+  // Two wedges: corners, edges and flat parts, so every regime of the singular values occurs.
+  const cv::Mat image = scenes::render({56, 48}, 0.2,
+                                       {scenes::wedge({20.3, 21.7}, 0.3, 1.4, 0.8), scenes::wedge({38.1, 30.2}, 2.5, 2.1, 0.5)});
+  const cv::Mat tensor = orientation_tensor(image, {1.0, 0.0});
+  const SceneTensorMoments moments(tensor, SceneTensorWindow{});
+  SceneTensorParams params;
+  params.grid_step = 1;
+  params.threshold = 0.0;  // every pixel with structure is analysed
+  SceneTensorMaps maps;
+  detect_scene_tensor_features_from_tensor(tensor, params, &maps);
+  int analysed = 0;
+  double worst = 0.0;
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) {
+      const cv::Vec3f c = maps.rank.at<cv::Vec3f>(y, x);
+      if (c == cv::Vec3f()) continue;
+      ++analysed;
+      const Eigen::JacobiSVD<CompactSceneTensor> svd(moments.compact_at(x, y));
+      const auto& s = svd.singularValues();
+      const RankMeasure expected = rank_measure(s(0), s(1), s(2));
+      worst = std::max({worst, std::abs(c[0] - expected.c1), std::abs(c[1] - expected.c2), std::abs(c[2] - expected.c3)});
+    }
+  CHECK(analysed > image.total() / 2);
+  CHECK(worst < 5e-4);  // measured 1.8e-4 (S22 assembled in float)
 }
