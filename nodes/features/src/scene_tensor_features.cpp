@@ -539,10 +539,10 @@ float block_norm(const float block[36][kChunk], int offset) {
 
 // Grid pixels whose response is at least this share of every grid neighbour's start
 // climbs. Measured against grid_step 1 on OpenCV's aero1, building, graf1 and left01
-// (threshold 0.05 and 0.01): 0.9 finds 85-92 % of the features, 0.7 finds 98-100 %
-// (at the same cost on the benchmark image), 0.5 and below 98-99 % (the rest are peaks
+// (threshold 0.05): 0.9 finds 85-93 % of the features, 0.8 95-97 %, 0.75 97.1-98.3 %,
+// 0.7 97.8-98.8 % (6 % slower than 0.75), 0.5 and below 98-99 % (the rest are peaks
 // that no grid pixel climbs to).
-constexpr float kClimbRatio = 0.7f;
+constexpr float kClimbRatio = 0.75f;
 
 // Whether no neighbour in the 3x3 neighbourhood of (x, y) exceeds ratio times its response.
 bool near_peak(const cv::Mat& response, int x, int y, float ratio) {
