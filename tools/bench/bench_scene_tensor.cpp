@@ -123,16 +123,22 @@ void BM_SceneTensor2DThreaded(benchmark::State& state) {
 }
 BENCHMARK(BM_SceneTensor2DThreaded)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The separable correlator alone: 47 1D correlations into the 37 moment images.
+// The separable correlator alone: 47 1D correlations into the 37 moment images of
+// the whole frame (45 MB, the buffer kept between iterations), and on the grid of
+// step 2 that the detection uses.
 void BM_SceneTensorMoments(benchmark::State& state) {
   cv::setNumThreads(1);
   const cv::Mat tensor = visatec::features::orientation_tensor(bench_image(), {1.0, 0.0});
+  std::array<cv::Mat, 3> planes;
+  cv::split(tensor, planes.data());
+  SceneTensorMoments moments(SceneTensorWindow{});
+  const int step = int(state.range(0));
   for (auto _ : state) {
-    const SceneTensorMoments moments(tensor, SceneTensorWindow{});
+    moments.compute(planes, cv::Rect(0, 0, tensor.cols, tensor.rows), step);
     benchmark::DoNotOptimize(moments.image(0).data);
   }
 }
-BENCHMARK(BM_SceneTensorMoments)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SceneTensorMoments)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // S22 only, direct (eq. 2.12) on the crop; frame_ms scales it to 640x480.
 void BM_SceneTensorDirectS22(benchmark::State& state) {

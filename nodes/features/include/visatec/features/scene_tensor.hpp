@@ -188,9 +188,11 @@ struct SceneTensorParams {
   // Pixels between the S22 evaluations of the detection pass, 1 to 4. With 1 every
   // pixel is analysed. With 2 the moments, bound and rank measure are evaluated on
   // every other row and column (a third of the correlations, a quarter of the rest:
-  // S22 is smooth at the window's scale, sigma 2), and each peak of that grid then
-  // climbs at full resolution to a peak of the full-resolution response, so features
-  // are still full-resolution peaks (tests compare the two on every scene).
+  // S22 is smooth at the window's scale, sigma 2), and every grid pixel within 0.75
+  // of its largest grid neighbour then climbs at full resolution to a 3x3 peak of the
+  // full-resolution response: the features are full-resolution peaks, 97-98 % of
+  // those of step 1 on photographs (the rest are weak peaks no grid pixel climbs to),
+  // at about 0.6 of its time. Steps 3 and 4 lose 10-20 % and are not recommended.
   int grid_step = 2;
 };
 
