@@ -62,6 +62,20 @@ TEST_CASE("features.SceneTensor2D and features.TensorDoublets find a square's co
   }
   CHECK(detector.output<cv::Mat>("response").type() == CV_32F);
   CHECK(detector.output<cv::Mat>("rank").type() == CV_32FC3);
+  CHECK(detector.output<cv::Mat>("response").size() == eight.size());
+
+  // grid_step 1 (every pixel analysed) finds the same corners; a second frame through
+  // the same node (its detector's buffers reused) gives the same result.
+  testing::NodeHarness every_pixel(registry, "features.SceneTensor2D", {{"grid_step", std::int64_t(1)}});
+  for (int frame = 0; frame < 2; ++frame) {
+    every_pixel.set_input("image", eight);
+    every_pixel.process();
+    const auto& full = every_pixel.output<SceneTensorFeatures>("features");
+    REQUIRE(full.size() == features.size());
+    for (std::size_t n = 0; n < full.size(); ++n) CHECK(full[n].position == features[n].position);
+  }
+  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.SceneTensor2D", {{"grid_step", std::int64_t(5)}}),
+                  ParamError);
 
   testing::NodeHarness grouping(registry, "features.TensorDoublets", {{"neighbours", std::int64_t(2)}});
   grouping.set_input("features", features);

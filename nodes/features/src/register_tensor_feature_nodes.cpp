@@ -81,7 +81,7 @@ class SceneTensorNode : public Node {
         .range(0, 20)
         .param("grid_step", 2,
                "pixels between S22 evaluations of the detection pass; peaks are then climbed at full "
-               "resolution (1: every pixel, about 1.6x slower)")
+               "resolution (1: every pixel, about 1.4x slower)")
         .range(1, 4)
         .concurrent();
   }
