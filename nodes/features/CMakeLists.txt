@@ -6,4 +6,5 @@ visatec_library(visatec_features
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The scene tensor's per-lane square roots vectorise only without errno (nothing
 # here reads errno after a math call).
-set_source_files_properties(src/scene_tensor_features.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+set_source_files_properties(src/scene_tensor_singular_values.cpp src/scene_tensor_features.cpp
+                            PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
