@@ -1,7 +1,5 @@
 // Node adapters for the tensor features: thin wrappers over visatec::features.
 #include <memory>
-#include <mutex>
-#include <vector>
 #include <string>
 
 #include <spdlog/spdlog.h>
@@ -15,6 +13,8 @@
 #include "visatec/features/orientation_tensor.hpp"
 #include "visatec/features/scene_tensor.hpp"
 #include "visatec/features/tensor_doublets.hpp"
+
+#include "scene_tensor_detail.hpp"  // ObjectPool
 
 namespace visatec::detail {
 namespace {
@@ -98,26 +98,19 @@ class SceneTensorNode : public Node {
     params_.max_features = int(p.get_int("max_features"));
     params_.refine_iterations = int(p.get_int("refine_iterations"));
     params_.grid_step = int(p.get_int("grid_step"));
-    SceneTensorDetector check(params_);  // bad combinations fail at open
+    // Bad combinations fail here; the detector is the first of the pool (a pool of an
+    // earlier open had other parameters).
+    detectors_.clear();
+    detectors_.give_back(std::make_unique<SceneTensorDetector>(params_));
   }
   void process(ProcessContext& context) override {
     // One detector per call running at once (the node is concurrent), each keeping
     // its work buffers between frames.
-    std::unique_ptr<SceneTensorDetector> detector;
-    {
-      const std::lock_guard<std::mutex> lock(detectors_mutex_);
-      if (!detectors_.empty()) {
-        detector = std::move(detectors_.back());
-        detectors_.pop_back();
-      }
-    }
-    if (!detector) detector = std::make_unique<SceneTensorDetector>(params_);
+    std::unique_ptr<SceneTensorDetector> detector =
+        detectors_.take([&] { return std::make_unique<SceneTensorDetector>(params_); });
     SceneTensorMaps maps;
     SceneTensorFeatures features = detector->detect(context.input<cv::Mat>("image"), &maps);
-    {
-      const std::lock_guard<std::mutex> lock(detectors_mutex_);
-      detectors_.push_back(std::move(detector));
-    }
+    detectors_.give_back(std::move(detector));
     context.output("keypoints", to_keypoints(features));
     context.output("features", std::move(features));
     context.output("response", maps.response);
@@ -126,8 +119,7 @@ class SceneTensorNode : public Node {
 
  private:
   SceneTensorParams params_;
-  std::mutex detectors_mutex_;
-  std::vector<std::unique_ptr<SceneTensorDetector>> detectors_;
+  features::detail::ObjectPool<SceneTensorDetector> detectors_;
 };
 
 class TensorDoubletsNode : public Node {

@@ -90,7 +90,6 @@ struct FoldedKernel {
 };
 constexpr int kBlock = 64;
 using Lanes = float __attribute__((vector_size(32)));
-constexpr int kLaneGroups = kBlock / 8;
 // Eight floats at any float-aligned address (GCC vector extension, an unaligned load or store).
 using UnalignedLanes = float __attribute__((vector_size(32), aligned(4)));
 
@@ -101,7 +100,7 @@ constexpr int kWide = 16;
 constexpr int kWideGroups = kBlock / kWide;
 
 // The outputs of one block of 16 Groups samples, from its centre samples and folded
-// sums and differences (rows of kBlock floats): Groups accumulators of eight lanes,
+// sums and differences (rows of kBlock floats): Groups accumulators of sixteen lanes,
 // kept in registers over the taps. Only `width` outputs are stored.
 template <int Groups>
 [[gnu::always_inline]] inline void accumulate_block(const float* centre, const float* sums, const float* differences,
@@ -385,8 +384,7 @@ void SceneTensorMoments::compute_tile(const std::array<cv::Mat, 3>& planes, cv::
     compute_tile_channel(tile_patch_.data(), region.height, region.width, radius,
                          plans_[std::size_t(channel)]->tile, vertical, horizontal, images_);
   }
-  // Per channel one vertical pass per x2 power (3 + 4 + 5), then one row pass per moment.
-  correlations_ = 12 + kCount;
+  correlations_ = tile_correlations_;
 }
 
 void SceneTensorMoments::compute_rows(const std::array<cv::Mat, 3>& planes, cv::Range rows) {
@@ -450,6 +448,15 @@ void SceneTensorMoments::plan() {
     plan->taps.resize(std::size_t(2 * radius + 1));
     plans_.push_back(std::move(plan));
   }
+  // The 1D passes of one compute(): rows, grids (47) and tiles (per channel one
+  // vertical pass per x2 power, 3 + 4 + 5, then one row pass per moment).
+  grid_correlations_ = 0;
+  tile_correlations_ = kCount;
+  for (const auto& plan : plans_) {
+    grid_correlations_ += int(plan->first_kernels.size());
+    for (const auto& group : plan->groups) grid_correlations_ += int(group.size());
+    tile_correlations_ += int(plan->tile.powers_j.size());
+  }
 }
 
 void SceneTensorMoments::compute(const std::array<cv::Mat, 3>& planes, cv::Rect region, int step) {
@@ -497,7 +504,9 @@ void SceneTensorMoments::compute(const std::array<cv::Mat, 3>& planes, cv::Rect 
       ChannelPlan& plan = *plans_[std::size_t(channel)];
       const int first_count = int(plan.first_kernels.size());
       const cv::Mat& plane = planes[std::size_t(channel)];
-      plan.zero.assign(std::size_t(std::max(padded_width, image_cols)), 0.0f);
+      // Read only (the taps of rows outside the image): grown, never rewritten.
+      if (plan.zero.size() < std::size_t(std::max(padded_width, image_cols)))
+        plan.zero.assign(std::size_t(std::max(padded_width, image_cols)), 0.0f);
       plan.padded.resize(std::size_t(padded_width));
       plan.phases.resize(std::size_t(step * phase_width));
       std::vector<const float*>& taps = plan.taps;
@@ -590,11 +599,7 @@ void SceneTensorMoments::compute(const std::array<cv::Mat, 3>& planes, cv::Rect 
       }
     }
   });
-  correlations_ = 0;
-  for (const auto& plan : plans_) {
-    correlations_ += int(plan->first_kernels.size());
-    for (const auto& group : plan->groups) correlations_ += int(group.size());
-  }
+  correlations_ = grid_correlations_;
 }
 
 CompactSceneTensor SceneTensorMoments::compact_at(int x, int y) const {

@@ -24,6 +24,7 @@ namespace {
 
 using detail::kChunk;
 using detail::kPixelLanes;
+using detail::AnalysedPixel;
 using detail::PixelBatch;
 using detail::refine_lines_on_planes;
 
@@ -134,17 +135,6 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
   }
 }
 
-// S22 analysed at one pixel.
-struct AnalysedPixel {
-  float response = 0.0f, norm = 0.0f;
-  cv::Vec3f rank;
-};
-
-AnalysedPixel analysed_from(const double s[3], float norm) {
-  const RankMeasure c = rank_measure(s[0], s[1], s[2]);
-  return {float(c.c2 * norm), norm, cv::Vec3f(float(c.c1), float(c.c2), float(c.c3))};
-}
-
 // |S22| of the block's pixel (the same float sum as norm_and_bound).
 float block_norm(const float block[36][kChunk], int offset) {
   float p1 = 0.0f;
@@ -202,9 +192,6 @@ struct Peak {
   cv::Point destination{-1, -1};  // where a climb through this pixel ends, once known
 };
 
-// From `start`, moves to the largest response of the 3x3 full-resolution
-// neighbourhood (ties to the first in raster order) until the pixel itself is the
-// largest: a peak of the full-resolution response, as is_peak defines it.
 // The full-resolution pixels the climbs analysed, found by pixel through an index
 // image kept between calls (entries reset after use, not per call).
 class EvaluatedPixels {
@@ -238,6 +225,9 @@ class EvaluatedPixels {
   std::vector<cv::Point> path_;
 };
 
+// From `start`, moves to the largest response of the 3x3 full-resolution
+// neighbourhood (ties to the first in raster order) until the pixel itself is the
+// largest: a peak of the full-resolution response, as is_peak defines it.
 Peak climb(SceneTensorMoments& tile, const std::array<cv::Mat, 3>& planes,
            const std::vector<SceneTensorMoments::AssemblyTerm>& terms, cv::Point start, EvaluatedPixels& evaluated,
            PixelBatch& batch) {
@@ -266,13 +256,11 @@ Peak climb(SceneTensorMoments& tile, const std::array<cv::Mat, 3>& planes,
       tile.compute(planes, neighbourhood, 1);
       Peak pending[kPixelLanes];
       auto flush = [&] {
-        double values[kPixelLanes][3];
-        const int count = batch.count;
-        batch.run(values);
-        for (int k = 0; k < count; ++k) {
-          const AnalysedPixel analysed = analysed_from(values[k], pending[k].norm);
-          pending[k].response = analysed.response;
-          pending[k].rank = analysed.rank;
+        AnalysedPixel analysed[kPixelLanes];
+        for (int k = 0, count = batch.run(analysed); k < count; ++k) {
+          pending[k].response = analysed[k].response;
+          pending[k].norm = analysed[k].norm;
+          pending[k].rank = analysed[k].rank;
           evaluated.add(pending[k]);
         }
       };
@@ -284,10 +272,9 @@ Peak climb(SceneTensorMoments& tile, const std::array<cv::Mat, 3>& planes,
           if (evaluated.find(pixel)) continue;
           Peak& peak = pending[batch.count];
           peak.pixel = pixel;
-          peak.norm = block_norm(block, i);
           for (int n = 0; n < SceneTensorMoments::kCount; ++n) peak.moments[std::size_t(n)] = moment_rows[n][i];
-          batch.add(block, i);
-          if (batch.count == kPixelLanes) flush();
+          batch.add(block, i, block_norm(block, i));
+          if (batch.full()) flush();
         }
       }
       if (batch.count > 0) flush();
@@ -316,8 +303,7 @@ struct SceneTensorDetector::Workspace {
   cv::Mat norm, bound, rank, response;
   cv::Mat analysed;  // CV_8U
   // Moment buffers for the strips (one per strip running at once) and for the tiles of the peak climbs.
-  std::mutex pool_mutex;
-  std::vector<std::unique_ptr<SceneTensorMoments>> pool;
+  detail::ObjectPool<SceneTensorMoments> strip_moments;
   SceneTensorMoments tile;
   EvaluatedPixels evaluated;
 };
@@ -351,7 +337,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
                                                           SceneTensorMaps* maps) {
   const SceneTensorParams& params = params_;
   Workspace& work = *workspace_;
-  const SceneTensorMoments assembly(params.window);  // the table 2.2 terms
+  const SceneTensorMoments& assembly = work.tile;  // the table 2.2 and norm bound terms
   const std::vector<SceneTensorMoments::AssemblyTerm>& terms = assembly.terms();
   const std::vector<SceneTensorMoments::NormBoundTerm>& norm_bound_terms = assembly.norm_bound_terms();
   const int rows = planes[0].rows, cols = planes[0].cols;
@@ -381,23 +367,15 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   // the result of analysing every pixel. Per strip a first cut at threshold * (the
   // largest bound so far) finds strong responses quickly, a second cut analyses the rest.
   std::atomic<double> max_bound{0.0}, max_response{0.0};
-  // On a coarser grid a full-resolution peak just above the threshold may have every
+  // (On a coarser grid a full-resolution peak just above the threshold may have every
   // grid neighbour just below it, and is missed. Analysing the grid down to a lower
-  // threshold finds those too, but measured 40 % slower on the benchmark image for
-  // peaks within a few per cent of the threshold, which are fragile anyway.
-  const double grid_threshold = params.threshold;
+  // threshold finds those too, but measured 40 % slower on the benchmark image, for
+  // peaks within a few per cent of the threshold, which are fragile anyway.)
   // Grid pixels whose response may pass the final threshold, with their 37 moments.
   std::vector<std::vector<Candidate>> strip_candidates(static_cast<std::size_t>(strips));
   cv::parallel_for_(cv::Range(0, strips), [&](const cv::Range& range) {
-    std::unique_ptr<SceneTensorMoments> moments;
-    {
-      const std::lock_guard<std::mutex> lock(work.pool_mutex);
-      if (!work.pool.empty()) {
-        moments = std::move(work.pool.back());
-        work.pool.pop_back();
-      }
-    }
-    if (!moments) moments = std::make_unique<SceneTensorMoments>(params.window);
+    std::unique_ptr<SceneTensorMoments> moments =
+        work.strip_moments.take([&] { return std::make_unique<SceneTensorMoments>(params.window); });
     alignas(64) float block[36][kChunk];
     const float* moment_rows[SceneTensorMoments::kCount];
     PixelBatch batch;  // its lanes' bases carry over from pixel to pixel
@@ -414,14 +392,14 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
         rows_of(y);
         float* u = bound.ptr<float>(y);
         // Blocks that cannot reach the cut already known are not assembled.
-        const float skip_below = float(grid_threshold * max_response.load());
+        const float skip_below = float(params.threshold * max_response.load());
         norm_and_bound(terms, norm_bound_terms, moment_rows, grid_cols, skip_below, norm.ptr<float>(y), u);
         for (int x = 0; x < grid_cols; ++x) strip_max_bound = std::max(strip_max_bound, u[x]);
       }
       atomic_max(max_bound, double(strip_max_bound));
       auto analyse = [&](bool by_bound) {
         for (int y = y_begin; y < y_end; ++y) {
-          const double minimum_bound = grid_threshold * (by_bound ? max_bound.load() : max_response.load());
+          const double minimum_bound = params.threshold * (by_bound ? max_bound.load() : max_response.load());
           const float* n = norm.ptr<float>(y);
           const float* u = bound.ptr<float>(y);
           uchar* done = work.analysed.ptr<uchar>(y);
@@ -433,16 +411,14 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
           double row_max = 0.0;
           int pending[kPixelLanes];
           auto flush = [&] {
-            double values[kPixelLanes][3];
-            const int count = batch.count;
-            batch.run(values);
-            for (int k = 0; k < count; ++k) {
+            AnalysedPixel analysed[kPixelLanes];
+            for (int k = 0, count = batch.run(analysed); k < count; ++k) {
               const int x = pending[k];
-              const AnalysedPixel pixel = analysed_from(values[k], n[x]);
+              const AnalysedPixel& pixel = analysed[k];
               rank.at<cv::Vec3f>(y, x) = pixel.rank;
               response.at<float>(y, x) = pixel.response;
               row_max = std::max(row_max, double(pixel.response));
-              if (pixel.response >= grid_threshold * std::max(row_max, max_response.load()) &&
+              if (pixel.response >= params.threshold * std::max(row_max, max_response.load()) &&
                   pixel.response > 0.0f) {
                 Candidate candidate{{x, y}, {}};
                 if (step == 1)  // on a coarser grid the climbs compute their own moments
@@ -461,8 +437,8 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
               assembled = x0;
             }
             pending[batch.count] = x;
-            batch.add(block, x - x0);
-            if (batch.count == kPixelLanes) flush();
+            batch.add(block, x - x0, n[x]);
+            if (batch.full()) flush();
           }
           if (batch.count > 0) flush();
           atomic_max(max_response, row_max);
@@ -471,8 +447,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
       analyse(true);
       analyse(false);
     }
-    const std::lock_guard<std::mutex> lock(work.pool_mutex);
-    work.pool.push_back(std::move(moments));
+    work.strip_moments.give_back(std::move(moments));
   });
   if (!std::isfinite(max_bound.load()) || !cv::checkRange(norm))
     throw std::invalid_argument("detect_scene_tensor_features: non-finite values (NaN or inf) in the image");
@@ -480,7 +455,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   // The peaks: on a grid of step 1 the grid's peaks themselves; on a coarser grid each
   // grid peak climbs at full resolution to a peak of the full-resolution response.
   std::vector<Peak> peaks;
-  const double grid_cut = std::max(grid_threshold * max_response.load(), 1e-300);
+  const double grid_cut = std::max(params.threshold * max_response.load(), 1e-300);
   EvaluatedPixels& evaluated = work.evaluated;  // full-resolution pixels analysed by the climbs
   evaluated.start(cv::Size(cols, rows));
   PixelBatch climb_batch;  // warm starts carry over from climb to climb (mostly neighbours)
@@ -523,7 +498,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   // grid's cut, the same set whatever the order, and the pixels the climbs analysed.
   if (maps) {
     cv::Mat grid_rank = rank.clone(), grid_response = response.clone();
-    const float cut = float(grid_threshold * max_response.load());
+    const float cut = float(params.threshold * max_response.load());
     for (int y = 0; y < grid_rows; ++y) {
       const float* u = bound.ptr<float>(y);
       const uchar* done = work.analysed.ptr<uchar>(y);

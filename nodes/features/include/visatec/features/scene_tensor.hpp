@@ -75,7 +75,8 @@ class SceneTensorMoments {
   static constexpr int kRowPadding = 16;
   // Index of the moment of channel (0 a, 1 b, 2 c) with powers i (x1) and j (x2), -1 if unused.
   static int index(int channel, int i, int j);
-  // The 1D correlations performed per grid row set (47).
+  // The 1D passes of the last compute(): 47 for rows and grids, 49 for a tile (its
+  // own routine: 12 vertical passes, then one row pass per moment).
   int correlation_count() const { return correlations_; }
 
   // S22 at grid pixel (x, y) from the moments (table 2.2).
@@ -120,6 +121,7 @@ class SceneTensorMoments {
   std::vector<std::unique_ptr<ChannelPlan>> plans_;
   std::vector<float> tile_vertical_, tile_horizontal_, tile_patch_;  // compute_tile's weights and patch
   int correlations_ = 0;
+  int grid_correlations_ = 0, tile_correlations_ = 0;  // of each path, from the plans
 };
 
 // Direct evaluation of eq. 2.12 at one pixel: slow, the oracle for the separable form.
