@@ -85,15 +85,18 @@ void BM_SceneTensorHarrisBaseline(benchmark::State& state) {
 BENCHMARK(BM_SceneTensorHarrisBaseline)->Unit(benchmark::kMillisecond);
 
 // The full pipeline: orientation tensor, 47 correlations, rank measure, peaks, lines,
-// with the detector's buffers kept between frames (as the node keeps them).
+// with the detector's buffers kept between frames (as the node keeps them), on the
+// default grid of step 2 and with every pixel analysed (grid_step 1).
 void BM_SceneTensor2D(benchmark::State& state) {
   cv::setNumThreads(1);
-  visatec::features::SceneTensorDetector detector;
+  visatec::features::SceneTensorParams params;
+  params.grid_step = int(state.range(0));
+  visatec::features::SceneTensorDetector detector(params);
   std::size_t count = 0;
   for (auto _ : state) count = detector.detect(bench_image()).size();
   state.counters["features"] = double(count);
 }
-BENCHMARK(BM_SceneTensor2D)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SceneTensor2D)->ArgName("grid_step")->Arg(2)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The same through the free function, which allocates its buffers on every call.
 void BM_SceneTensor2DFreeFunction(benchmark::State& state) {
@@ -101,18 +104,6 @@ void BM_SceneTensor2DFreeFunction(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(visatec::features::detect_scene_tensor_features(bench_image()).size());
 }
 BENCHMARK(BM_SceneTensor2DFreeFunction)->Unit(benchmark::kMillisecond);
-
-// Every pixel analysed (grid_step 1), for comparison with the default grid of step 2.
-void BM_SceneTensor2DFullGrid(benchmark::State& state) {
-  cv::setNumThreads(1);
-  visatec::features::SceneTensorParams params;
-  params.grid_step = 1;
-  visatec::features::SceneTensorDetector detector(params);
-  std::size_t count = 0;
-  for (auto _ : state) count = detector.detect(bench_image()).size();
-  state.counters["features"] = double(count);
-}
-BENCHMARK(BM_SceneTensor2DFullGrid)->Unit(benchmark::kMillisecond);
 
 // The same with OpenCV's thread pool (the row strips run in
 // parallel, and a strip's three channels); for information, not a goal.
