@@ -223,6 +223,7 @@ class Loader {
     read_run(root["run"]);
     read_nodes(root["nodes"]);
     apply_node_overrides();
+    check_node_options();
     resolve_edges();
     check_required_inputs();
     check_cycles();
@@ -590,7 +591,11 @@ class Loader {
                         suggestion(type.Scalar(), registry_.node_type_names()),
               {"`visatec nodes` lists the node types; a plugin's types need `plugins:` or --plugin"});
     }
-    if (node.spec) read_node_params(node, key, body["params"], key_node(body, "params"));
+    if (node.spec) {
+      const std::size_t before = diagnostics_.size();
+      read_node_params(node, key, body["params"], key_node(body, "params"));
+      if (diagnostics_.size() > before) nodes_with_param_errors_.insert(node.id);
+    }
     read_node_inputs(node, body["inputs"], key_node(body, "inputs"));
     graph_.nodes.push_back(std::move(node));
   }
@@ -696,6 +701,7 @@ class Loader {
         }
         given.insert(name);
         node.params.set(name, *value);
+        node.param_where[name] = value_location(it->first, it->second);
       }
     }
     for (const auto& p : spec.params()) {
@@ -752,6 +758,7 @@ class Loader {
       const std::size_t before = diagnostics_.size();
       auto converted = convert_param(*p, n, node_id, command_line_location());
       if (diagnostics_.size() > before) {
+        nodes_with_param_errors_.insert(node_id);
         // Re-home the message on the command line, where the value came from.
         for (std::size_t i = before; i < diagnostics_.size(); ++i) {
           diagnostics_[i].where = command_line_location();
@@ -761,10 +768,30 @@ class Loader {
       }
       if (!converted) continue;
       if (std::string why = p->check(*converted); !why.empty()) {
+        nodes_with_param_errors_.insert(node_id);
         error(command_line_location(), "--set " + quote(name) + ": " + why);
         continue;
       }
       node->params.set(param, *converted);
+      node->param_where[param] = command_line_location();
+    }
+  }
+
+  // The node types' own checks of their options (cross-parameter rules, files
+  // they name), run once every parameter is valid on its own, so `validate`
+  // refuses what open() would.
+  void check_node_options() {
+    for (const auto& node : graph_.nodes) {
+      // A node whose parameters are already refused would be checked with
+      // defaults in their place.
+      if (!node.spec || nodes_with_param_errors_.count(node.id)) continue;
+      for (const auto& problem : node.spec->check_options(node.params, base_)) {
+        auto at = node.param_where.find(problem.param);
+        const SourceLocation where = at != node.param_where.end() ? at->second : node.where;
+        std::string message = "node " + quote(node.id) + " (" + node.spec->type() + "): ";
+        if (!problem.param.empty()) message += "parameter " + quote(problem.param) + ": ";
+        error(where, message + problem.message);
+      }
     }
   }
 
@@ -988,6 +1015,7 @@ class Loader {
   const LoadOptions& options_;
   std::string file_;
   std::filesystem::path base_;
+  std::set<std::string> nodes_with_param_errors_;
   std::vector<Diagnostic> diagnostics_;
   GraphDefinition graph_;
   YAML::Node root_;

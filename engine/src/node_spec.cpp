@@ -13,13 +13,22 @@ const char* to_string(NodeKind kind) {
   return "?";
 }
 
-NodeSpec& NodeSpec::add_input(std::string name, std::string type, std::string doc, bool optional) {
-  inputs_.push_back(PortSpec{std::move(name), std::move(type), std::move(doc), optional});
+NodeSpec& NodeSpec::add_input(std::string name, std::string type, std::string doc, bool optional, const void* key) {
+  inputs_.push_back(PortSpec{std::move(name), std::move(type), std::move(doc), optional, key});
+  input_keys_.push_back(key);
   return *this;
 }
 
-NodeSpec& NodeSpec::add_output(std::string name, std::string type, std::string doc) {
-  outputs_.push_back(PortSpec{std::move(name), std::move(type), std::move(doc), false});
+NodeSpec& NodeSpec::add_output(std::string name, std::string type, std::string doc, const void* key) {
+  outputs_.push_back(PortSpec{std::move(name), std::move(type), std::move(doc), false, key});
+  output_keys_.push_back(key);
+  return *this;
+}
+
+NodeSpec& NodeSpec::set_options(const std::vector<ParamSpec>& params, std::shared_ptr<const OptionsBinding> binding) {
+  if (options_binding_) throw std::logic_error("node type '" + type_ + "' declares options twice");
+  params_.insert(params_.end(), params.begin(), params.end());
+  options_binding_ = std::move(binding);
   return *this;
 }
 
@@ -71,8 +80,27 @@ NodeSpec& NodeSpec::minimum(double lo) {
 }
 NodeSpec& NodeSpec::choices(std::vector<std::string> allowed) {
   if (params_.empty()) throw std::logic_error("NodeSpec::choices() before any param()");
-  params_.back().choices = std::move(allowed);
+  params_.back().choices.assign(allowed.begin(), allowed.end());
   return *this;
+}
+
+std::vector<OptionsCheck::Problem> NodeSpec::check_options(const Params& params,
+                                                          const std::filesystem::path& graph_dir) const {
+  OptionsCheck check(graph_dir);
+  if (!options_binding_) return {};
+  std::shared_ptr<const void> bound;
+  try {
+    bound = options_binding_->bind(params, graph_dir);
+  } catch (const std::exception& e) {
+    check.node_error(e.what());
+    return check.problems();
+  }
+  try {
+    options_binding_->check(bound.get(), check);
+  } catch (const std::exception& e) {
+    check.node_error(std::string("the check of its options failed: ") + e.what());
+  }
+  return check.problems();
 }
 
 NodeKind NodeSpec::kind() const {

@@ -33,6 +33,13 @@ std::string format_number(double v) {
   out << v;
   return out.str();
 }
+// An int choice matches an int or an integral float value.
+bool same_choice(const ParamValue& choice, const ParamValue& value) {
+  if (choice == value) return true;
+  const auto* c = std::get_if<std::int64_t>(&choice);
+  const auto* d = std::get_if<double>(&value);
+  return c && d && double(*c) == *d;
+}
 }  // namespace
 
 std::string format_param(const ParamValue& value) {
@@ -70,18 +77,24 @@ std::string ParamSpec::check(const ParamValue& value) const {
       return "parameter '" + name + "' = " + format_param(value) + " is outside its range " + range_text();
   }
   if (got == ParamType::FloatList) {
+    const auto& list = std::get<std::vector<double>>(value);
+    if (length && list.size() != *length)
+      return "parameter '" + name + "' needs " + std::to_string(*length) + " numbers, got " +
+             std::to_string(list.size());
     for (double v : std::get<std::vector<double>>(value))
       if (out_of_range(v))
         return "parameter '" + name + "' element " + format_number(v) + " is outside its range " + range_text();
   }
-  if (got == ParamType::String && !choices.empty()) {
-    const auto& s = std::get<std::string>(value);
+  if (!choices.empty()) {
     bool found = false;
-    for (const auto& c : choices) found = found || c == s;
+    for (const auto& c : choices) found = found || same_choice(c, value);
     if (!found) {
       std::string list;
-      for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-      return "parameter '" + name + "' = \"" + s + "\" is not one of: " + list;
+      for (const auto& c : choices) {
+        const auto* text = std::get_if<std::string>(&c);
+        list += (list.empty() ? "" : ", ") + (text ? *text : format_param(c));
+      }
+      return "parameter '" + name + "' = " + format_param(value) + " is not one of: " + list;
     }
   }
   return {};

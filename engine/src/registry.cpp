@@ -79,6 +79,15 @@ void Registry::add_spec(NodeSpec spec) {
 }
 
 void Registry::add_type_info(TypeInfo info) {
+  if (info.library.empty()) info.library = loading_library_;
+  if (auto it = types_.find(info.name); it != types_.end()) {
+    const TypeInfo& first = it->second;
+    if (!info.cpp_type.empty() && !first.cpp_type.empty() && info.cpp_type != first.cpp_type)
+      throw RegistryError("value type '" + info.name + "' is registered twice for different C++ types: by " +
+                          first.library + " (" + first.cpp_type + ") and by " + info.library + " (" + info.cpp_type +
+                          "); rename one of them");
+    return;
+  }
   std::string name = info.name;
   types_.emplace(std::move(name), std::move(info));
 }
@@ -138,6 +147,12 @@ void Registry::load_plugin(const std::filesystem::path& library) {
     for (auto it = types_.begin(); it != types_.end();) it = types_before.count(it->first) ? std::next(it) : types_.erase(it);
   };
   int result = 0;
+  struct LibraryScope {  // names the plugin in what it registers, even when it throws
+    std::string& current;
+    std::string saved;
+    LibraryScope(std::string& c, std::string name) : current(c), saved(c) { current = std::move(name); }
+    ~LibraryScope() { current = saved; }
+  } scope(loading_library_, "plugin '" + library.string() + "'");
   try {
     result = entry(this, VISATEC_PLUGIN_ABI_VERSION);
   } catch (const std::exception& e) {

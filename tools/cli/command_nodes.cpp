@@ -34,7 +34,13 @@ nlohmann::json spec_json(const NodeSpec& spec) {
                   {"required", p.required()}};
     if (p.minimum) param["minimum"] = *p.minimum;
     if (p.maximum) param["maximum"] = *p.maximum;
-    if (!p.choices.empty()) param["choices"] = p.choices;
+    if (!p.choices.empty()) {
+      json choices = json::array();
+      for (const auto& c : p.choices) choices.push_back(to_json(c));
+      param["choices"] = choices;
+    }
+    if (p.length) param["length"] = *p.length;
+    if (p.path) param["path"] = true;
     params.push_back(param);
   }
   return {{"type", spec.type()},       {"doc", spec.doc()},         {"kind", to_string(spec.kind())},
@@ -65,7 +71,7 @@ void print_spec(const NodeSpec& spec) {
                (p.maximum ? format_param(*p.maximum) : "inf") + "]";
     if (!p.choices.empty()) {
       limits = " one of {";
-      for (std::size_t i = 0; i < p.choices.size(); ++i) limits += (i ? ", " : "") + p.choices[i];
+      for (std::size_t i = 0; i < p.choices.size(); ++i) limits += (i ? ", " : "") + format_param(p.choices[i]);
       limits += "}";
     }
     std::printf("    %-22s %-10s %s%s\n      %s\n", p.name.c_str(), to_string(p.type), def.c_str(), limits.c_str(),

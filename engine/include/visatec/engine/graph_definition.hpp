@@ -33,6 +33,9 @@ struct NodeDefinition {
   const NodeSpec* spec = nullptr;
   Params params;
   SourceLocation where;
+  // Where each parameter was written (its value, or the --set on the command
+  // line); parameters left at their defaults are absent.
+  std::map<std::string, SourceLocation, std::less<>> param_where;
 };
 
 // Run settings a graph may carry in its `run:` section; the command line wins.

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "visatec/engine/options.hpp"
 #include "visatec/engine/params.hpp"
+#include "visatec/engine/ports.hpp"
 #include "visatec/engine/value.hpp"
 
 namespace visatec {
@@ -20,6 +22,9 @@ struct PortSpec {
   std::string type;  // a registered type name, or kAnyType
   std::string doc;
   bool optional = false;  // inputs only: the graph may leave it unconnected
+  // The port's declaration (an Input<T> or Output<T> constant): how the node
+  // finds it at run time. Null for ports added by name (dynamic contracts).
+  const void* key = nullptr;
 };
 
 enum class NodeKind { Source, Transform, Sink };
@@ -47,8 +52,36 @@ class NodeSpec {
   NodeSpec& output(std::string name, std::string doc) {
     return add_output(std::move(name), TypeName<T>::value, std::move(doc));
   }
-  NodeSpec& add_input(std::string name, std::string type, std::string doc, bool optional);
-  NodeSpec& add_output(std::string name, std::string type, std::string doc);
+  NodeSpec& add_input(std::string name, std::string type, std::string doc, bool optional, const void* key = nullptr);
+  NodeSpec& add_output(std::string name, std::string type, std::string doc, const void* key = nullptr);
+
+  // The contract's ports from their typed declarations, in order (MediaPipe's
+  // node contract): .ports(kImage, kMask, kResult).
+  template <class... Ports>
+  NodeSpec& ports(const Ports&... declarations) {
+    (add_port(declarations), ...);
+    return *this;
+  }
+
+  // The parameters from an options struct's fields (see options.hpp), with its
+  // rules and static checks. Options::describe(schema) describes them, or the
+  // given function does.
+  template <class Options>
+  NodeSpec& options() {
+    OptionsSchema<Options> schema;
+    Options::describe(schema);
+    return options(schema);
+  }
+  template <class Options>
+  NodeSpec& options(void (*describe)(OptionsSchema<Options>&)) {
+    OptionsSchema<Options> schema;
+    describe(schema);
+    return options(schema);
+  }
+  template <class Options>
+  NodeSpec& options(const OptionsSchema<Options>& schema) {
+    return set_options(schema.params(), schema.binding());
+  }
 
   // Parameters; the type follows the default. range() and choices() refine the
   // parameter declared last.
@@ -82,6 +115,24 @@ class NodeSpec {
   bool is_concurrent() const { return concurrent_; }
   NodeKind kind() const;
   const Factory& make() const { return factory_; }
+  // Null when the node reads its parameters by name.
+  const OptionsBinding* options_binding() const { return options_binding_.get(); }
+
+  // Everything open() could refuse about these parameters: the options
+  // struct's binding, its rules and its static checks. Empty when fine.
+  std::vector<OptionsCheck::Problem> check_options(const Params& params, const std::filesystem::path& graph_dir) const;
+
+  // The index of a typed port declaration, or -1 when it is not in the contract.
+  int input_index(const void* key) const {
+    for (std::size_t i = 0; i < input_keys_.size(); ++i)
+      if (input_keys_[i] == key) return int(i);
+    return -1;
+  }
+  int output_index(const void* key) const {
+    for (std::size_t i = 0; i < output_keys_.size(); ++i)
+      if (output_keys_[i] == key) return int(i);
+    return -1;
+  }
 
   const PortSpec* find_input(std::string_view name) const;
   const PortSpec* find_output(std::string_view name) const;
@@ -91,12 +142,30 @@ class NodeSpec {
 
  private:
   NodeSpec& add_param(std::string name, ParamType type, std::optional<ParamValue> def, std::string doc);
+  NodeSpec& set_options(const std::vector<ParamSpec>& params, std::shared_ptr<const OptionsBinding> binding);
+  template <class T>
+  void add_port(const Input<T>& p) {
+    add_input(p.name, TypeName<T>::value, p.doc, false, &p);
+  }
+  template <class T>
+  void add_port(const OptionalInput<T>& p) {
+    add_input(p.name, TypeName<T>::value, p.doc, true, &p);
+  }
+  void add_port(const AnyInput& p) { add_input(p.name, kAnyType, p.doc, false, &p); }
+  template <class T>
+  void add_port(const Output<T>& p) {
+    add_output(p.name, TypeName<T>::value, p.doc, &p);
+  }
 
   std::string type_;
   std::string doc_;
   std::vector<PortSpec> inputs_;
   std::vector<PortSpec> outputs_;
   std::vector<ParamSpec> params_;
+  // The port keys again, packed, for the per-tick lookup.
+  std::vector<const void*> input_keys_;
+  std::vector<const void*> output_keys_;
+  std::shared_ptr<const OptionsBinding> options_binding_;
   bool concurrent_ = false;
   Factory factory_;
 };

@@ -28,7 +28,11 @@ struct ParamSpec {
   std::optional<ParamValue> default_value;  // none: the graph must set it
   std::optional<double> minimum;            // numeric (and list element) bounds, inclusive
   std::optional<double> maximum;
-  std::vector<std::string> choices;  // String: the allowed values (an enumeration)
+  // The allowed values (an enumeration): strings for a string parameter,
+  // integers for an int parameter (`ksize` in {1, 3, 5, 7}).
+  std::vector<ParamValue> choices;
+  std::optional<std::size_t> length;  // FloatList: the exact element count (6 for a pose)
+  bool path = false;                  // String: a file or folder, relative to the graph file
   std::string doc;
   bool required() const { return !default_value.has_value(); }
   // Empty when `value` satisfies type, range and choices, else why not.

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <typeinfo>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -24,6 +25,10 @@ struct TypeInfo {
   std::string doc;
   // Parses a YAML literal (a feedback seed, say); empty when the type has none.
   std::function<Value(const YAML::Node&)> from_yaml;
+  // The C++ type behind the name (typeid's mangled name, equal across
+  // libraries) and who registered it: "built-in" or a plugin's file.
+  std::string cpp_type;
+  std::string library;
 };
 
 class RegistryError : public std::runtime_error {
@@ -48,9 +53,11 @@ class Registry {
 
   template <class T>
   void add_type(std::string doc, std::function<Value(const YAML::Node&)> from_yaml = {}) {
-    add_type_info(TypeInfo{TypeName<T>::value, std::move(doc), std::move(from_yaml)});
+    add_type_info(TypeInfo{TypeName<T>::value, std::move(doc), std::move(from_yaml), typeid(T).name(), {}});
   }
-  void add_type_info(TypeInfo info);  // a second registration of a name keeps the first
+  // A second registration of a name for the same C++ type keeps the first; for
+  // another C++ type it throws RegistryError naming both libraries.
+  void add_type_info(TypeInfo info);
 
   const NodeSpec* find_node(std::string_view type) const;
   const TypeInfo* find_type(std::string_view name) const;
@@ -66,6 +73,7 @@ class Registry {
  private:
   std::map<std::string, NodeSpec, std::less<>> nodes_;
   std::map<std::string, TypeInfo, std::less<>> types_;
+  std::string loading_library_ = "built-in";  // who add_type_info() is called by
   std::vector<std::filesystem::path> plugin_paths_;
   std::vector<std::shared_ptr<void>> plugin_handles_;
 };
