@@ -40,6 +40,8 @@ Expectation read_expectation(const fs::path& file) {
       while (words >> w) {
         auto at = w.find("@TEST_PLUGIN@");
         if (at != std::string::npos) w.replace(at, 13, VISATEC_TEST_PLUGIN);
+        at = w.find("@COLLISION_PLUGIN@");
+        if (at != std::string::npos) w.replace(at, 18, VISATEC_COLLISION_PLUGIN);
         e.args.push_back(w);
       }
     }
