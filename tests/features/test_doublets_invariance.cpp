@@ -40,7 +40,7 @@ int index_near(const SceneTensorFeatures& features, cv::Point2d p) {
 
 TEST_CASE("tensor doublet invariants change by at most 0.5 degrees under rotation and 2x scale") {
   const std::vector<cv::Point2d> pentagon = {{22, 30}, {58, 20}, {76, 44}, {60, 74}, {26, 66}};
-  TensorDoubletParams params;
+  TensorDoubletOptions params;
   params.max_distance = 200.0;  // the 2x copy doubles the distances
   params.neighbours = 4;
 
@@ -96,7 +96,7 @@ TEST_CASE("tensor doublets join each feature with its nearest within the distanc
     f.lines[1].direction = {0, 1};
     features.push_back(f);
   }
-  TensorDoubletParams params;  // 3 neighbours within [3, 50]
+  TensorDoubletOptions params;  // 3 neighbours within [3, 50]
   const TensorDoublets doublets = tensor_doublets(features, params);
   auto has = [&](int a, int b) {
     for (const auto& d : doublets)

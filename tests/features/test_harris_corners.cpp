@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "feature_option_checks.hpp"
 #include "point_feature_test_images.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
@@ -59,7 +60,7 @@ TEST_CASE("Harris response equals cv::cornerHarris's for the same gradients and 
   cv::Mat ix, iy;
   cv::Sobel(image, ix, CV_64F, 1, 0, 3, scale, 0, cv::BORDER_REFLECT_101);
   cv::Sobel(image, iy, CV_64F, 0, 1, 3, scale, 0, cv::BORDER_REFLECT_101);
-  HarrisParameters p;
+  HarrisOptions p;
   p.window = HarrisWindow::Box;
   p.window_size = 3;
   p.k = 0.04;
@@ -85,7 +86,7 @@ TEST_CASE("Harris detector ranks corners as cv::cornerHarris does with the same 
   REQUIRE(reference.size() >= 10);
 
   // Gaussian derivatives at sigma 0.8 approximate the 3x3 Sobel; same 3x3 box window.
-  HarrisParameters p;
+  HarrisOptions p;
   p.derivative_sigma = 0.8;
   p.window = HarrisWindow::Box;
   p.window_size = 3;
@@ -118,7 +119,7 @@ TEST_CASE("Harris detector ranks corners as cv::cornerHarris does with the same 
 }
 
 TEST_CASE("Harris sub-pixel mode follows a sub-pixel shift of a rendered square") {
-  HarrisParameters p;
+  HarrisOptions p;
   p.max_keypoints = 4;
   p.subpixel = true;
   auto sorted_corners = [&](double dx, double dy, bool subpixel) {
@@ -153,7 +154,7 @@ TEST_CASE("Harris finds the corners of a rendered square on their bisectors") {
   // Square [20.4, 50.4] x [18.7, 48.7]: corners at sub-pixel positions.
   const double x0 = 20.4, y0 = 18.7, x1 = 50.4, y1 = 48.7;
   const cv::Mat image = test_images::rendered_rectangle({72, 68}, x0, y0, x1, y1);
-  HarrisParameters p;
+  HarrisOptions p;
   p.subpixel = true;
   p.max_keypoints = 4;
   const auto corners = harris_corners(image, p);
@@ -179,7 +180,7 @@ TEST_CASE("Harris finds the corners of a rendered square on their bisectors") {
 
 TEST_CASE("Harris keeps peaks above the relative threshold, apart by the NMS radius, strongest first") {
   const cv::Mat image = corner_scene();
-  HarrisParameters p;
+  HarrisOptions p;
   p.threshold = 0.05;
   p.nms_radius = 5;
   const auto corners = harris_corners(image, p);
@@ -203,7 +204,7 @@ TEST_CASE("Harris keeps peaks above the relative threshold, apart by the NMS rad
 TEST_CASE("features.Harris node detects corners and rejects bad images clearly") {
   Registry registry;
   register_feature_nodes(registry);
-  testing::NodeHarness harris(registry, "features.Harris", {{"mode", std::string("subpix")}, {"max_keypoints", std::int64_t(4)}});
+  testing::NodeHarness harris(registry, "features.Harris", {{"subpixel", true}, {"max_keypoints", std::int64_t(4)}});
   harris.set_input("image", test_images::rendered_rectangle({40, 40}, 10.2, 10.7, 30.2, 30.7));
   harris.process();
   const auto& keypoints = harris.output<Keypoints>("keypoints");
@@ -217,8 +218,12 @@ TEST_CASE("features.Harris node detects corners and rejects bad images clearly")
   CHECK_THROWS_WITH(harris.process(), Catch::Contains("unsupported image depth 32S"));
   harris.set_input("image", cv::Mat(20, 20, CV_8UC2, cv::Scalar(1, 2)));
   CHECK_THROWS_WITH(harris.process(), Catch::Contains("channel count 2"));
-  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.Harris", {{"mode", std::string("fast")}}), ParamError);
-  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.Harris",
-                                       {{"window", std::string("box")}, {"window_size", std::int64_t(4)}}),
-                  ParamError);
+  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.Harris", {{"window", std::string("hann")}}), ParamError);
+
+  // An even box is refused where validate reports it: at window_size's line.
+  const auto problems = test_checks::parameter_problems("features.Harris", {"window: box", "window_size: 4"});
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].where.line == test_checks::kFirstParamLine + 1);
+  CHECK_THAT(problems[0].message, Catch::Contains("'window_size': must be odd"));
+  CHECK(test_checks::parameter_problems("features.Harris", {"window: gaussian", "window_size: 4"}).empty());
 }

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <opencv2/core.hpp>
 
+#include "feature_option_checks.hpp"
 #include "point_feature_test_images.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
@@ -200,7 +201,11 @@ TEST_CASE("features.CartesianInvariants node adds ir attributes per scale and re
   CHECK_THROWS_WITH(node.process(), Catch::Contains("features.CartesianInvariants") && Catch::Contains("empty"));
   node.set_input("image", cv::Mat(10, 10, CV_8S, cv::Scalar(0)));
   CHECK_THROWS_WITH(node.process(), Catch::Contains("unsupported image depth 8S"));
-  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.CartesianInvariants", {{"sigmas", std::vector<double>{}}}),
+  const auto problems = test_checks::parameter_problems("features.CartesianInvariants", {"sigmas: []"});
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].where.line == test_checks::kFirstParamLine);
+  CHECK_THAT(problems[0].message, Catch::Contains("'sigmas': must list at least one scale"));
+  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.CartesianInvariants", {{"sigmas", std::vector<double>{0.1}}}),
                   ParamError);
   CHECK_THROWS_AS(cartesian_invariant_descriptors(image8, {}, {0.0}), std::invalid_argument);
 }

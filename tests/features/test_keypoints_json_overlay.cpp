@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "feature_option_checks.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
@@ -80,8 +81,10 @@ TEST_CASE("keypoints.WriteJson writes one parsable file per tick with every attr
 TEST_CASE("keypoints JSON errors name the file and the cause") {
   Registry registry;
   register_feature_nodes(registry);
-  CHECK_THROWS_WITH(testing::NodeHarness(registry, "keypoints.WriteJson", {{"path", std::string("fixed.json")}}),
-                    Catch::Contains("{tick}"));
+  const auto problems = test_checks::parameter_problems("keypoints.WriteJson", {"path: fixed.json"});
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].where.line == test_checks::kFirstParamLine);
+  CHECK_THAT(problems[0].message, Catch::Contains("'path': ") && Catch::Contains("has no {tick}"));
   CHECK_THROWS_AS(testing::NodeHarness(registry, "keypoints.WriteJson"), ParamError);
 
   const auto folder = fresh_folder("json_errors");
@@ -140,7 +143,7 @@ TEST_CASE("keypoints.Overlay draws keypoints, segment rays and doublets in colou
   segment.position = {30, 25};
   segment.attributes = {{"line0_direction", 0.0},      {"line0_centre_x", 40.0},     {"line0_centre_y", 25.0},
                         {"line0_covariance_xx", 16.0}, {"line0_covariance_xy", 0.0}, {"line0_covariance_yy", 1.0}};
-  OverlayStyle style;
+  KeypointOverlayOptions style;
   style.line_length = 0.0;
   style.radius = 0.0;
   style.covariance = true;

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <opencv2/core.hpp>
 
+#include "feature_option_checks.hpp"
 #include "point_feature_test_images.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
@@ -154,7 +155,8 @@ TEST_CASE("features.LogPolarPatch node samples one patch per keypoint and reject
   CHECK_THROWS_WITH(node.process(), Catch::Contains("features.LogPolarPatch") && Catch::Contains("empty"));
   node.set_input("image", cv::Mat(10, 10, CV_16S, cv::Scalar(0)));
   CHECK_THROWS_WITH(node.process(), Catch::Contains("unsupported image depth 16S"));
-  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.LogPolarPatch",
-                                       {{"min_radius", 5.0}, {"max_radius", 4.0}}),
-                  ParamError);
+  const auto problems = test_checks::parameter_problems("features.LogPolarPatch", {"max_radius: 4.0", "min_radius: 5.0"});
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].where.line == test_checks::kFirstParamLine);
+  CHECK_THAT(problems[0].message, Catch::Contains("'max_radius': must exceed min_radius"));
 }

@@ -73,7 +73,7 @@ TEST_CASE("Repeatability sweep: Harris repeats fully under a 90 degree rotation 
   std::vector<cv::Point> triangle{{60, 70}, {85, 30}, {80, 80}};
   cv::fillConvexPoly(image, triangle, cv::Scalar(0.6));
   cv::GaussianBlur(image, image, {0, 0}, 1.0);
-  HarrisParameters p;
+  HarrisOptions p;
   p.subpixel = true;
   std::vector<RepeatabilityDetector> detectors{{"harris, subpix", [&](const cv::Mat& g) { return harris_corners(g, p); }}};
   const auto rows = repeatability_sweep("synthetic", image, "rotation", {0.0, 30.0, 90.0}, detectors, {0.5, 1.5});

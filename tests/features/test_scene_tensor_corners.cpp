@@ -121,7 +121,7 @@ TEST_CASE("scene tensor line segments carry centre of gravity and covariance alo
 }
 
 TEST_CASE("scene tensor detection rejects bad parameters and images with a clear error") {
-  SceneTensorParams params;
+  SceneTensorOptions params;
   params.threshold = 1.5;
   CHECK_THROWS_WITH(detect_scene_tensor_features(cv::Mat(8, 8, CV_8U, cv::Scalar(0)), params),
                     Catch::Contains("threshold"));

@@ -52,9 +52,9 @@ double share_found(const SceneTensorFeatures& features, const SceneTensorFeature
 TEST_CASE("a grid of step 2 finds the features of every pixel analysed, at the same full-resolution peaks") {
   for (const std::uint64_t seed : {7u, 1234u}) {
     const cv::Mat image = polygon_scene({256, 192}, 70, seed);
-    SceneTensorParams every_pixel;
+    SceneTensorOptions every_pixel;
     every_pixel.grid_step = 1;
-    SceneTensorParams grid;  // default: step 2
+    SceneTensorOptions grid;  // default: step 2
     REQUIRE(grid.grid_step == 2);
     SceneTensorMaps full_maps;
     const SceneTensorFeatures reference = detect_scene_tensor_features(image, every_pixel, &full_maps);
@@ -139,7 +139,7 @@ TEST_CASE("a detector reused across images of different sizes gives the results 
   REQUIRE(b.size() == fresh.size());
   for (std::size_t n = 0; n < b.size(); ++n) CHECK(b[n].position == fresh[n].position);
   CHECK_THROWS_WITH(SceneTensorDetector([] {
-                      SceneTensorParams p;
+                      SceneTensorOptions p;
                       p.grid_step = 0;
                       return p;
                     }()),

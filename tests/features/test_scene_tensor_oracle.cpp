@@ -181,7 +181,7 @@ TEST_CASE("the rank measure of the detection equals that of a full SVD of S22 at
                                        {scenes::wedge({20.3, 21.7}, 0.3, 1.4, 0.8), scenes::wedge({38.1, 30.2}, 2.5, 2.1, 0.5)});
   const cv::Mat tensor = orientation_tensor(image, {1.0, 0.0});
   const SceneTensorMoments moments(tensor, SceneTensorWindow{});
-  SceneTensorParams params;
+  SceneTensorOptions params;
   params.grid_step = 1;
   params.threshold = 0.0;  // every pixel with structure is analysed
   SceneTensorMaps maps;

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <opencv2/core.hpp>
 
+#include "feature_option_checks.hpp"
 #include "point_feature_test_images.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
@@ -39,7 +40,7 @@ cv::Mat two_waves(double theta, double rho, double phi_major, double a, double p
 
 TEST_CASE("Structure multivector of a plane wave: orientation, amplitude and phase in closed form") {
   const double theta = 0.5, rho = 0.11, phi = 0.3;
-  StructureMultivectorParameters p;
+  StructureMultivectorOptions p;
   const auto fields = structure_multivector(two_waves(theta, rho, phi, 0.0, 0.0), p);
   const double amplitude = band(rho, p.fine_scale, p.coarse_scale);
   for (const auto& [x, y] : {std::pair{64, 64}, std::pair{50, 75}, std::pair{80, 40}}) {
@@ -55,7 +56,7 @@ TEST_CASE("Structure multivector of a plane wave: orientation, amplitude and pha
 
 TEST_CASE("Structure multivector splits two perpendicular signals into major and minor parts") {
   const double theta = 2.0, rho = 0.09, phi_major = 1.1, a = 0.4, phi_minor = -0.7;
-  StructureMultivectorParameters p;
+  StructureMultivectorOptions p;
   const auto fields = structure_multivector(two_waves(theta, rho, phi_major, a, phi_minor), p);
   const double gain = band(rho, p.fine_scale, p.coarse_scale);
   for (const auto& [x, y] : {std::pair{64, 64}, std::pair{55, 70}}) {
@@ -79,7 +80,7 @@ TEST_CASE("Structure multivector splits two perpendicular signals into major and
 }
 
 TEST_CASE("Structure multivector finds the corners of a rendered square, stable under sub-pixel shifts") {
-  StructureMultivectorParameters p;
+  StructureMultivectorOptions p;
   p.max_keypoints = 4;
   struct Square {
     double x0, y0, x1, y1;
@@ -99,7 +100,7 @@ TEST_CASE("Structure multivector finds the corners of a rendered square, stable 
     const cv::Point2d d = reference[i].position - truth[i];
     INFO("corner " << i << " offset " << d);
     // On the bisector, inside the square, about 2.4 px in (the smoothed
-    // minor energy's lobe; see StructureMultivectorParameters::energy_sigma).
+    // minor energy's lobe; see StructureMultivectorOptions::energy_sigma).
     CHECK(std::abs(std::abs(d.x) - std::abs(d.y)) < 0.1);
     CHECK(cv::norm(d) == Approx(2.4).margin(0.3));
     CHECK(d.x * (truth[i].x - 35) < 0);
@@ -145,7 +146,9 @@ TEST_CASE("features.StructureMultivector node outputs corners and the five field
   CHECK_THROWS_WITH(node.process(), Catch::Contains("features.StructureMultivector") && Catch::Contains("empty"));
   node.set_input("image", cv::Mat(10, 10, CV_32S, cv::Scalar(0)));
   CHECK_THROWS_WITH(node.process(), Catch::Contains("unsupported image depth 32S"));
-  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.StructureMultivector",
-                                       {{"fine_scale", 3.0}, {"coarse_scale", 2.0}}),
-                  ParamError);
+  const auto problems =
+      test_checks::parameter_problems("features.StructureMultivector", {"fine_scale: 3.0", "coarse_scale: 2.0"});
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].where.line == test_checks::kFirstParamLine + 1);
+  CHECK_THAT(problems[0].message, Catch::Contains("'coarse_scale': must exceed fine_scale"));
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "feature_option_checks.hpp"
 #include "test_tensor_scenes.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
@@ -18,14 +19,14 @@ namespace scenes = visatec::features::test_scenes;
 TEST_CASE("features.OrientationTensor outputs the (a, b, c) field of the plain function") {
   Registry registry;
   register_feature_nodes(registry);
-  testing::NodeHarness node(registry, "features.OrientationTensor", {{"sigma_integration", 1.5}});
+  testing::NodeHarness node(registry, "features.OrientationTensor", {{"integration_sigma", 1.5}});
   const cv::Mat image = scenes::render({32, 32}, 0.1, {scenes::wedge({15.5, 16.2}, 0.3, 1.4, 0.9)}, 4);
   node.set_input("image", image);
   node.process();
   const cv::Mat& tensor = node.output<cv::Mat>("tensor");
   REQUIRE(tensor.type() == CV_32FC3);
   CHECK(cv::norm(tensor, orientation_tensor(image, {1.0, 1.5}), cv::NORM_INF) == 0.0);
-  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.OrientationTensor", {{"sigma_derivative", 0.0}}),
+  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.OrientationTensor", {{"derivative_sigma", 0.0}}),
                   ParamError);
 }
 
@@ -74,6 +75,11 @@ TEST_CASE("features.SceneTensor2D and features.TensorDoublets find a square's co
     REQUIRE(full.size() == features.size());
     for (std::size_t n = 0; n < full.size(); ++n) CHECK(full[n].position == features[n].position);
   }
+  testing::NodeHarness strongest(registry, "features.SceneTensor2D", {{"max_keypoints", std::int64_t(2)}});
+  strongest.set_input("image", eight);
+  strongest.process();
+  CHECK(strongest.output<SceneTensorFeatures>("features").size() == 2);
+  CHECK(strongest.output<Keypoints>("keypoints").size() == 2);
   CHECK_THROWS_AS(testing::NodeHarness(registry, "features.SceneTensor2D", {{"grid_step", std::int64_t(5)}}),
                   ParamError);
 
@@ -87,9 +93,11 @@ TEST_CASE("features.SceneTensor2D and features.TensorDoublets find a square's co
     CHECK(std::abs(d.beta1) == Approx(std::acos(-1.0) / 4).margin(0.02));
   }
 
-  CHECK_THROWS_AS(
-      testing::NodeHarness(registry, "features.TensorDoublets", {{"min_distance", 60.0}, {"max_distance", 50.0}}),
-      ParamError);
+  const auto problems =
+      test_checks::parameter_problems("features.TensorDoublets", {"min_distance: 60.0", "max_distance: 50.0"});
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].where.line == test_checks::kFirstParamLine + 1);
+  CHECK_THAT(problems[0].message, Catch::Contains("'max_distance': must exceed min_distance"));
   CHECK_THROWS_AS(testing::NodeHarness(registry, "features.SceneTensor2D", {{"threshold", 2.0}}), ParamError);
   testing::NodeHarness bad(registry, "features.SceneTensor2D");
   bad.set_input("image", cv::Mat(5, 5, CV_8UC2, cv::Scalar::all(0)));

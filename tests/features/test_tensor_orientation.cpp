@@ -11,8 +11,8 @@ TEST_CASE("orientation tensor of a linear ramp is the outer product of its gradi
   cv::Mat ramp(30, 34, CV_32F);
   for (int y = 0; y < ramp.rows; ++y)
     for (int x = 0; x < ramp.cols; ++x) ramp.at<float>(y, x) = float(0.5 + gx * x + gy * y);
-  for (double sigma_integration : {0.0, 1.0, 2.5}) {
-    const cv::Mat t = orientation_tensor(ramp, {1.0, sigma_integration});
+  for (double integration_sigma : {0.0, 1.0, 2.5}) {
+    const cv::Mat t = orientation_tensor(ramp, {1.0, integration_sigma});
     REQUIRE(t.type() == CV_32FC3);
     REQUIRE(t.size() == ramp.size());
     const cv::Vec3f abc = t.at<cv::Vec3f>(15, 17);

@@ -89,7 +89,7 @@ BENCHMARK(BM_SceneTensorHarrisBaseline)->Unit(benchmark::kMillisecond);
 // default grid of step 2 and with every pixel analysed (grid_step 1).
 void BM_SceneTensor2D(benchmark::State& state) {
   cv::setNumThreads(1);
-  visatec::features::SceneTensorParams params;
+  visatec::features::SceneTensorOptions params;
   params.grid_step = int(state.range(0));
   visatec::features::SceneTensorDetector detector(params);
   std::size_t count = 0;

@@ -8,17 +8,17 @@ namespace visatec::tools {
 
 std::vector<features::RepeatabilityDetector> repeatability_detectors(int max_keypoints) {
   using namespace features;
-  HarrisParameters harris;  // derivative sigma 1, integration sigma 2, k 0.04
+  HarrisOptions harris;  // derivative sigma 1, integration sigma 2, k 0.04
   harris.threshold = 0.001;
   harris.max_keypoints = max_keypoints;
-  HarrisParameters harris_subpix = harris;
+  HarrisOptions harris_subpix = harris;
   harris_subpix.subpixel = true;
-  StructureMultivectorParameters smv;  // Poisson scales 1 and 2 (seed 2.5.3)
-  smv.epsilon = 1e-5;
+  StructureMultivectorOptions smv;  // Poisson scales 1 and 2 (seed 2.5.3)
+  smv.threshold = 1e-5;
   smv.max_keypoints = max_keypoints;
-  SceneTensorParams scene_tensor;  // seed 4.2.1 defaults; position = crossing of the two lines (sub-pixel)
+  SceneTensorOptions scene_tensor;  // seed 4.2.1 defaults; position = crossing of the two lines (sub-pixel)
   scene_tensor.threshold = 0.01;
-  scene_tensor.max_features = max_keypoints;
+  scene_tensor.max_keypoints = max_keypoints;
   return {
       {"harris, nms", [harris](const cv::Mat& grey) { return harris_corners(grey, harris); }},
       {"harris, subpix", [harris_subpix](const cv::Mat& grey) { return harris_corners(grey, harris_subpix); }},

@@ -13,7 +13,7 @@
 namespace visatec::features {
 
 namespace {
-void check(const HarrisParameters& p) {
+void check(const HarrisOptions& p) {
   if (!(p.derivative_sigma > 0.0)) throw std::invalid_argument("harris: derivative_sigma must be positive");
   if (p.window == HarrisWindow::Gaussian && !(p.integration_sigma > 0.0))
     throw std::invalid_argument("harris: integration_sigma must be positive");
@@ -21,7 +21,7 @@ void check(const HarrisParameters& p) {
     throw std::invalid_argument("harris: window_size must be odd and positive, got " + std::to_string(p.window_size));
 }
 
-cv::Mat integrate(const cv::Mat& product, const HarrisParameters& p) {
+cv::Mat integrate(const cv::Mat& product, const HarrisOptions& p) {
   cv::Mat out;
   if (p.window == HarrisWindow::Box) {
     cv::boxFilter(product, out, CV_64F, {p.window_size, p.window_size}, {-1, -1}, false, cv::BORDER_REFLECT_101);
@@ -33,7 +33,7 @@ cv::Mat integrate(const cv::Mat& product, const HarrisParameters& p) {
 }
 }  // namespace
 
-cv::Mat harris_response_from_gradients(const cv::Mat& ix, const cv::Mat& iy, const HarrisParameters& p) {
+cv::Mat harris_response_from_gradients(const cv::Mat& ix, const cv::Mat& iy, const HarrisOptions& p) {
   check(p);
   if (ix.type() != CV_64FC1 || iy.type() != CV_64FC1 || ix.size() != iy.size())
     throw std::invalid_argument("harris_response_from_gradients: gradients must be CV_64FC1 of one size");
@@ -54,7 +54,7 @@ cv::Mat harris_response_from_gradients(const cv::Mat& ix, const cv::Mat& iy, con
   return response;
 }
 
-cv::Mat harris_response(const cv::Mat& image, const HarrisParameters& p) {
+cv::Mat harris_response(const cv::Mat& image, const HarrisOptions& p) {
   check(p);
   const cv::Mat grey = to_grey_double(image, "harris");
   const cv::Mat g0 = gaussian_derivative_correlation_kernel(p.derivative_sigma, 0);
@@ -65,7 +65,7 @@ cv::Mat harris_response(const cv::Mat& image, const HarrisParameters& p) {
   return harris_response_from_gradients(ix, iy, p);
 }
 
-Keypoints harris_corners(const cv::Mat& image, const HarrisParameters& p) {
+Keypoints harris_corners(const cv::Mat& image, const HarrisOptions& p) {
   const cv::Mat response = harris_response(image, p);
   double max_response = 0.0;
   cv::minMaxLoc(response, nullptr, &max_response);

@@ -35,7 +35,7 @@ cv::Mat bgr8(const cv::Mat& image) {
 }  // namespace
 
 cv::Mat draw_keypoint_overlay(const cv::Mat& image, const Keypoints& keypoints, const TensorDoublets* doublets,
-                              const OverlayStyle& style) {
+                              const KeypointOverlayOptions& style) {
   cv::Mat out = bgr8(image);
   const cv::Scalar doublet_colour(0, 255, 255), point_colour(0, 255, 0);
   const cv::Scalar line_colours[2] = {cv::Scalar(0, 0, 255), cv::Scalar(255, 64, 0)};

@@ -48,10 +48,10 @@ cv::Mat grey_float_image(const cv::Mat& image) {
   return out;
 }
 
-void orientation_tensor_planes(const cv::Mat& image, const OrientationTensorParams& params,
+void orientation_tensor_planes(const cv::Mat& image, const OrientationTensorOptions& options,
                                OrientationTensorPlanes& planes) {
-  if (!(params.sigma_derivative > 0.0) || !(params.sigma_integration >= 0.0))
-    throw std::invalid_argument("orientation_tensor: sigma_derivative must be positive, sigma_integration >= 0");
+  if (!(options.derivative_sigma > 0.0) || !(options.integration_sigma >= 0.0))
+    throw std::invalid_argument("orientation_tensor: derivative_sigma must be positive, integration_sigma >= 0");
   // A float grey image is used as it is; other images are converted into the reused buffer.
   const bool float_grey = !image.empty() && image.channels() == 1 && image.depth() == CV_32F;
   if (float_grey)
@@ -61,8 +61,8 @@ void orientation_tensor_planes(const cv::Mat& image, const OrientationTensorPara
 
   // Derivative of Gaussian as a correlation kernel: k(x) = x g(x), scaled so that
   // a unit ramp gives derivative one.
-  const int radius = gaussian_radius(params.sigma_derivative);
-  const cv::Mat smooth = gaussian_kernel(params.sigma_derivative, radius);
+  const int radius = gaussian_radius(options.derivative_sigma);
+  const cv::Mat smooth = gaussian_kernel(options.derivative_sigma, radius);
   cv::Mat derivative(2 * radius + 1, 1, CV_32F);
   double moment = 0.0;
   for (int i = -radius; i <= radius; ++i) moment += double(i) * i * smooth.at<float>(i + radius);
@@ -76,16 +76,16 @@ void orientation_tensor_planes(const cv::Mat& image, const OrientationTensorPara
   cv::multiply(planes.ix, planes.ix, planes.abc[0]);
   cv::multiply(planes.ix, planes.iy, planes.abc[1]);
   cv::multiply(planes.iy, planes.iy, planes.abc[2]);
-  if (params.sigma_integration == 0.0) return;  // the S22 window integrates anyway
-  const int integration_radius = gaussian_radius(params.sigma_integration);
-  const cv::Mat window = gaussian_kernel(params.sigma_integration, integration_radius);
+  if (options.integration_sigma == 0.0) return;  // the S22 window integrates anyway
+  const int integration_radius = gaussian_radius(options.integration_sigma);
+  const cv::Mat window = gaussian_kernel(options.integration_sigma, integration_radius);
   for (cv::Mat& plane : planes.abc)
     cv::sepFilter2D(plane, plane, CV_32F, window, window, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT_101);
 }
 
-cv::Mat orientation_tensor(const cv::Mat& image, const OrientationTensorParams& params) {
+cv::Mat orientation_tensor(const cv::Mat& image, const OrientationTensorOptions& options) {
   OrientationTensorPlanes planes;
-  orientation_tensor_planes(image, params, planes);
+  orientation_tensor_planes(image, options, planes);
   cv::Mat tensor;
   cv::merge(planes.abc.data(), 3, tensor);
   return tensor;

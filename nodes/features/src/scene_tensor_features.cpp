@@ -308,20 +308,20 @@ struct SceneTensorDetector::Workspace {
   EvaluatedPixels evaluated;
 };
 
-SceneTensorDetector::SceneTensorDetector(const SceneTensorParams& params)
-    : params_(params), workspace_(std::make_unique<Workspace>()) {
-  if (!(params.threshold >= 0.0 && params.threshold < 1.0))
+SceneTensorDetector::SceneTensorDetector(const SceneTensorOptions& options)
+    : options_(options), workspace_(std::make_unique<Workspace>()) {
+  if (!(options.threshold >= 0.0 && options.threshold < 1.0))
     throw std::invalid_argument("detect_scene_tensor_features: threshold must be in [0, 1)");
-  if (params.grid_step < 1 || params.grid_step > 4)
+  if (options.grid_step < 1 || options.grid_step > 4)
     throw std::invalid_argument("detect_scene_tensor_features: grid_step must be 1 to 4");
-  workspace_->tile = SceneTensorMoments(params.window);
+  workspace_->tile = SceneTensorMoments(options.window());
 }
 SceneTensorDetector::~SceneTensorDetector() = default;
 SceneTensorDetector::SceneTensorDetector(SceneTensorDetector&&) noexcept = default;
 SceneTensorDetector& SceneTensorDetector::operator=(SceneTensorDetector&&) noexcept = default;
 
 SceneTensorFeatures SceneTensorDetector::detect(const cv::Mat& image, SceneTensorMaps* maps) {
-  orientation_tensor_planes(image, params_.orientation, workspace_->tensor);
+  orientation_tensor_planes(image, options_.orientation(), workspace_->tensor);
   return detect_on_planes(workspace_->tensor.abc, maps);
 }
 
@@ -335,7 +335,8 @@ SceneTensorFeatures SceneTensorDetector::detect_from_tensor(const cv::Mat& orien
 
 SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::Mat, 3>& planes,
                                                           SceneTensorMaps* maps) {
-  const SceneTensorParams& params = params_;
+  const SceneTensorOptions& params = options_;
+  const SceneTensorWindow window = params.window();
   Workspace& work = *workspace_;
   const SceneTensorMoments& assembly = work.tile;  // the table 2.2 and norm bound terms
   const std::vector<SceneTensorMoments::AssemblyTerm>& terms = assembly.terms();
@@ -375,7 +376,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   std::vector<std::vector<Candidate>> strip_candidates(static_cast<std::size_t>(strips));
   cv::parallel_for_(cv::Range(0, strips), [&](const cv::Range& range) {
     std::unique_ptr<SceneTensorMoments> moments =
-        work.strip_moments.take([&] { return std::make_unique<SceneTensorMoments>(params.window); });
+        work.strip_moments.take([&] { return std::make_unique<SceneTensorMoments>(window); });
     alignas(64) float block[36][kChunk];
     const float* moment_rows[SceneTensorMoments::kCount];
     PixelBatch batch;  // its lanes' bases carry over from pixel to pixel
@@ -528,7 +529,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
 
   // Strongest first (ties in raster order), each kept unless a stronger feature's
   // crossing lies within min_separation: the same as building every feature and
-  // then merging, but max_features ends the work early.
+  // then merging, but max_keypoints ends the work early.
   std::stable_sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return a.response > b.response; });
   SceneTensorFeatures features;
   auto separated = [&](cv::Point2d position, double separation) {
@@ -540,7 +541,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   };
   for (const Peak& peak : peaks) {
     if (peak.response < minimum_response) break;
-    if (params.max_features > 0 && int(features.size()) >= params.max_features) break;
+    if (params.max_keypoints > 0 && int(features.size()) >= params.max_keypoints) break;
     const int x = peak.pixel.x, y = peak.pixel.y;
     SceneTensorFeature feature;
     feature.peak = peak.pixel;
@@ -548,9 +549,9 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
     feature.norm = peak.norm;
     feature.rank = {peak.rank[0], peak.rank[1], peak.rank[2]};
     const CompactSceneTensor s22 = assembly.compact_from(peak.moments.data());
-    if (!extract_lines(s22, params.window, cv::Point2d(x, y), feature.lines, feature.position)) continue;
+    if (!extract_lines(s22, window, cv::Point2d(x, y), feature.lines, feature.position)) continue;
     if (params.refine_iterations > 0 &&
-        !refine_lines_on_planes(planes, s22, params.window, cv::Point2d(x, y), params.refine_iterations,
+        !refine_lines_on_planes(planes, s22, window, cv::Point2d(x, y), params.refine_iterations,
                                 feature.lines, feature.position))
       continue;
     const cv::Point2d shift = feature.position - cv::Point2d(x, y);
@@ -562,15 +563,15 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   return features;
 }
 
-SceneTensorFeatures detect_scene_tensor_features(const cv::Mat& image, const SceneTensorParams& params,
+SceneTensorFeatures detect_scene_tensor_features(const cv::Mat& image, const SceneTensorOptions& options,
                                                  SceneTensorMaps* maps) {
-  SceneTensorDetector detector(params);
+  SceneTensorDetector detector(options);
   return detector.detect(image, maps);
 }
 
-SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tensor, const SceneTensorParams& params,
+SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& tensor, const SceneTensorOptions& options,
                                                              SceneTensorMaps* maps) {
-  SceneTensorDetector detector(params);
+  SceneTensorDetector detector(options);
   return detector.detect_from_tensor(tensor, maps);
 }
 

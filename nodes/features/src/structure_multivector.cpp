@@ -18,7 +18,7 @@ namespace {
 using Complex = std::complex<double>;
 constexpr double kPi = std::numbers::pi;
 
-void check(const StructureMultivectorParameters& p) {
+void check(const StructureMultivectorOptions& p) {
   if (!(p.fine_scale > 0.0) || !(p.coarse_scale > p.fine_scale))
     throw std::invalid_argument("structure multivector: need 0 < fine_scale < coarse_scale");
   if (p.orientation_sigma < 0.0) throw std::invalid_argument("structure multivector: orientation_sigma must be >= 0");
@@ -37,7 +37,7 @@ void inverse_pair(const cv::Mat& product, cv::Mat& a, cv::Mat& b) {
 }
 }  // namespace
 
-StructureMultivectorFields structure_multivector(const cv::Mat& image, const StructureMultivectorParameters& p) {
+StructureMultivectorFields structure_multivector(const cv::Mat& image, const StructureMultivectorOptions& p) {
   check(p);
   const cv::Mat grey = to_grey_double(image, "structure multivector");
   // Mirror padding: the Poisson kernels decay only as 1/r^3, so the periodic
@@ -153,13 +153,13 @@ StructureMultivectorFields structure_multivector(const cv::Mat& image, const Str
 }
 
 Keypoints structure_multivector_corners(const StructureMultivectorFields& fields,
-                                        const StructureMultivectorParameters& p) {
+                                        const StructureMultivectorOptions& p) {
   check(p);
   if (fields.minor_amplitude.empty() || fields.minor_amplitude.type() != CV_64FC1)
     throw std::invalid_argument("structure multivector corners: fields are empty or not CV_64F");
   cv::Mat energy = fields.minor_amplitude.mul(fields.minor_amplitude);
   if (p.energy_sigma > 0.0) cv::GaussianBlur(energy, energy, {0, 0}, p.energy_sigma, p.energy_sigma, cv::BORDER_REFLECT_101);
-  const auto peaks = find_response_peaks(energy, p.epsilon, p.nms_radius, std::max(1, p.nms_radius), p.max_keypoints);
+  const auto peaks = find_response_peaks(energy, p.threshold, p.nms_radius, std::max(1, p.nms_radius), p.max_keypoints);
   Keypoints keypoints;
   keypoints.reserve(peaks.size());
   for (const auto& peak : peaks) {

@@ -38,9 +38,9 @@ TensorDoublet make_doublet(const SceneTensorFeatures& features, int first, int s
   return d;
 }
 
-TensorDoublets tensor_doublets(const SceneTensorFeatures& features, const TensorDoubletParams& params) {
-  if (params.neighbours < 1) throw std::invalid_argument("tensor_doublets: neighbours must be at least 1");
-  if (!(params.min_distance >= 0.0 && params.max_distance > params.min_distance))
+TensorDoublets tensor_doublets(const SceneTensorFeatures& features, const TensorDoubletOptions& options) {
+  if (options.neighbours < 1) throw std::invalid_argument("tensor_doublets: neighbours must be at least 1");
+  if (!(options.min_distance >= 0.0 && options.max_distance > options.min_distance))
     throw std::invalid_argument("tensor_doublets: need 0 <= min_distance < max_distance");
   std::set<std::pair<int, int>> pairs;
   TensorDoublets doublets;
@@ -51,10 +51,10 @@ TensorDoublets tensor_doublets(const SceneTensorFeatures& features, const Tensor
       if (j == i) continue;
       const cv::Point2d d = features[std::size_t(j)].position - features[std::size_t(i)].position;
       const double distance = std::hypot(d.x, d.y);
-      if (distance >= params.min_distance && distance <= params.max_distance) candidates.push_back({distance, j});
+      if (distance >= options.min_distance && distance <= options.max_distance) candidates.push_back({distance, j});
     }
     std::sort(candidates.begin(), candidates.end());
-    if (int(candidates.size()) > params.neighbours) candidates.resize(std::size_t(params.neighbours));
+    if (int(candidates.size()) > options.neighbours) candidates.resize(std::size_t(options.neighbours));
     for (const auto& [distance, j] : candidates) {
       const std::pair<int, int> key(std::min(i, j), std::max(i, j));
       if (!pairs.insert(key).second) continue;

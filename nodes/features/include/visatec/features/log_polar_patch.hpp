@@ -35,6 +35,36 @@ struct LogPolarGrid {
 
 enum class LogPolarSource { Grey, Edge };
 
+// What a features.LogPolarPatch node samples: the grid's fields (its defaults)
+// and the source image. Flat, so that each field is one parameter.
+struct LogPolarPatchOptions {
+  int radial_samples = LogPolarGrid{}.radial_samples;
+  int angular_samples = LogPolarGrid{}.angular_samples;
+  double min_radius = LogPolarGrid{}.min_radius;
+  double max_radius = LogPolarGrid{}.max_radius;
+  LogPolarSource source = LogPolarSource::Grey;
+  double derivative_sigma = 1.0;  // pixels, Gaussian derivatives of the edge image
+
+  LogPolarGrid grid() const { return {radial_samples, angular_samples, min_radius, max_radius}; }
+
+  template <class Schema>
+  static void describe(Schema& s) {
+    using O = LogPolarPatchOptions;
+    s.field("radial_samples", &O::radial_samples, "rows: log-spaced radii").range(2, 1024);
+    s.field("angular_samples", &O::angular_samples, "columns: angles 2 pi j / n").range(4, 1024);
+    s.field("min_radius", &O::min_radius, "innermost radius, pixels").range(0.1, 1000);
+    s.field("max_radius", &O::max_radius, "outermost radius, pixels").range(0.2, 5000);
+    s.field("source", &O::source, "sample the grey image or its gradient magnitude",
+            {{"grey", LogPolarSource::Grey}, {"edge", LogPolarSource::Edge}});
+    s.field("derivative_sigma", &O::derivative_sigma,
+            "Gaussian derivative scale of the edge image (source: edge), pixels")
+        .range(0.3, 20);
+    s.rule("max_radius", [](const O& o) -> std::string {
+      return o.max_radius > o.min_radius ? "" : "must exceed min_radius";
+    });
+  }
+};
+
 struct LogPolarPatch {
   Keypoint keypoint;   // where the grid was centred
   cv::Mat samples;     // CV_64F, radial_samples x angular_samples

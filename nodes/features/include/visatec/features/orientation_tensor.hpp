@@ -8,9 +8,16 @@
 
 namespace visatec::features {
 
-struct OrientationTensorParams {
-  double sigma_derivative = 1.0;   // pixels, Gaussian of the derivative filters
-  double sigma_integration = 1.0;  // pixels, Gaussian that integrates the outer products
+struct OrientationTensorOptions {
+  double derivative_sigma = 1.0;   // pixels, Gaussian of the derivative filters
+  double integration_sigma = 1.0;  // pixels, Gaussian that integrates the outer products; 0: none
+
+  template <class Schema>
+  static void describe(Schema& s) {
+    using O = OrientationTensorOptions;
+    s.field("derivative_sigma", &O::derivative_sigma, "pixels, scale of the derivative filters").range(0.1, 50);
+    s.field("integration_sigma", &O::integration_sigma, "pixels, integration Gaussian; 0: none").range(0, 50);
+  }
 };
 
 // Grey intensity as CV_32F: colour is converted to grey; 8-bit images are scaled
@@ -20,7 +27,7 @@ cv::Mat grey_float_image(const cv::Mat& image);
 // Returns a CV_32FC3 image of the same size whose channels are (a, b, c) with
 // T = [a b; b c], a = Ix^2, b = Ix Iy, c = Iy^2 (x to the right, y down; eq. 2.10).
 // Throws std::invalid_argument for an empty image or non-positive sigmas.
-cv::Mat orientation_tensor(const cv::Mat& image, const OrientationTensorParams& params = {});
+cv::Mat orientation_tensor(const cv::Mat& image, const OrientationTensorOptions& options = {});
 
 // The same as three CV_32F planes (a, b, c), with the work images of the filters:
 // the Mats are reused when a call of the same size has run (no allocation in a stream).
@@ -28,7 +35,7 @@ struct OrientationTensorPlanes {
   std::array<cv::Mat, 3> abc;
   cv::Mat grey, ix, iy;  // work images
 };
-void orientation_tensor_planes(const cv::Mat& image, const OrientationTensorParams& params,
+void orientation_tensor_planes(const cv::Mat& image, const OrientationTensorOptions& options,
                                OrientationTensorPlanes& planes);
 
 // Sampled 1D Gaussian weights on [-radius, radius], normalised to sum one.

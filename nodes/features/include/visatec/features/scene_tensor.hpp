@@ -170,18 +170,22 @@ struct SceneTensorFeature {
 
 using SceneTensorFeatures = std::vector<SceneTensorFeature>;
 
-struct SceneTensorParams {
+struct SceneTensorOptions {
   // Seed 4.2.1 names one sigma = 1 for the orientation tensor; read here as the
   // derivative scale, with no separate integration, because the S22 window g(x)
   // integrates already (and an extra blur mixes the orientations of the two lines
   // near a corner: at 30 degrees it loses the feature).
-  OrientationTensorParams orientation{1.0, 0.0};
-  SceneTensorWindow window;            // sigma 2, x0 = 1, l0 = 50 (seed 4.2.1)
+  double derivative_sigma = 1.0;
+  double integration_sigma = 0.0;
+  // The window of S22, SceneTensorWindow's fields: sigma 2, x0 = 1, l0 = 50 (seed 4.2.1).
+  double sigma = SceneTensorWindow{}.sigma;
+  double x0 = SceneTensorWindow{}.x0;
+  double l0 = SceneTensorWindow{}.l0;
   double threshold = 0.05;             // keep peaks with response >= threshold * max response
   double max_crossing_distance = 8.0;  // pixels from the peak; farther: lines do not meet here
   double min_line_angle = 0.25;        // radians between the lines; below: parallel, rejected
   double min_separation = 1.5;         // pixels; weaker features with a closer crossing are merged
-  int max_features = 0;                // strongest first; 0: all
+  int max_keypoints = 0;               // strongest first; 0: all
   // Refit each line to the orientation tensor along its segment, leaving out the
   // blurred neighbourhood of the crossing (an addition to the seed's method: the
   // window around a corner mixes orientations there and biases the S22 lines by
@@ -196,6 +200,39 @@ struct SceneTensorParams {
   // those of step 1 on photographs (the rest are weak peaks no grid pixel climbs to),
   // at about 0.6 of its time. Steps 3 and 4 lose 10-20 % and are not recommended.
   int grid_step = 2;
+
+  OrientationTensorOptions orientation() const { return {derivative_sigma, integration_sigma}; }
+  SceneTensorWindow window() const { return {sigma, x0, l0}; }
+
+  template <class Schema>
+  static void describe(Schema& s) {
+    using O = SceneTensorOptions;
+    s.field("derivative_sigma", &O::derivative_sigma, "pixels, gradient scale of the orientation tensor")
+        .range(0.1, 50);
+    s.field("integration_sigma", &O::integration_sigma,
+            "pixels, extra integration of the orientation tensor; 0: none")
+        .range(0, 50);
+    s.field("sigma", &O::sigma, "pixels, window g(x) of S22 (eq. 2.12)").range(0.3, 50);
+    s.field("x0", &O::x0, "homogeneous scale of positions").range(1e-3, 1e3);
+    s.field("l0", &O::l0, "homogeneous scale of line normals").range(1e-3, 1e4);
+    s.field("threshold", &O::threshold, "keep peaks with response >= threshold * the image's largest")
+        .range(0, 0.999);
+    s.field("max_crossing_distance", &O::max_crossing_distance,
+            "pixels between peak and crossing; farther: rejected")
+        .range(0, 1e3);
+    s.field("min_line_angle", &O::min_line_angle, "radians between the two lines; below: parallel, rejected")
+        .range(0, 1.5707963);
+    s.field("min_separation", &O::min_separation, "pixels; weaker features with a closer crossing are merged")
+        .range(0, 1e3);
+    s.field("max_keypoints", &O::max_keypoints, "keep the strongest N; 0: all").range(0, 1e7);
+    s.field("refine_iterations", &O::refine_iterations,
+            "line refits to the orientation tensor; 0: S22 lines as they are")
+        .range(0, 20);
+    s.field("grid_step", &O::grid_step,
+            "pixels between S22 evaluations of the detection pass; peaks are then climbed at full "
+            "resolution (1: every pixel, about 1.4x slower)")
+        .range(1, 4);
+  }
 };
 
 // Dense maps of the detection, optional output, the size of the image. With a grid
@@ -211,28 +248,28 @@ struct SceneTensorMaps {
 // size then runs without allocating (the node keeps one). One call at a time.
 class SceneTensorDetector {
  public:
-  explicit SceneTensorDetector(const SceneTensorParams& params = {});  // throws for bad parameters
+  explicit SceneTensorDetector(const SceneTensorOptions& options = {});  // throws for bad parameters
   ~SceneTensorDetector();
   SceneTensorDetector(SceneTensorDetector&&) noexcept;
   SceneTensorDetector& operator=(SceneTensorDetector&&) noexcept;
 
-  const SceneTensorParams& params() const { return params_; }
+  const SceneTensorOptions& options() const { return options_; }
   SceneTensorFeatures detect(const cv::Mat& image, SceneTensorMaps* maps = nullptr);
   SceneTensorFeatures detect_from_tensor(const cv::Mat& orientation_tensor, SceneTensorMaps* maps = nullptr);
 
  private:
   struct Workspace;
   SceneTensorFeatures detect_on_planes(const std::array<cv::Mat, 3>& planes, SceneTensorMaps* maps);
-  SceneTensorParams params_;
+  SceneTensorOptions options_;
   std::unique_ptr<Workspace> workspace_;
 };
 
 // Full pipeline: orientation tensor, S22 by the separable correlator, rank measure,
 // peaks of c2 * |S22|, line extraction and crossing. Features sorted by response.
-SceneTensorFeatures detect_scene_tensor_features(const cv::Mat& image, const SceneTensorParams& params = {},
+SceneTensorFeatures detect_scene_tensor_features(const cv::Mat& image, const SceneTensorOptions& options = {},
                                                  SceneTensorMaps* maps = nullptr);
 SceneTensorFeatures detect_scene_tensor_features_from_tensor(const cv::Mat& orientation_tensor,
-                                                             const SceneTensorParams& params = {},
+                                                             const SceneTensorOptions& options = {},
                                                              SceneTensorMaps* maps = nullptr);
 
 // Plain keypoints for the features: position = crossing, response = c2 |S22|, and

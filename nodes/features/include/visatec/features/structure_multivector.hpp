@@ -23,17 +23,19 @@
 // two candidates the one with the larger amplitude along it is the major
 // orientation. The parts then follow by steering (the overdetermined odd parts
 // are averaged).
+#include <string>
+
 #include <opencv2/core/mat.hpp>
 
 #include "visatec/engine/formats/keypoints.hpp"
 
 namespace visatec::features {
 
-struct StructureMultivectorParameters {
-  double fine_scale = 1.0;        // Poisson scale f, pixels
-  double coarse_scale = 2.0;      // Poisson scale c > f, pixels
-  double orientation_sigma = 1.0; // Gaussian smoothing of the 4-theta vector field; 0: none
-  double epsilon = 5e-4;          // minimum minor energy (grey in [0, 1]) for a corner
+struct StructureMultivectorOptions {
+  double fine_scale = 1.0;         // Poisson scale f, pixels
+  double coarse_scale = 2.0;       // Poisson scale c > f, pixels
+  double orientation_sigma = 1.0;  // Gaussian smoothing of the 4-theta vector field; 0: none
+  double threshold = 5e-4;         // minimum minor energy (grey in [0, 1]) for a corner: the seed's epsilon
   // Gaussian smoothing of the minor energy before peak picking, pixels; 0:
   // none. Where the orientation is ill-defined (at the apex itself) the steered
   // minor amplitude is ragged, with several close maxima; smoothing makes the
@@ -42,8 +44,28 @@ struct StructureMultivectorParameters {
   // inside (measured on rendered squares, see the tests).
   double energy_sigma = 2.0;
   int nms_radius = 3;
-  bool subpixel = true;           // Gauss fit; false: pixel positions
-  int max_keypoints = 0;          // strongest first; <= 0: all
+  bool subpixel = true;   // Gauss fit; false: pixel positions
+  int max_keypoints = 0;  // strongest first; <= 0: all
+
+  template <class Schema>
+  static void describe(Schema& s) {
+    using O = StructureMultivectorOptions;
+    s.field("fine_scale", &O::fine_scale, "fine Poisson scale f, pixels").range(0.1, 50);
+    s.field("coarse_scale", &O::coarse_scale, "coarse Poisson scale c > f, pixels").range(0.2, 100);
+    s.field("orientation_sigma", &O::orientation_sigma, "smoothing of the orientation field, pixels; 0: none")
+        .range(0, 20);
+    s.field("threshold", &O::threshold,
+            "minimum minor energy of a corner (the seed's epsilon), absolute: grey in [0, 1]")
+        .minimum(0);
+    s.field("energy_sigma", &O::energy_sigma, "smoothing of the minor energy before peak picking, pixels; 0: none")
+        .range(0, 20);
+    s.field("nms_radius", &O::nms_radius, "non-maximum suppression radius, pixels").range(1, 100);
+    s.field("subpixel", &O::subpixel, "Gauss-fit sub-pixel positions; false: pixel maxima");
+    s.field("max_keypoints", &O::max_keypoints, "keep the strongest N; 0: all").range(0, 1000000);
+    s.rule("coarse_scale", [](const O& o) -> std::string {
+      return o.coarse_scale > o.fine_scale ? "" : "must exceed fine_scale";
+    });
+  }
 };
 
 struct StructureMultivectorFields {
@@ -55,14 +77,14 @@ struct StructureMultivectorFields {
 };  // all CV_64F, image size
 
 // The five fields of a grey image (any depth to_grey_double accepts).
-StructureMultivectorFields structure_multivector(const cv::Mat& image, const StructureMultivectorParameters& parameters);
+StructureMultivectorFields structure_multivector(const cv::Mat& image, const StructureMultivectorOptions& parameters);
 
 // Corners from the fields: response = (smoothed) minor energy; attributes "orientation",
 // "major_amplitude", "major_phase", "minor_amplitude", "minor_phase".
 Keypoints structure_multivector_corners(const StructureMultivectorFields& fields,
-                                        const StructureMultivectorParameters& parameters);
+                                        const StructureMultivectorOptions& parameters);
 
-inline Keypoints structure_multivector_corners(const cv::Mat& image, const StructureMultivectorParameters& parameters) {
+inline Keypoints structure_multivector_corners(const cv::Mat& image, const StructureMultivectorOptions& parameters) {
   return structure_multivector_corners(structure_multivector(image, parameters), parameters);
 }
 

@@ -10,6 +10,7 @@
 //    bisector of feature i's two rays, (-pi, pi] (image axes: x right, y down);
 //  - gamma: the distance between the two crossings (pixels), not scale invariant;
 //  - phi: the angle of first -> second against the image x axis, (-pi, pi].
+#include <string>
 #include <vector>
 
 #include <opencv2/core/types.hpp>
@@ -30,10 +31,21 @@ struct TensorDoublet {
 
 using TensorDoublets = std::vector<TensorDoublet>;
 
-struct TensorDoubletParams {
+struct TensorDoubletOptions {
   int neighbours = 3;          // each feature joins its k nearest (seed 4.2.1)
   double min_distance = 3.0;   // pixels; closer: the same feature seen twice (seed 4.2.1)
   double max_distance = 50.0;  // pixels; about half the object size (seed 4.2.1)
+
+  template <class Schema>
+  static void describe(Schema& s) {
+    using O = TensorDoubletOptions;
+    s.field("neighbours", &O::neighbours, "each feature joins its k nearest").range(1, 1000);
+    s.field("min_distance", &O::min_distance, "pixels; closer features are not joined").range(0, 1e5);
+    s.field("max_distance", &O::max_distance, "pixels; farther features are not joined").range(0, 1e5);
+    s.rule("max_distance", [](const O& o) -> std::string {
+      return o.max_distance > o.min_distance ? "" : "must exceed min_distance";
+    });
+  }
 };
 
 // The bisector direction of a feature's two segments (unit); for nearly opposite
@@ -46,7 +58,7 @@ TensorDoublet make_doublet(const SceneTensorFeatures& features, int first, int s
 // Every feature with its `neighbours` nearest within [min_distance, max_distance];
 // a pair chosen from both sides appears once, ordered from the lower index.
 // Throws std::invalid_argument for inconsistent parameters.
-TensorDoublets tensor_doublets(const SceneTensorFeatures& features, const TensorDoubletParams& params = {});
+TensorDoublets tensor_doublets(const SceneTensorFeatures& features, const TensorDoubletOptions& options = {});
 
 }  // namespace visatec::features
 
