@@ -29,7 +29,7 @@ const cv::Mat& image() {
 }
 
 visatec::Keypoints keypoints() {
-  visatec::features::HarrisParameters p;
+  visatec::features::HarrisOptions p;
   p.max_keypoints = 200;
   return visatec::features::harris_corners(image(), p);
 }
@@ -47,20 +47,20 @@ static void BM_OpenCvCornerHarrisBaseline(benchmark::State& state) {
 BENCHMARK(BM_OpenCvCornerHarrisBaseline)->Unit(benchmark::kMillisecond);
 
 static void BM_HarrisResponse(benchmark::State& state) {
-  visatec::features::HarrisParameters p;
+  visatec::features::HarrisOptions p;
   for (auto _ : state) benchmark::DoNotOptimize(visatec::features::harris_response(image(), p).data);
 }
 BENCHMARK(BM_HarrisResponse)->Unit(benchmark::kMillisecond);
 
 static void BM_HarrisCorners(benchmark::State& state) {
-  visatec::features::HarrisParameters p;
+  visatec::features::HarrisOptions p;
   p.subpixel = true;
   for (auto _ : state) benchmark::DoNotOptimize(visatec::features::harris_corners(image(), p).size());
 }
 BENCHMARK(BM_HarrisCorners)->Unit(benchmark::kMillisecond);
 
 static void BM_StructureMultivectorCorners(benchmark::State& state) {
-  visatec::features::StructureMultivectorParameters p;
+  visatec::features::StructureMultivectorOptions p;
   for (auto _ : state) benchmark::DoNotOptimize(visatec::features::structure_multivector_corners(image(), p).size());
 }
 BENCHMARK(BM_StructureMultivectorCorners)->Unit(benchmark::kMillisecond);
