@@ -7,11 +7,12 @@ add_subdirectory(calib)
 add_subdirectory(robot)
 add_subdirectory(pose)
 add_subdirectory(servo)
+add_subdirectory(classify)
 add_subdirectory(sample_plugin)
 
 visatec_library(visatec_builtin_nodes SOURCES builtin_nodes.cpp
   PUBLIC_DEPS visatec_engine
-  PRIVATE_DEPS visatec_nodes_image visatec_features visatec_nodes_camera visatec_nodes_calib visatec_nodes_robot visatec_pose visatec_servo)
+  PRIVATE_DEPS visatec_nodes_image visatec_features visatec_nodes_camera visatec_nodes_calib visatec_nodes_robot visatec_pose visatec_servo visatec_classify)
 target_include_directories(visatec_builtin_nodes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(FILES include/visatec/nodes/builtin_nodes.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/visatec/nodes)

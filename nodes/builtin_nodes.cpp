@@ -1,5 +1,6 @@
 #include "visatec/nodes/builtin_nodes.hpp"
 
+#include "visatec/classify/classify_nodes.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/features/feature_nodes.hpp"
 #include "visatec/nodes/calib_nodes.hpp"
@@ -19,6 +20,7 @@ void register_builtin_nodes(Registry& registry) {
   register_robot_nodes(registry);
   register_pose_nodes(registry);
   register_servo_nodes(registry);
+  register_classify_nodes(registry);
 }
 
 }  // namespace visatec
