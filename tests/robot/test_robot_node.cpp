@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "robot_test_support.hpp"
+#include "support/validate_graph.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
 #include "visatec/nodes/robot_nodes.hpp"
@@ -10,6 +11,14 @@ using namespace visatec::robot::testing;
 using visatec::testing::NodeHarness;
 
 namespace {
+
+// Hold, every tick.
+class HoldNode : public Node {
+ public:
+  static constexpr Output<RobotCommand> kCommand{"command", "hold"};
+  static NodeSpec spec() { return NodeSpec("test.Hold", "hold, every tick").ports(kCommand); }
+  void process(ProcessContext& context) override { kCommand.send(context, RobotCommand::hold()); }
+};
 
 std::map<std::string, ParamValue> sim_params() {
   return {{"start_pose", std::vector<double>{0, 0, 0.45, 0, 0, 0}},
@@ -67,21 +76,64 @@ TEST_CASE("robot.Robot: on_reject fail makes a rejected command fail the run", "
   REQUIRE_THROWS_WITH(node.process(), Catch::Contains("robot.Robot: move_by failed") && Catch::Contains("translation step"));
 }
 
-TEST_CASE("robot.Robot: bad parameters are clear errors at open", "[robot][node]") {
+TEST_CASE("robot.Robot: visatec validate refuses bad parameters at their line", "[robot][node]") {
   Registry registry;
   register_robot_nodes(registry);
-  auto params = sim_params();
-  params["start_pose"] = std::vector<double>{0, 0, 0.45};
-  REQUIRE_THROWS_WITH(NodeHarness(registry, "robot.Robot", params), Catch::Contains("start_pose") && Catch::Contains("6"));
-  params = sim_params();
-  params["start_pose"] = std::vector<double>{0, 0, 2.0, 0, 0, 0};
-  REQUIRE_THROWS_WITH(NodeHarness(registry, "robot.Robot", params), Catch::Contains("outside the workspace"));
-  params = sim_params();
-  params["backend"] = std::string("tcp");
-  REQUIRE_THROWS_WITH(NodeHarness(registry, "robot.Robot", params), Catch::Contains("needs a connection"));
-  params = sim_params();
-  params["backend"] = std::string("carrier-pigeon");
-  REQUIRE_THROWS_AS(NodeHarness(registry, "robot.Robot", params), ParamError);
+  registry.add<HoldNode>();
+  // The parameters start on line 7, after six spaces.
+  auto validate = [&](const std::string& params) {
+    return visatec::test::validate_graph(registry,
+                                         "nodes:\n"
+                                         "  hold: {type: test.Hold}\n"
+                                         "  robot:\n"
+                                         "    type: robot.Robot\n"
+                                         "    inputs: {command: hold.command}\n"
+                                         "    params:\n" +
+                                             params);
+  };
+  const std::string node = "error: node 'robot' (robot.Robot): ";
+  CHECK(validate("      backend: sim\n").empty());
+  CHECK_THAT(validate("      start_pose: [0, 0, 0.45]\n"),
+             Catch::Contains("graph.yaml:7:19: ") && Catch::Contains("start_pose") &&
+                 Catch::Contains("needs 6 numbers, got 3"));
+  CHECK_THAT(validate("      workspace_min: [0, 0]\n"),
+             Catch::Contains("graph.yaml:7:22: ") && Catch::Contains("needs 3 numbers, got 2"));
+  CHECK_THAT(validate("      start_pose: [0, 0, 2.0, 0, 0, 0]\n"),
+             Catch::Contains("graph.yaml:7:19: " + node + "parameter 'start_pose': ") &&
+                 Catch::Contains("tool z = 2 m is outside the workspace"));
+  CHECK_THAT(validate("      workspace_min: [0, 0, 0.5]\n"
+                      "      workspace_max: [1, 1, 0.4]\n"),
+             Catch::Contains("graph.yaml:8:22: " + node +
+                             "parameter 'workspace_max': z = 0.4 is below workspace_min z = 0.5"));
+  CHECK_THAT(validate("      backend: tcp\n"),
+             Catch::Contains("graph.yaml:7:16: " + node + "parameter 'backend': ") &&
+                 Catch::Contains("needs a connection (host:port)"));
+  CHECK_THAT(validate("      backend: serial\n"),
+             Catch::Contains("graph.yaml:7:16: ") && Catch::Contains("needs a connection (a device path)"));
+  CHECK_THAT(validate("      backend: tcp\n"
+                      "      connection: localhost\n"),
+             Catch::Contains("graph.yaml:8:19: " + node + "parameter 'connection': ") &&
+                 Catch::Contains("is not host:port"));
+  CHECK_THAT(validate("      backend: tcp\n"
+                      "      connection: 127.0.0.1:99999\n"),
+             Catch::Contains("graph.yaml:8:19: ") && Catch::Contains("port must be 1..65535"));
+  CHECK_THAT(validate("      backend: tcp\n"
+                      "      connection: robot.local:5000\n"),
+             Catch::Contains("graph.yaml:8:19: ") && Catch::Contains("host must be an IPv4 address"));
+  CHECK_THAT(validate("      backend: serial\n"
+                      "      connection: /nonexistent/ttyUSB0\n"),
+             Catch::Contains("graph.yaml:8:19: " + node +
+                             "parameter 'connection': serial device '/nonexistent/ttyUSB0' does not exist"));
+  CHECK_THAT(validate("      connection: 127.0.0.1:5000\n"),
+             Catch::Contains("graph.yaml:7:19: " + node + "parameter 'connection': the sim backend takes no connection"));
+  CHECK_THAT(validate("      backend: carrier-pigeon\n"),
+             Catch::Contains("graph.yaml:7:16: ") && Catch::Contains("carrier-pigeon"));
+  CHECK_THAT(validate("      on_reject: ignore\n"), Catch::Contains("graph.yaml:7:18: ") && Catch::Contains("ignore"));
+  // A controller owns its pose: a sim start pose outside the box does not matter to tcp.
+  CHECK_THAT(validate("      backend: tcp\n"
+                      "      connection: 127.0.0.1:5000\n"
+                      "      start_pose: [0, 0, 2.0, 0, 0, 0]\n"),
+             !Catch::Contains("error"));
 }
 
 TEST_CASE("robot.Robot: the tcp and serial backends drive a controller", "[robot][node][link]") {

@@ -1,7 +1,8 @@
 #include "visatec/engine/registry.hpp"
 #include "visatec/nodes/robot_nodes.hpp"
-#include "robot_node.hpp"
+
+#include "robot_nodes.hpp"
 
 namespace visatec {
-void register_robot_nodes(Registry& registry) { registry.add<RobotNode>(); }
+void register_robot_nodes(Registry& registry) { add_robot_node(registry); }
 }  // namespace visatec
