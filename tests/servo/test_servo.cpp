@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "support/validate_graph.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
 #include "visatec/nodes/builtin_nodes.hpp"
@@ -29,6 +30,20 @@ cv::Mat ellipse_image(cv::Size size, cv::Point2d centre, cv::Size2d axes, double
   cv::resize(big, small, size, 0, 0, cv::INTER_AREA);
   return small;
 }
+
+// What the supervisor reads each tick: a robot state, an estimate, a camera.
+class ViewsNode : public Node {
+ public:
+  static constexpr Output<RobotState> kState{"state", "the robot"};
+  static constexpr Output<pose::ObjectEstimate2D> kEstimate{"estimate", "nothing found"};
+  static constexpr Output<CameraModel> kCamera{"camera", "a camera"};
+  static NodeSpec spec() { return NodeSpec("test.Views", "fixed views").ports(kState, kEstimate, kCamera); }
+  void process(ProcessContext& c) override {
+    kState.send(c, RobotState{});
+    kEstimate.send(c, pose::ObjectEstimate2D{});
+    kCamera.send(c, CameraModel::from_fov(320, 240, 1.0));
+  }
+};
 
 CameraModel down_camera(double x, double y, double z) {
   CameraModel c = CameraModel::from_fov(320, 240, 60.0 * M_PI / 180.0);
@@ -109,7 +124,7 @@ TEST_CASE("the semi-random search visits every cell once per round, inside the a
 
 TEST_CASE("search and centre: reaches the plane, searches, centres in one move, stops") {
   servo::SearchAndCenterOptions options;
-  options.area = {-0.1, 0.1, -0.1, 0.1};
+  options.search_area = {-0.1, 0.1, -0.1, 0.1};
   servo::SearchAndCenter supervisor(options);
   const Eigen::Vector3d object(0.03, -0.02, 0.0);
   const Pose tMc = Pose::identity();
@@ -175,4 +190,50 @@ TEST_CASE("search: a weak estimate is followed, not answered with a random jump"
   REQUIRE(d.command.kind == RobotCommand::Kind::MoveAbsolute);
   CHECK(d.command.target.translation.x() == Approx(0.2).margin(1e-9));
   CHECK(d.command.target.translation.y() == Approx(0.0).margin(1e-9));
+}
+
+TEST_CASE("servo nodes: visatec validate refuses bad parameters at their line") {
+  Registry registry;
+  register_builtin_nodes(registry);
+  registry.add<ViewsNode>();
+  // The supervisor's parameters start on line 7, the log's on line 12, after six spaces.
+  auto validate = [&](const std::string& supervisor, const std::string& log = "      path: servo.csv\n") {
+    return visatec::test::validate_graph(registry,
+                                         "nodes:\n"
+                                         "  views: {type: test.Views}\n"
+                                         "  supervisor:\n"
+                                         "    type: servo.SearchAndCenter\n"
+                                         "    inputs: {state: views.state, estimate: views.estimate, camera: views.camera}\n"
+                                         "    params:\n" +
+                                             supervisor +
+                                             "  log:\n"
+                                             "    type: servo.Log\n"
+                                             "    inputs: {status: supervisor.status}\n"
+                                             "    params:\n" +
+                                             log);
+  };
+  const std::string supervisor = "error: node 'supervisor' (servo.SearchAndCenter): parameter ";
+  CHECK(validate("      cells: 3\n").empty());
+  CHECK_THAT(validate("      search_area: [0.2, -0.2, -0.3, 0.3]\n"),
+             Catch::Contains("graph.yaml:7:20: " + supervisor + "'search_area': x_max -0.2") &&
+                 Catch::Contains("must be above x_min 0.2"));
+  CHECK_THAT(validate("      search_area: [-0.2, 0.2, 0.3, 0.3]\n"),
+             Catch::Contains("graph.yaml:7:20: ") && Catch::Contains("y_max 0.3"));
+  CHECK_THAT(validate("      search_area: [-0.2, 0.2, 0.3]\n"),
+             Catch::Contains("graph.yaml:7:20: ") && Catch::Contains("needs 4 numbers, got 3"));
+  CHECK_THAT(validate("      down_rotation: [3.14159, 0]\n"),
+             Catch::Contains("graph.yaml:7:22: ") && Catch::Contains("needs 3 numbers, got 2"));
+  CHECK_THAT(validate("      reference_height: 0.4\n"
+                      "      object_plane_z: 0.5\n"),
+             Catch::Contains("graph.yaml:8:23: " + supervisor + "'object_plane_z': must be below reference_height"));
+  CHECK_THAT(validate("      seed: -1\n"), Catch::Contains("graph.yaml:7:13: ") && Catch::Contains("seed"));
+  CHECK_THAT(validate("      cells: 0\n"), Catch::Contains("graph.yaml:7:14: ") && Catch::Contains("cells"));
+
+  const std::string log = "error: node 'log' (servo.Log): parameter ";
+  CHECK_THAT(validate("      cells: 3\n", "      path: servo.csv\n      plot: error.pdf\n"),
+             Catch::Contains("graph.yaml:13:13: " + log + "'plot': ") && Catch::Contains("must end in .png or .svg"));
+  CHECK_THAT(validate("      cells: 3\n", "      path: " + std::string(VISATEC_SOURCE_DIR) + "\n"),
+             Catch::Contains("graph.yaml:12:13: " + log + "'path': ") && Catch::Contains("is a folder"));
+  CHECK_THAT(validate("      cells: 3\n", "      plot: error.svg\n"),
+             Catch::Contains("graph.yaml:12:7: error: node 'log' (servo.Log) needs parameter 'path'"));
 }

@@ -17,14 +17,17 @@ const char* to_string(ServoState state) {
 }
 
 SearchAndCenter::SearchAndCenter(SearchAndCenterOptions options)
-    : options_(options), search_(options.area, options.cells_x, options.cells_y, options.seed) {}
+    : options_(options),
+      area_(options.area()),
+      down_rotation_(options.down_rotation[0], options.down_rotation[1], options.down_rotation[2]),
+      search_(area_, options.cells, options.cells, options.seed) {}
 
 RobotCommand SearchAndCenter::search_move(const RobotState& robot) {
   (void)robot;
   const Eigen::Vector2d xy = search_.next();
   Pose target;
   target.translation = {xy.x(), xy.y(), options_.reference_height};
-  target.rotation = options_.down_rotation;
+  target.rotation = down_rotation_;
   return RobotCommand::move_to(target);
 }
 
@@ -42,8 +45,7 @@ ServoDecision SearchAndCenter::step(const RobotState& robot, const pose::ObjectE
   // The camera must look straight down from the reference plane before the
   // image means anything for the search (seed 6.1.3, state 1).
   const bool in_plane = std::abs(robot.wMt.translation.z() - options_.reference_height) < 1e-4 &&
-                        Pose::from_array({0, 0, 0, options_.down_rotation.x(), options_.down_rotation.y(),
-                                          options_.down_rotation.z()})
+                        Pose::from_array({0, 0, 0, down_rotation_.x(), down_rotation_.y(), down_rotation_.z()})
                                 .rotation_matrix()
                                 .isApprox(robot.wMt.rotation_matrix(), 1e-6);
 
@@ -56,7 +58,7 @@ ServoDecision SearchAndCenter::step(const RobotState& robot, const pose::ObjectE
   if (!in_plane) {
     Pose target = robot.wMt;
     target.translation.z() = options_.reference_height;
-    target.rotation = options_.down_rotation;
+    target.rotation = down_rotation_;
     status.state = state_ = ServoState::Search;
     decision.command = RobotCommand::move_to(target);
     return decision;
@@ -70,8 +72,8 @@ ServoDecision SearchAndCenter::step(const RobotState& robot, const pose::ObjectE
       try {
         const Eigen::Vector3d move = centering_translation(camera, estimate.position, options_.object_plane_z);
         Pose target = robot.wMt;
-        target.translation.x() = std::clamp(target.translation.x() + move.x(), options_.area.x_min, options_.area.x_max);
-        target.translation.y() = std::clamp(target.translation.y() + move.y(), options_.area.y_min, options_.area.y_max);
+        target.translation.x() = std::clamp(target.translation.x() + move.x(), area_.x_min, area_.x_max);
+        target.translation.y() = std::clamp(target.translation.y() + move.y(), area_.y_min, area_.y_max);
         if ((target.translation - robot.wMt.translation).norm() > 1e-4) {
           decision.command = RobotCommand::move_to(target);
           return decision;

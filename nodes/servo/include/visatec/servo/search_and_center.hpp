@@ -8,6 +8,8 @@
 //      tolerance; losing the object returns to state 1.
 // One call per iteration: the robot state after the last move, the estimate
 // from the image taken there, and the camera model of that image.
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 
@@ -32,9 +34,9 @@ struct ServoStatus {
 struct SearchAndCenterOptions {
   double reference_height = 0.45;  // metres above the base plane (seed 6.1.1)
   double object_plane_z = 0.0;     // where objects lie
-  Eigen::Vector3d down_rotation{M_PI, 0.0, 0.0};  // tool orientation looking straight down (rotation vector)
-  SearchArea area;
-  int cells_x = 4, cells_y = 4;
+  std::array<double, 3> down_rotation{M_PI, 0.0, 0.0};  // tool orientation looking straight down (rotation vector)
+  std::array<double, 4> search_area{-0.3, 0.3, -0.3, 0.3};  // x_min, x_max, y_min, y_max, metres, world frame
+  int cells = 4;  // the search area is cut into cells x cells strata
   std::uint64_t seed = 1;
   double confidence_threshold = 0.5;
   double tolerance_pixels = 1.0;
@@ -42,6 +44,8 @@ struct SearchAndCenterOptions {
   // Step towards a found but weak estimate instead of moving at random (our
   // addition to the seed's state 1: a half-seen object is a strong hint).
   bool follow_weak_estimates = true;
+
+  SearchArea area() const { return {search_area[0], search_area[1], search_area[2], search_area[3]}; }
 };
 
 struct ServoDecision {
@@ -59,6 +63,8 @@ class SearchAndCenter {
   RobotCommand search_move(const RobotState& robot);
 
   SearchAndCenterOptions options_;
+  SearchArea area_;
+  Eigen::Vector3d down_rotation_;
   SemiRandomSearch search_;
   ServoState state_ = ServoState::Search;
   std::int64_t iteration_ = 0;

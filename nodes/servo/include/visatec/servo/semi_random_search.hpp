@@ -13,7 +13,7 @@
 namespace visatec::servo {
 
 struct SearchArea {
-  double x_min = -0.3, x_max = 0.3, y_min = -0.3, y_max = 0.3;  // metres, world frame
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // metres, world frame
 };
 
 class SemiRandomSearch {
