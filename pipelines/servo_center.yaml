@@ -41,7 +41,7 @@ nodes:
     params:
       scene: "${scene}"
       declarations: "${object}"
-      tMc: [0.03, -0.02, 0.06, 0, 0, 0.05]   # hand-eye: camera beside the tool axis, parallel to it
+      hand_eye: [0.03, -0.02, 0.06, 0, 0, 0.05]   # tMc: camera beside the tool axis, parallel to it
       width: 320
       height: 240
       fov_deg: 60
@@ -64,5 +64,5 @@ nodes:
     inputs: {state: robot.state, estimate: estimate.estimate, camera: camera.camera}
   log:
     type: servo.Log
-    params: {csv: "${output}/servo.csv", plot: "${output}/servo_error.png"}
+    params: {path: "${output}/servo.csv", plot: "${output}/servo_error.png"}
     inputs: {status: supervisor.status}

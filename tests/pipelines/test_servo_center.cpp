@@ -108,7 +108,42 @@ class Robotd {
   std::string port_;
 };
 
+// "servo_center.yaml:LINE:COL" of the value after the first line starting with `key` in the pipeline.
+std::string location_of(const std::string& key) {
+  std::ifstream in(kPipeline);
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.rfind(key, 0) != 0) continue;
+    const auto value = line.find_first_not_of(' ', key.size());
+    return "servo_center.yaml:" + std::to_string(number) + ":" + std::to_string(value + 1);
+  }
+  FAIL("no " << key << " in the pipeline");
+  return {};
+}
+
 }  // namespace
+
+TEST_CASE("visatec validate reports servo_center's refused parameters at their line in the pipeline") {
+  auto ok = run_process({VISATEC_CLI, "validate", kPipeline});
+  INFO(ok.output);
+  CHECK(ok.exit_code == 0);
+  auto bad = run_process({VISATEC_CLI, "validate", kPipeline, "--set", "backend=tcp", "--set",
+                          "scene=/nonexistent/workplace.pov"});
+  INFO(bad.output);
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.output, Catch::Contains(location_of("      backend:") +
+                                         ": error: node 'robot' (robot.Robot): parameter 'backend': robot backend "
+                                         "'tcp' needs a connection (host:port)"));
+  CHECK_THAT(bad.output, Catch::Contains(location_of("      scene:") +
+                                         ": error: node 'camera' (camera.Sim): parameter 'scene': scene file "
+                                         "/nonexistent/workplace.pov does not exist"));
+  // A parameter refused on its own is reported alone: the node's rules would see a default in its place.
+  auto short_pose = run_process({VISATEC_CLI, "validate", kPipeline, "--set", "start=[0, 0, 0.45]"});
+  INFO(short_pose.output);
+  CHECK(short_pose.exit_code == 2);
+  CHECK_THAT(short_pose.output, Catch::Contains(location_of("      start_pose:") + ": error: node 'robot'") &&
+                                    Catch::Contains("needs 6 numbers, got 3"));
+}
 
 TEST_CASE("servo_center centres the object to 1 px within 15 iterations from 10 random starts") {
   std::mt19937 random(2026);
@@ -129,7 +164,7 @@ TEST_CASE("servo_center centres the object to 1 px within 15 iterations from 10 
     CHECK(fs::exists(out / "servo_error.png"));
     // Ground truth: the socket's centre (0.08, -0.05) lies under the final
     // camera's principal point (the camera sits 3 cm, -2 cm off the tool axis;
-    // tMc in the pipeline), to within the blob-centroid bias of a few mm.
+    // hand_eye in the pipeline), to within the blob-centroid bias of a few mm.
     const visatec::Pose wMt = visatec::Pose::from_array(rows.back().tool);
     const visatec::Pose tMc = visatec::Pose::from_array({0.03, -0.02, 0.06, 0, 0, 0.05});
     const Eigen::Vector3d camera = (wMt * tMc).translation;

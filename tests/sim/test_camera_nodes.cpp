@@ -1,11 +1,14 @@
 // camera.Sim renders from the robot state through the hand-eye; camera.Capture
-// reads frames from files and fails clearly when it cannot open its source.
+// reads frames from files. `visatec validate` refuses what they cannot use.
 #include <catch2/catch.hpp>
+
+#include <fstream>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "sim_test_support.hpp"
+#include "support/validate_graph.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/formats/camera_model.hpp"
 #include "visatec/engine/formats/robot_state.hpp"
@@ -18,14 +21,26 @@ using namespace visatec;
 using visatec::sim::testing::look_at;
 using visatec::sim::testing::scene_path;
 
-TEST_CASE("camera.Sim renders through wMc = wMt * tMc and reports that pose", "[sim][nodes]") {
+namespace {
+
+// One robot state, every tick.
+class StateNode : public Node {
+ public:
+  static constexpr Output<RobotState> kState{"state", "a robot state"};
+  static NodeSpec spec() { return NodeSpec("test.State", "a robot state, every tick").ports(kState); }
+  void process(ProcessContext& context) override { kState.send(context, RobotState{}); }
+};
+
+}  // namespace
+
+TEST_CASE("camera.Sim renders through wMc = wMt * hand_eye and reports that pose", "[sim][nodes]") {
   Registry registry;
   register_camera_nodes(registry);
   const Pose tMc = Pose::from_array({0.02, -0.01, 0.05, 0, 0, 0.2});
   const auto tMc_values = tMc.to_array();
   testing::NodeHarness camera(registry, "camera.Sim",
                               {{"scene", scene_path("marker_sphere.pov").string()},
-                               {"tMc", std::vector<double>(tMc_values.begin(), tMc_values.end())},
+                               {"hand_eye", std::vector<double>(tMc_values.begin(), tMc_values.end())},
                                {"width", std::int64_t(160)},
                                {"height", std::int64_t(120)},
                                {"fov_deg", 50.0},
@@ -52,22 +67,53 @@ TEST_CASE("camera.Sim renders through wMc = wMt * tMc and reports that pose", "[
   CHECK(cv::norm(cv::Point2d(m.m10 / m.m00, m.m01 / m.m00) - expected) < 0.2);
 }
 
-TEST_CASE("camera.Sim rejects a missing scene and malformed parameters at open", "[sim][nodes]") {
+TEST_CASE("camera.Sim: visatec validate refuses what it cannot render, at the parameter's line", "[sim][nodes]") {
   Registry registry;
   register_camera_nodes(registry);
-  CHECK_THROWS_WITH(testing::NodeHarness(registry, "camera.Sim", {{"scene", std::string("/nonexistent/scene.pov")}}),
-                    Catch::Contains("does not exist"));
-  CHECK_THROWS_WITH(testing::NodeHarness(registry, "camera.Sim",
-                                         {{"scene", scene_path("workplace.pov").string()},
-                                          {"declarations", std::string("Background")}}),
-                    Catch::Contains("not NAME=NUMBER"));
-  CHECK_THROWS_WITH(testing::NodeHarness(registry, "camera.Sim",
-                                         {{"scene", scene_path("workplace.pov").string()},
-                                          {"tMc", std::vector<double>{1, 2, 3}}}),
-                    Catch::Contains("6 numbers"));
-  CHECK_THROWS(testing::NodeHarness(registry, "camera.Sim",
-                                    {{"scene", scene_path("workplace.pov").string()},
-                                     {"camera_file", std::string("/nonexistent/camera.yaml")}}));
+  registry.add<StateNode>();
+  sim::TemporaryDirectory folder;
+  CameraModel written = CameraModel::from_fov(64, 48, 1.0);
+  written.write(folder.path() / "camera.yaml");
+  {
+    std::ofstream garbage(folder.path() / "garbage.yaml");
+    garbage << "%YAML:1.0\n---\nimage_width: [\n";
+  }
+  const std::string scene = scene_path("workplace.pov").string();
+  // The parameters start on line 7, after six spaces.
+  auto validate = [&](const std::string& params) {
+    return visatec::test::validate_graph(registry,
+                                         "nodes:\n"
+                                         "  robot: {type: test.State}\n"
+                                         "  camera:\n"
+                                         "    type: camera.Sim\n"
+                                         "    inputs: {state: robot.state}\n"
+                                         "    params:\n" +
+                                             params,
+                                         folder.path());
+  };
+  const std::string node = "error: node 'camera' (camera.Sim): parameter ";
+  CHECK(validate("      scene: " + scene + "\n").empty());
+  CHECK(validate("      scene: " + scene + "\n      camera_file: camera.yaml\n").empty());
+  CHECK_THAT(validate("      scene: /nonexistent/scene.pov\n"),
+             Catch::Contains("graph.yaml:7:14: " + node + "'scene': scene file /nonexistent/scene.pov does not exist"));
+  CHECK_THAT(validate("      scene: " + scene + "\n      declarations: Background\n"),
+             Catch::Contains("graph.yaml:8:21: " + node + "'declarations': 'Background' is not NAME=NUMBER"));
+  CHECK_THAT(validate("      scene: " + scene + "\n      declarations: \"Object=1, 2nd=3\"\n"),
+             Catch::Contains("graph.yaml:8:21: ") && Catch::Contains("'2nd' is not a POV-Ray identifier"));
+  CHECK_THAT(validate("      scene: " + scene + "\n      hand_eye: [1, 2, 3]\n"),
+             Catch::Contains("graph.yaml:8:17: ") && Catch::Contains("needs 6 numbers, got 3"));
+  CHECK_THAT(validate("      scene: " + scene + "\n      camera_file: missing.yaml\n"),
+             Catch::Contains("graph.yaml:8:20: " + node + "'camera_file': ") && Catch::Contains("does not exist"));
+  CHECK_THAT(validate("      scene: " + scene + "\n      camera_file: garbage.yaml\n"),
+             Catch::Contains("graph.yaml:8:20: " + node + "'camera_file': "));
+  CHECK_THAT(validate("      scene: " + scene + "\n      camera_file: camera.yaml\n      width: 320\n"),
+             Catch::Contains("graph.yaml:9:14: " + node + "'width': is not used with camera_file"));
+  CHECK_THAT(validate("      scene: " + scene + "\n      camera_file: camera.yaml\n      fov_deg: 45\n"),
+             Catch::Contains("graph.yaml:9:16: " + node + "'fov_deg': is not used with camera_file"));
+  CHECK_THAT(validate("      scene: " + scene + "\n      width: 0\n"), Catch::Contains("graph.yaml:8:14: "));
+  CHECK_THAT(validate("      scene: " + scene + "\n      fov_deg: 180\n"), Catch::Contains("graph.yaml:8:16: "));
+  CHECK_THAT(validate("      scene: " + scene + "\n      tMc: [0, 0, 0, 0, 0, 0]\n"),
+             Catch::Contains("graph.yaml:8:7: ") && Catch::Contains("no parameter 'tMc'"));
 }
 
 TEST_CASE("camera.Sim reads its intrinsics from an OpenCV calibration file", "[sim][nodes]") {
@@ -112,11 +158,29 @@ TEST_CASE("camera.Capture reads an image sequence and then ends the stream", "[n
   CHECK(capture.process());  // end of stream
 }
 
-TEST_CASE("camera.Capture fails clearly when it cannot open its source", "[nodes]") {
+TEST_CASE("camera.Capture: visatec validate refuses a missing source, open a source no backend reads", "[nodes]") {
   Registry registry;
   register_camera_nodes(registry);
-  CHECK_THROWS_WITH(testing::NodeHarness(registry, "camera.Capture", {{"source", std::string("/nonexistent/video.avi")}}),
-                    Catch::Contains("cannot open video source '/nonexistent/video.avi'"));
-  CHECK_THROWS_WITH(testing::NodeHarness(registry, "camera.Capture", {{"source", std::string("97")}}),
-                    Catch::Contains("no such camera device"));
+  sim::TemporaryDirectory folder;
+  auto validate = [&](const std::string& source) {
+    return visatec::test::validate_graph(registry,
+                                         "nodes:\n"
+                                         "  capture:\n"
+                                         "    type: camera.Capture\n"
+                                         "    params: {source: \"" + source + "\"}\n",
+                                         folder.path());
+  };
+  const std::string node = "graph.yaml:4:22: error: node 'capture' (camera.Capture): parameter 'source': ";
+  CHECK_THAT(validate("/nonexistent/video.avi"), Catch::Contains(node + "no such file /nonexistent/video.avi"));
+  CHECK_THAT(validate("video.avi"), Catch::Contains(node + "no such file " + (folder.path() / "video.avi").string()));
+  CHECK_THAT(validate("/nonexistent/frame_%03d.png"), Catch::Contains(node + "the folder /nonexistent of the image pattern"));
+  CHECK_THAT(validate("97"), Catch::Contains(node + "no such camera device (/dev/video97 does not exist)"));
+  CHECK(validate("frame_%03d.png").empty());
+  CHECK(validate("rtsp://127.0.0.1:8554/stream").empty());
+
+  std::ofstream(folder.path() / "notes.txt") << "not a video\n";
+  CHECK(validate("notes.txt").empty());
+  CHECK_THROWS_WITH(testing::NodeHarness(registry, "camera.Capture", {{"source", std::string("notes.txt")}},
+                                         folder.path()),
+                    Catch::Contains("cannot open video source 'notes.txt'"));
 }

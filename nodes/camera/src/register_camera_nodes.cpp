@@ -1,12 +1,11 @@
 #include "visatec/engine/registry.hpp"
 #include "visatec/nodes/camera_nodes.hpp"
 
-#include "capture_camera_node.hpp"
-#include "sim_camera_node.hpp"
+#include "camera_nodes.hpp"
 
 namespace visatec {
 void register_camera_nodes(Registry& registry) {
-  registry.add<SimCameraNode>();
-  registry.add<CaptureCameraNode>();
+  add_sim_node(registry);
+  add_capture_node(registry);
 }
 }  // namespace visatec
