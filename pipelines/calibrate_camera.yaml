@@ -19,5 +19,5 @@ nodes:
       board_cols: "${board_cols}"
       board_rows: "${board_rows}"
       square_size: "${square_size}"
-      output: "${output}"
+      path: "${output}"
     inputs: {image: read.image}

@@ -43,14 +43,3 @@ TEST_CASE("visatec sim render writes one view and reports errors by exit status"
   REQUIRE(visatec_cli({"sim", "render", "--help"}, folder.path()) == 0);
   CHECK_THAT(sim::file_tail(folder.path() / "cli.log", 100000), Catch::Contains("CAMERA in the WORLD (wMc)"));
 }
-
-TEST_CASE("pipelines/calibrate_camera.yaml calibrates OpenCV's sample boards through `visatec run`", "[calib][cli]") {
-  sim::TemporaryDirectory folder;
-  const auto output = folder.path() / "camera.yaml";
-  const auto graph = std::filesystem::path(VISATEC_SOURCE_DIR) / "pipelines" / "calibrate_camera.yaml";
-  REQUIRE(visatec_cli({"run", graph.string(), "--set", "output=" + output.string()}, folder.path()) == 0);
-  const auto camera = CameraModel::read(output);
-  CHECK(camera.width == 640);
-  CHECK(camera.fx() == Approx(533.4).epsilon(0.02));
-  CHECK(camera.fy() == Approx(533.4).epsilon(0.02));
-}

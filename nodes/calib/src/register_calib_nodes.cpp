@@ -1,12 +1,11 @@
 #include "visatec/engine/registry.hpp"
 #include "visatec/nodes/calib_nodes.hpp"
 
-#include "calib_camera_node.hpp"
-#include "calib_hand_eye_node.hpp"
+#include "calib_nodes.hpp"
 
 namespace visatec {
 void register_calib_nodes(Registry& registry) {
-  registry.add<CalibCameraNode>();
-  registry.add<CalibHandEyeNode>();
+  add_camera_node(registry);
+  add_hand_eye_node(registry);
 }
 }  // namespace visatec

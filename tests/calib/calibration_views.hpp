@@ -5,7 +5,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "sim_test_support.hpp"
+#include "sim/sim_test_support.hpp"
 #include "visatec/calib/chessboard.hpp"
 #include "visatec/sim/render.hpp"
 

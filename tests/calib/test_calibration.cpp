@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "calibration_views.hpp"
+#include "support/validate_graph.hpp"
 #include "visatec/calib/camera_calibration.hpp"
 #include "visatec/calib/hand_eye.hpp"
 #include "visatec/engine/builtin_types.hpp"
@@ -20,6 +21,18 @@ using namespace visatec;
 using visatec::sim::testing::calibration_views;
 
 namespace {
+
+// What the calibration nodes read each tick: an image and a robot state.
+class ViewNode : public Node {
+ public:
+  static constexpr Output<cv::Mat> kImage{"image", "a black image"};
+  static constexpr Output<RobotState> kState{"state", "a robot state"};
+  static NodeSpec spec() { return NodeSpec("test.View", "a black view").ports(kImage, kState); }
+  void process(ProcessContext& c) override {
+    kImage.send(c, cv::Mat(48, 64, CV_8UC1, cv::Scalar(0)));
+    kState.send(c, RobotState{});
+  }
+};
 
 constexpr double kDegree = M_PI / 180.0;
 
@@ -90,7 +103,7 @@ TEST_CASE("calib.Camera calibrates rendered boards at close and writes OpenCV YA
   const auto file = folder.path() / "camera.yaml";
   testing::NodeHarness node(registry, "calib.Camera",
                             {{"board_cols", std::int64_t(9)}, {"board_rows", std::int64_t(6)},
-                             {"square_size", 0.02}, {"output", file.string()}, {"distortion", std::string("radial")}});
+                             {"square_size", 0.02}, {"path", file.string()}, {"distortion", std::string("radial")}});
   for (const auto& image : views.images) {
     node.set_input("image", image);
     node.process();
@@ -174,7 +187,8 @@ TEST_CASE("hand-eye in the sim is within 0.1 deg and 1 mm (board poses by solveP
   CHECK(translation_error < 0.001);
 }
 
-TEST_CASE("calib.HandEye solves from robot states and rendered board images and writes tMc", "[calib][sim][nodes]") {
+TEST_CASE("calib.HandEye solves from robot states and rendered board images and writes the hand-eye",
+          "[calib][sim][nodes]") {
   const auto& views = calibration_views();
   Registry registry;
   register_calib_nodes(registry);
@@ -183,7 +197,7 @@ TEST_CASE("calib.HandEye solves from robot states and rendered board images and 
   testing::NodeHarness node(registry, "calib.HandEye",
                             {{"board_cols", std::int64_t(9)}, {"board_rows", std::int64_t(6)},
                              {"square_size", 0.02}, {"poses", std::int64_t(views.images.size())},
-                             {"output", file.string()}});
+                             {"path", file.string()}});
   CHECK(std::get<std::string>(*node.spec().find_param("method")->default_value) == "park");
   for (std::size_t i = 0; i < views.images.size(); ++i) {
     RobotState state;
@@ -192,9 +206,9 @@ TEST_CASE("calib.HandEye solves from robot states and rendered board images and 
     node.set_input("image", views.images[i]);
     node.set_input("camera", views.camera);
     node.process();
-    CHECK(node.output_value("tMc").empty() == (i + 1 < views.images.size()));
+    CHECK(node.output_value("hand_eye").empty() == (i + 1 < views.images.size()));
   }
-  const Pose tMc = node.output<Pose>("tMc");
+  const Pose tMc = node.output<Pose>("hand_eye");
   CHECK(rotation_distance(tMc, views.tMc) < 0.1 * kDegree);
   CHECK(translation_distance(tMc, views.tMc) < 0.001);
   const Pose written = calib::read_hand_eye(file);
@@ -210,4 +224,42 @@ TEST_CASE("calib.HandEye without intrinsics for an image is a clear error", "[ca
   CHECK_THROWS_WITH(node.process(), Catch::Contains("needs intrinsics"));
   CHECK_THROWS_AS(testing::NodeHarness(registry, "calib.HandEye", {{"method", std::string("magic")}}), ParamError);
   CHECK_THROWS_WITH(calib::read_hand_eye("/nonexistent/hand_eye.yaml"), Catch::Contains("does not exist"));
+}
+
+TEST_CASE("calib nodes: visatec validate refuses bad parameters at their line", "[calib][nodes]") {
+  Registry registry;
+  register_calib_nodes(registry);
+  registry.add<ViewNode>();
+  sim::TemporaryDirectory folder;
+  CameraModel::from_fov(64, 48, 1.0).write(folder.path() / "camera.yaml");
+  // The parameters start on line 7, after six spaces.
+  auto validate = [&](const std::string& type, const std::string& params) {
+    return visatec::test::validate_graph(registry,
+                                         "nodes:\n"
+                                         "  view: {type: test.View}\n"
+                                         "  calibrate:\n"
+                                         "    type: " + type + "\n"
+                                         "    inputs: {image: view.image" +
+                                             (type == "calib.HandEye" ? ", state: view.state" : "") +
+                                             "}\n"
+                                             "    params:\n" +
+                                             params,
+                                         folder.path());
+  };
+  const std::string camera = "error: node 'calibrate' (calib.Camera): parameter ";
+  const std::string hand_eye = "error: node 'calibrate' (calib.HandEye): parameter ";
+  CHECK(validate("calib.Camera", "      path: out/camera.yaml\n").empty());
+  CHECK(validate("calib.HandEye", "      camera_file: camera.yaml\n      path: hand_eye.yml\n").empty());
+  CHECK_THAT(validate("calib.Camera", "      path: camera.txt\n"),
+             Catch::Contains("graph.yaml:7:13: " + camera + "'path': ") && Catch::Contains("must end in .yaml"));
+  CHECK_THAT(validate("calib.Camera", "      path: " + folder.path().string() + "\n"),
+             Catch::Contains("graph.yaml:7:13: " + camera + "'path': ") && Catch::Contains("must end in"));
+  CHECK_THAT(validate("calib.Camera", "      board_cols: 1\n"), Catch::Contains("graph.yaml:7:19: "));
+  CHECK_THAT(validate("calib.Camera", "      distortion: fisheye\n"),
+             Catch::Contains("graph.yaml:7:19: ") && Catch::Contains("fisheye"));
+  CHECK_THAT(validate("calib.HandEye", "      camera_file: missing.yaml\n"),
+             Catch::Contains("graph.yaml:7:20: " + hand_eye + "'camera_file': ") && Catch::Contains("does not exist"));
+  CHECK_THAT(validate("calib.HandEye", "      path: hand_eye.csv\n"),
+             Catch::Contains("graph.yaml:7:13: " + hand_eye + "'path': "));
+  CHECK_THAT(validate("calib.HandEye", "      method: magic\n"), Catch::Contains("graph.yaml:7:15: "));
 }
