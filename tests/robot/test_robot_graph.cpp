@@ -22,26 +22,25 @@ std::vector<RobotState> g_states;
 // the robot must refuse.
 class StepperNode : public Node {
  public:
-  static NodeSpec spec() {
-    return NodeSpec("test.Stepper", "state -> next command")
-        .input<RobotState>("state", "")
-        .output<RobotCommand>("command", "")
-        .output<RobotState>("seen", "");
-  }
+  static constexpr Input<RobotState> kState{"state", "the robot"};
+  static constexpr Output<RobotCommand> kCommand{"command", "the next step"};
+  static constexpr Output<RobotState> kSeen{"seen", "the state it stepped from"};
+  static NodeSpec spec() { return NodeSpec("test.Stepper", "state -> next command").ports(kState, kCommand, kSeen); }
   void process(ProcessContext& context) override {
-    const auto& state = context.input<RobotState>("state");
+    const auto& state = kState(context);
     const double step = context.tick() == 3 ? 0.5 : 0.02;
-    context.output("command", RobotCommand::move_by(step_x(step)));
-    context.output("seen", state);
+    kCommand.send(context, RobotCommand::move_by(step_x(step)));
+    kSeen.send(context, state);
   }
 };
 
 class StateRecordNode : public Node {
  public:
-  static NodeSpec spec() { return NodeSpec("test.StateRecord", "records states").input<RobotState>("state", ""); }
+  static constexpr Input<RobotState> kState{"state", "a state to record"};
+  static NodeSpec spec() { return NodeSpec("test.StateRecord", "records states").ports(kState); }
   void process(ProcessContext& context) override {
     std::lock_guard lock(g_mutex);
-    g_states.push_back(context.input<RobotState>("state"));
+    g_states.push_back(kState(context));
   }
 };
 
