@@ -1,5 +1,6 @@
 // servo.Log: a CSV row per servo iteration and a plot of the image error.
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -74,13 +75,19 @@ class LogNode : public Node {
       errors_.y.push_back(std::max(s.image_error, 1e-3));
     }
     last_ = s;
+    ++rows_;
   }
 
   void close() override {
     csv_.close();
-    spdlog::info("servo log: {} ({} iterations, final state {}, image error {:.3f} px)", csv_path_.string(),
-                 last_.iteration + 1, servo::to_string(last_.state), last_.image_error);
-    if (plot_path_.empty()) return;
+    if (rows_ == 0) {
+      spdlog::info("servo log: {} (no iterations)", csv_path_.string());
+      return;
+    }
+    spdlog::info("servo log: {} ({} iterations, final state {}, image error {:.3f} px)", csv_path_.string(), rows_,
+                 servo::to_string(last_.state), last_.image_error);
+    // gnuplot refuses an empty data set: a run that never saw the object has nothing to draw.
+    if (plot_path_.empty() || errors_.x.empty()) return;
     errors_.title = "image error";
     PlotOptions options;
     options.title = "Centring: image error against iteration";
@@ -100,6 +107,7 @@ class LogNode : public Node {
   std::ofstream csv_;
   PlotSeries errors_;
   servo::ServoStatus last_;
+  std::int64_t rows_ = 0;
 };
 
 }  // namespace
