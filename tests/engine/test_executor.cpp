@@ -9,6 +9,7 @@
 #include <thread>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/executor.hpp"
@@ -37,69 +38,79 @@ struct Log {
 };
 Log g_log;
 
+struct RecordOptions {
+  bool leave = false;
+  int wait_for_in_flight = 0;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("leave", &RecordOptions::leave, "");
+    s.field("wait_for_in_flight", &RecordOptions::wait_for_in_flight,
+            "at the first tick, wait (up to 2 s) until this many ticks entered");
+  }
+};
+
 class RecordNode : public Node {
  public:
+  static constexpr Input<double> kValue{"value", ""};
   static NodeSpec spec() {
-    return NodeSpec("test.Record", "records (tick, value)")
-        .input<double>("value", "")
-        .param("leave", false, "")
-        .param("wait_for_in_flight", int(0), "at the first tick, wait (up to 2 s) until this many ticks entered");
+    return NodeSpec("test.Record", "records (tick, value)").ports(kValue).options<RecordOptions>();
   }
-  void open(const OpenContext& c) override {
-    leave_ = c.params().get_bool("leave");
-    wait_for_ = int(c.params().get_int("wait_for_in_flight"));
-  }
+  void open(const OpenContext& c) override { options_ = c.options<RecordOptions>(); }
   void process(ProcessContext& c) override {
     // Holding the first tick here lets the source run ahead as far as the
     // limiter allows, whatever the machine's load: the bound is then reached
     // deterministically.
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-    while (c.tick() == 0 && g_log.in_flight.load() < wait_for_ && std::chrono::steady_clock::now() < until)
+    while (c.tick() == 0 && g_log.in_flight.load() < options_.wait_for_in_flight &&
+           std::chrono::steady_clock::now() < until)
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     std::lock_guard<std::mutex> lock(g_log.mutex);
-    g_log.seen.emplace_back(c.tick(), c.input<double>("value"));
-    if (leave_) g_log.in_flight -= 1;
+    g_log.seen.emplace_back(c.tick(), kValue(c));
+    if (options_.leave) g_log.in_flight -= 1;
   }
   void close() override { g_log.closed += 1; }
 
  private:
-  bool leave_ = false;
-  int wait_for_ = 0;
+  RecordOptions options_;
+};
+
+struct EnterOptions {
+  std::int64_t count = 50;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("count", &EnterOptions::count, "");
+  }
 };
 
 // A source that counts the ticks between it and the sink.
 class EnterNode : public Node {
  public:
-  static NodeSpec spec() {
-    return NodeSpec("test.Enter", "source").output<double>("value", "").param("count", int(50), "");
-  }
-  void open(const OpenContext& c) override { count_ = c.params().get_int("count"); }
+  static constexpr Output<double> kValue{"value", ""};
+  static NodeSpec spec() { return NodeSpec("test.Enter", "source").ports(kValue).options<EnterOptions>(); }
+  void open(const OpenContext& c) override { options_ = c.options<EnterOptions>(); }
   void process(ProcessContext& c) override {
     const int now = ++g_log.in_flight;
     int seen = g_log.max_in_flight.load();
     while (now > seen && !g_log.max_in_flight.compare_exchange_weak(seen, now)) {
     }
-    c.output("value", double(c.tick()));
-    if (c.tick() + 1 >= count_) c.end_of_stream();
+    kValue.send(c, double(c.tick()));
+    if (c.tick() + 1 >= options_.count) c.end_of_stream();
   }
   void close() override { g_log.closed += 1; }
 
  private:
-  std::int64_t count_ = 50;
+  EnterOptions options_;
 };
 
 // Concurrent, with a tick-dependent delay, so ticks finish out of order.
 class ScrambleNode : public Node {
  public:
-  static NodeSpec spec() {
-    return NodeSpec("test.Scramble", "delays odd ticks")
-        .input<double>("value", "")
-        .output<double>("value", "")
-        .concurrent();
-  }
+  static constexpr Input<double> kValue{"value", ""};
+  static constexpr Output<double> kSame{"value", ""};
+  static NodeSpec spec() { return NodeSpec("test.Scramble", "delays odd ticks").ports(kValue, kSame).concurrent(); }
   void process(ProcessContext& c) override {
     if (c.tick() % 3 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(3));
-    c.output("value", c.input<double>("value"));
+    kSame.share(c, kValue.shared(c));
   }
 };
 
@@ -235,15 +246,29 @@ nodes:
   for (const auto& [tick, value] : g_log.seen) CHECK(tick < 5);
 }
 
-TEST_CASE_METHOD(Fixture, "an exception in open() is reported and nothing runs") {
-  auto g = load(R"(
-nodes:
+TEST_CASE_METHOD(Fixture, "a path that matches no image is refused when the graph is loaded, at the parameter") {
+  LoadResult r = load_graph_text(R"(nodes:
   read: {type: image.Read, params: {path: /nonexistent/*.png}}
   write: {type: image.Write, params: {path: "/tmp/never_{tick}.png"}, inputs: {image: read.image}}
+)",
+                                 "test.yaml", registry);
+  REQUIRE(r.diagnostics.size() == 1);
+  CHECK(format_diagnostic(r.diagnostics[0]) ==
+        "test.yaml:2:43: error: node 'read' (image.Read): parameter 'path': no images match '/nonexistent/*.png'");
+}
+
+TEST_CASE_METHOD(Fixture, "an exception in open() is reported and nothing runs") {
+  // The file is there when the graph is checked and gone when it opens.
+  const auto file = std::filesystem::temp_directory_path() / "visatec_open_failure.png";
+  cv::imwrite(file.string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(7)));
+  auto g = load(R"(nodes:
+  read: {type: image.Read, params: {path: )" + file.string() + R"(}}
+  write: {type: image.Write, params: {path: "/tmp/never_{tick}.png"}, inputs: {image: read.image}}
 )");
+  std::filesystem::remove(file);
   RunReport report = run_graph(g, RunOptions{});
   CHECK_FALSE(report.ok);
-  CHECK(report.error == "node 'read' (image.Read) failed to open: no images match '/nonexistent/*.png'");
+  CHECK(report.error == "node 'read' (image.Read) failed to open: no images match '" + file.string() + "'");
   CHECK(report.ticks == 0);
 }
 

@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -47,94 +48,114 @@ ReviewLog g_review;
 
 void sleep_ms(double ms) { std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(ms)); }
 
+// A tick no run reaches: the default of the tick parameters below. (The int
+// binding of options.hpp refuses negative values, so -1 cannot say "never".)
+constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+
 // Emits the tick on two outputs; ends after `count` ticks (0: never), requests
-// a stop at `stop_at` (-1: never).
+// a stop at `stop_at`.
+struct SourceOptions {
+  std::int64_t count = 0;
+  std::int64_t stop_at = kNever;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("count", &SourceOptions::count, "");
+    s.field("stop_at", &SourceOptions::stop_at, "");
+  }
+};
+
 class SourceNode : public Node {
  public:
+  static constexpr Output<double> kA{"a", ""};
+  static constexpr Output<double> kB{"b", ""};
   static NodeSpec spec() {
-    return NodeSpec("review.Source", "tick on a and b")
-        .output<double>("a", "")
-        .output<double>("b", "")
-        .param("count", int(0), "")
-        .param("stop_at", int(-1), "");
+    return NodeSpec("review.Source", "tick on a and b").ports(kA, kB).options<SourceOptions>();
   }
   void open(const OpenContext& c) override {
     id_ = c.node_id();
-    count_ = c.params().get_int("count");
-    stop_at_ = c.params().get_int("stop_at");
+    options_ = c.options<SourceOptions>();
   }
   void process(ProcessContext& c) override {
     g_review.record(id_, c.tick(), double(c.tick()));
-    c.output("a", double(c.tick()));
-    c.output("b", double(c.tick()));
-    if (count_ > 0 && c.tick() + 1 >= count_) c.end_of_stream();
-    if (c.tick() == stop_at_) c.request_stop();
+    kA.send(c, double(c.tick()));
+    kB.send(c, double(c.tick()));
+    if (options_.count > 0 && c.tick() + 1 >= options_.count) c.end_of_stream();
+    if (c.tick() == options_.stop_at) c.request_stop();
   }
   void close() override { g_review.closed += 1; }
 
  private:
   std::string id_;
-  std::int64_t count_ = 0, stop_at_ = -1;
+  SourceOptions options_;
 };
 
 // value + other (when connected) + amount; sleeps `delay_ms` on every tick but
 // `except`, throws at `fail_at`, requests a stop at `stop_at`.
+struct SumOptions {
+  double amount = 0;
+  double delay_ms = 0;
+  std::int64_t except = kNever;
+  bool scramble = false;
+  std::int64_t fail_at = kNever;
+  std::int64_t stop_at = kNever;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("amount", &SumOptions::amount, "");
+    s.field("delay_ms", &SumOptions::delay_ms, "");
+    s.field("except", &SumOptions::except, "");
+    s.field("scramble", &SumOptions::scramble, "delay by tick % 3");
+    s.field("fail_at", &SumOptions::fail_at, "");
+    s.field("stop_at", &SumOptions::stop_at, "");
+  }
+};
+
 template <bool Concurrent>
 class SumNode : public Node {
  public:
+  static constexpr Input<double> kValue{"value", ""};
+  static constexpr OptionalInput<double> kOther{"other", ""};
+  static constexpr Output<double> kSum{"value", ""};
   static NodeSpec spec() {
     return NodeSpec(Concurrent ? "review.ConcurrentSum" : "review.SerialSum", "value + other + amount")
-        .input<double>("value", "")
-        .optional_input<double>("other", "")
-        .output<double>("value", "")
-        .param("amount", 0.0, "")
-        .param("delay_ms", 0.0, "")
-        .param("except", int(-1), "")
-        .param("scramble", false, "delay by tick % 3")
-        .param("fail_at", int(-1), "")
-        .param("stop_at", int(-1), "")
+        .ports(kValue, kOther, kSum)
+        .options<SumOptions>()
         .concurrent(Concurrent);
   }
   void open(const OpenContext& c) override {
     id_ = c.node_id();
-    amount_ = c.params().get_float("amount");
-    delay_ = c.params().get_float("delay_ms");
-    except_ = c.params().get_int("except");
-    scramble_ = c.params().get_bool("scramble");
-    fail_at_ = c.params().get_int("fail_at");
-    stop_at_ = c.params().get_int("stop_at");
+    options_ = c.options<SumOptions>();
   }
   void process(ProcessContext& c) override {
-    if (c.tick() != except_) sleep_ms(scramble_ ? delay_ * double(c.tick() % 3) : delay_);
-    if (c.tick() == fail_at_) throw std::runtime_error("review failure");
-    double v = c.input<double>("value") + amount_;
-    if (c.has("other")) v += c.input<double>("other");
+    const SumOptions& o = options_;
+    if (c.tick() != o.except) sleep_ms(o.scramble ? o.delay_ms * double(c.tick() % 3) : o.delay_ms);
+    if (c.tick() == o.fail_at) throw std::runtime_error("review failure");
+    double v = kValue(c) + o.amount;
+    if (const double* other = kOther.get(c)) v += *other;
     g_review.record(id_, c.tick(), v);
-    c.output("value", v);
-    if (c.tick() == stop_at_) c.request_stop();
+    kSum.send(c, v);
+    if (c.tick() == o.stop_at) c.request_stop();
   }
   void close() override { g_review.closed += 1; }
 
  private:
   std::string id_;
-  double amount_ = 0, delay_ = 0;
-  std::int64_t except_ = -1, fail_at_ = -1, stop_at_ = -1;
-  bool scramble_ = false;
+  SumOptions options_;
 };
 
 template <bool Concurrent>
 class SinkNode : public Node {
  public:
+  static constexpr Input<double> kValue{"value", ""};
+  static constexpr OptionalInput<double> kOther{"other", ""};
   static NodeSpec spec() {
     return NodeSpec(Concurrent ? "review.ConcurrentSink" : "review.SerialSink", "records")
-        .input<double>("value", "")
-        .optional_input<double>("other", "")
+        .ports(kValue, kOther)
         .concurrent(Concurrent);
   }
   void open(const OpenContext& c) override { id_ = c.node_id(); }
   void process(ProcessContext& c) override {
-    double v = c.input<double>("value");
-    if (c.has("other")) v += c.input<double>("other");
+    double v = kValue(c);
+    if (const double* other = kOther.get(c)) v += *other;
     g_review.record(id_, c.tick(), v);
   }
   void close() override { g_review.closed += 1; }
@@ -143,43 +164,52 @@ class SinkNode : public Node {
   std::string id_;
 };
 
-// Throws from open() or close(), as a std::exception or as something else.
+// Throws from open() or close(), as a std::exception or as something else:
+// the failures of acquiring and releasing resources that no check foresees.
+enum class FailIn { None, Open, Close };
+
+struct BadLifecycleOptions {
+  FailIn fail_in = FailIn::None;
+  bool non_std = false;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("fail_in", &BadLifecycleOptions::fail_in, "",
+            {{"none", FailIn::None}, {"open", FailIn::Open}, {"close", FailIn::Close}});
+    s.field("non_std", &BadLifecycleOptions::non_std, "throw an int");
+  }
+};
+
 class BadLifecycleNode : public Node {
  public:
+  static constexpr Output<double> kValue{"value", ""};
   static NodeSpec spec() {
-    return NodeSpec("review.BadLifecycle", "fails to open or close")
-        .output<double>("value", "")
-        .param("fail_in", "none", "")
-        .choices({"none", "open", "close"})
-        .param("non_std", false, "throw an int");
+    return NodeSpec("review.BadLifecycle", "fails to open or close").ports(kValue).options<BadLifecycleOptions>();
   }
   void open(const OpenContext& c) override {
-    close_fails_ = c.params().get_string("fail_in") == "close";
-    non_std_ = c.params().get_bool("non_std");
-    if (c.params().get_string("fail_in") == "open") raise();
+    options_ = c.options<BadLifecycleOptions>();
+    if (options_.fail_in == FailIn::Open) raise();
   }
-  void process(ProcessContext& c) override { c.output("value", double(c.tick())); }
+  void process(ProcessContext& c) override { kValue.send(c, double(c.tick())); }
   void close() override {
     g_review.closed += 1;
-    if (close_fails_) raise();
+    if (options_.fail_in == FailIn::Close) raise();
   }
 
  private:
   void raise() const {
-    if (non_std_) throw 42;
+    if (options_.non_std) throw 42;
     throw std::runtime_error("lifecycle failure");
   }
-  bool close_fails_ = false, non_std_ = false;
+  BadLifecycleOptions options_;
 };
 
 // Records its thread and the threads of an OpenCV parallel loop it runs.
 class ThreadProbeNode : public Node {
  public:
+  static constexpr Input<double> kValue{"value", ""};
+  static constexpr Output<double> kSame{"value", ""};
   static NodeSpec spec() {
-    return NodeSpec("review.ThreadProbe", "records threads")
-        .input<double>("value", "")
-        .output<double>("value", "")
-        .concurrent();
+    return NodeSpec("review.ThreadProbe", "records threads").ports(kValue, kSame).concurrent();
   }
   void process(ProcessContext& c) override {
     g_review.record("probe", c.tick(), 0);
@@ -192,7 +222,7 @@ class ThreadProbeNode : public Node {
         sleep_ms(0.2);
       }
     });
-    c.output("value", c.input<double>("value"));
+    kSame.share(c, kValue.shared(c));
   }
 };
 

@@ -2,6 +2,7 @@
 // plugin loading): counters, arithmetic, delays, CPU work and failures.
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <stdexcept>
 #include <thread>
 
@@ -12,92 +13,125 @@ namespace {
 
 using namespace visatec;
 
+struct CounterOptions {
+  std::int64_t count = 10;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("count", &CounterOptions::count, "how many values").minimum(0);
+  }
+};
+
 class CounterNode : public Node {
  public:
+  static constexpr Output<double> kValue{"value", "the tick number"};
   static NodeSpec spec() {
     return NodeSpec("test.Counter", "Emits 0, 1, 2, ... as floats; ends after `count` values (0: never).")
-        .output<double>("value", "the tick number")
-        .param("count", int(10), "how many values")
-        .minimum(0);
+        .ports(kValue)
+        .options<CounterOptions>();
   }
-  void open(const OpenContext& c) override { count_ = c.params().get_int("count"); }
+  void open(const OpenContext& c) override { options_ = c.options<CounterOptions>(); }
   void process(ProcessContext& c) override {
-    c.output("value", double(c.tick()));
-    if (count_ > 0 && c.tick() + 1 >= count_) c.end_of_stream();
+    kValue.send(c, double(c.tick()));
+    if (options_.count > 0 && c.tick() + 1 >= options_.count) c.end_of_stream();
   }
 
  private:
-  std::int64_t count_ = 10;
+  CounterOptions options_;
+};
+
+struct AddOptions {
+  double amount = 1;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("amount", &AddOptions::amount, "what to add");
+  }
 };
 
 class AddNode : public Node {
  public:
+  static constexpr Input<double> kValue{"value", "a number"};
+  static constexpr OptionalInput<double> kOther{"other", "a second number"};
+  static constexpr Output<double> kSum{"value", "the sum"};
   static NodeSpec spec() {
     return NodeSpec("test.Add", "value + amount; with `other` connected, value + other + amount.")
-        .input<double>("value", "a number")
-        .optional_input<double>("other", "a second number")
-        .output<double>("value", "the sum")
-        .param("amount", 1.0, "what to add")
+        .ports(kValue, kOther, kSum)
+        .options<AddOptions>()
         .concurrent();
   }
-  void open(const OpenContext& c) override { amount_ = c.params().get_float("amount"); }
+  void open(const OpenContext& c) override { options_ = c.options<AddOptions>(); }
   void process(ProcessContext& c) override {
-    double v = c.input<double>("value") + amount_;
-    if (c.has("other")) v += c.input<double>("other");
-    c.output("value", v);
+    double v = kValue(c) + options_.amount;
+    if (const double* other = kOther.get(c)) v += *other;
+    kSum.send(c, v);
   }
 
  private:
-  double amount_ = 1;
+  AddOptions options_;
+};
+
+struct SpinOptions {
+  double milliseconds = 10;
+  bool sleep = false;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("milliseconds", &SpinOptions::milliseconds, "CPU time to burn");
+    s.field("sleep", &SpinOptions::sleep, "sleep instead of burning CPU");
+  }
 };
 
 class SpinNode : public Node {
  public:
+  static constexpr Input<double> kValue{"value", "a number"};
+  static constexpr Output<double> kSame{"value", "the same number"};
   static NodeSpec spec() {
     return NodeSpec("test.Spin", "Busy CPU work for `milliseconds`, then passes the value on.")
-        .input<double>("value", "a number")
-        .output<double>("value", "the same number")
-        .param("milliseconds", 10.0, "CPU time to burn")
-        .param("sleep", false, "sleep instead of burning CPU")
+        .ports(kValue, kSame)
+        .options<SpinOptions>()
         .concurrent();
   }
-  void open(const OpenContext& c) override {
-    ms_ = c.params().get_float("milliseconds");
-    sleep_ = c.params().get_bool("sleep");
-  }
+  void open(const OpenContext& c) override { options_ = c.options<SpinOptions>(); }
   void process(ProcessContext& c) override {
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double, std::milli>(ms_);
-    if (sleep_) {
+    const auto until =
+        std::chrono::steady_clock::now() + std::chrono::duration<double, std::milli>(options_.milliseconds);
+    if (options_.sleep) {
       std::this_thread::sleep_until(until);
     } else {
       volatile double x = 0;
       while (std::chrono::steady_clock::now() < until)
         for (int i = 0; i < 1000; ++i) x = x + 1e-9;
     }
-    c.output("value", c.input<double>("value"));
+    kSame.share(c, kValue.shared(c));
   }
 
  private:
-  double ms_ = 10;
-  bool sleep_ = false;
+  SpinOptions options_;
+};
+
+struct FailOptions {
+  std::int64_t at = 3;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("at", &FailOptions::at, "the tick that fails");
+  }
 };
 
 class FailNode : public Node {
  public:
+  static constexpr Input<double> kValue{"value", "a number"};
+  static constexpr Output<double> kSame{"value", "the same number"};
   static NodeSpec spec() {
     return NodeSpec("test.Fail", "Passes values on and throws at tick `at`.")
-        .input<double>("value", "a number")
-        .output<double>("value", "the same number")
-        .param("at", int(3), "the tick that fails");
+        .ports(kValue, kSame)
+        .options<FailOptions>();
   }
-  void open(const OpenContext& c) override { at_ = c.params().get_int("at"); }
+  void open(const OpenContext& c) override { options_ = c.options<FailOptions>(); }
   void process(ProcessContext& c) override {
-    if (c.tick() == at_) throw std::runtime_error("injected failure");
-    c.output("value", c.input<double>("value"));
+    if (c.tick() == options_.at) throw std::runtime_error("injected failure");
+    kSame.share(c, kValue.shared(c));
   }
 
  private:
-  std::int64_t at_ = 3;
+  FailOptions options_;
 };
 
 }  // namespace
