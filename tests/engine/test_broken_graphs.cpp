@@ -115,7 +115,8 @@ nodes:
 )";
   LoadOptions options;
   options.overrides = {"sigma=3.5", "name=frames", "read.grayscale=false"};
-  LoadResult r = load_graph_text(yaml, "params.yaml", registry, options);
+  // tests/engine/data holds images/frames_0.png for the substituted glob.
+  LoadResult r = load_graph_text(yaml, "params.yaml", registry, options, VISATEC_SOURCE_DIR "/tests/engine/data");
   INFO(format_diagnostics(r.diagnostics));
   REQUIRE(r.ok());
   const auto& read = *r.graph->find_node("read");

@@ -76,9 +76,9 @@ TEST_CASE("2000 mutated graphs load or give diagnostics, never throw") {
     if (entry.path().extension() == ".yaml") seeds.push_back(read_file(entry.path()));
   std::sort(seeds.begin() + 1, seeds.end());
   REQUIRE(seeds.size() > 30);
-  // An empty folder as the graph's directory: mutated plugin paths find nothing to dlopen.
-  const fs::path base = fs::temp_directory_path() / "visatec_review_fuzz_base";
-  fs::create_directories(base);
+  // The graphs' directory holds only the images the seeds read (x.png, images/*.*):
+  // mutated plugin paths find nothing to dlopen.
+  const fs::path base = fs::path(VISATEC_SOURCE_DIR) / "tests/engine/data";
   const std::vector<std::string> override_seeds{"sigma=3", "blur.sigma=2", "input=x", "=", ".=", "a.b.c=[1,", "sigma=1e999"};
 
   std::mt19937 rng(20261214);
@@ -107,5 +107,4 @@ TEST_CASE("2000 mutated graphs load or give diagnostics, never throw") {
   // Both outcomes occur: the mutations neither always break nor never break the graph.
   CHECK(loaded > 5);
   CHECK(rejected > 1000);
-  fs::remove_all(base);
 }

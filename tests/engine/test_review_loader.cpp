@@ -21,12 +21,14 @@ struct Loaded {
   std::string text;  // all diagnostics, formatted
 };
 
+// Read from tests/engine/data, where the x.png the graphs name exists: image.Read
+// refuses a path that matches no file.
 Loaded load(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
   Registry registry;
   register_builtin_nodes(registry);
   LoadOptions options;
   options.overrides = overrides;
-  Loaded l{load_graph_text(yaml, "g.yaml", registry, options), {}};
+  Loaded l{load_graph_text(yaml, "g.yaml", registry, options, VISATEC_SOURCE_DIR "/tests/engine/data"), {}};
   l.text = format_diagnostics(l.result.diagnostics);
   return l;
 }
@@ -104,7 +106,9 @@ TEST_CASE("a very long scalar does not overflow the stack") {
   CHECK(l.result.diagnostics[0].message.size() < 200);  // the value is cut in the message
   auto text = load("params: {p: x}\nnodes:\n  read: {type: image.Read, params: {path: \"" + std::string(200000, '$') +
                    "${p}" + std::string(100000, '{') + "\"}}\n");
-  CHECK(text.result.ok());
+  // Substituted whole, then refused only because no such file exists.
+  REQUIRE(text.result.diagnostics.size() == 1);
+  CHECK(text.result.diagnostics[0].message.find("parameter 'path': no images match") != std::string::npos);
 }
 
 TEST_CASE("a plugin path too long for the file system is a diagnostic, not a crash") {
