@@ -22,29 +22,36 @@ constexpr int kMessages = 20000;
 constexpr int kThreads = 2;
 constexpr int kInFlight = 2 * kThreads;
 
+struct CountOptions {
+  std::int64_t count = 10;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("count", &CountOptions::count, "how many values").minimum(1);
+  }
+};
+
 class CountNode : public Node {
  public:
+  static constexpr Output<double> kValue{"value", "the tick number"};
   static NodeSpec spec() {
-    return NodeSpec("bench.Count", "0, 1, 2, ... up to count").output<double>("value", "").param("count", int(10), "");
+    return NodeSpec("bench.Count", "0, 1, 2, ... up to count").ports(kValue).options<CountOptions>();
   }
-  void open(const OpenContext& c) override { count_ = c.params().get_int("count"); }
+  void open(const OpenContext& c) override { count_ = c.options<CountOptions>().count; }
   void process(ProcessContext& c) override {
-    c.output_value(std::size_t(0), Value::make(double(c.tick())));
+    kValue.send(c, double(c.tick()));
     if (c.tick() + 1 >= count_) c.end_of_stream();
   }
 
  private:
-  std::int64_t count_ = 10;
+  std::int64_t count_ = 0;
 };
 
 class IncrementNode : public Node {
  public:
-  static NodeSpec spec() {
-    return NodeSpec("bench.Increment", "value + 1").input<double>("value", "").output<double>("value", "");
-  }
-  void process(ProcessContext& c) override {
-    c.output_value(std::size_t(0), Value::make(c.input_value(std::size_t(0)).get<double>() + 1.0));
-  }
+  static constexpr Input<double> kValue{"value", "a number"};
+  static constexpr Output<double> kIncremented{"value", "value + 1"};
+  static NodeSpec spec() { return NodeSpec("bench.Increment", "value + 1").ports(kValue, kIncremented); }
+  void process(ProcessContext& c) override { kIncremented.send(c, kValue(c) + 1.0); }
 };
 
 // Deterministic CPU work: a fixed number of floating-point steps.
@@ -53,19 +60,26 @@ double burn(double x, int steps) {
   return x;
 }
 
+struct BurnOptions {
+  int steps = 1000000;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("steps", &BurnOptions::steps, "floating-point steps per value").minimum(0);
+  }
+};
+
 class BurnNode : public Node {
  public:
+  static constexpr Input<double> kValue{"value", "a number"};
+  static constexpr Output<double> kBurnt{"value", "the number after the work"};
   static NodeSpec spec() {
-    return NodeSpec("bench.Burn", "fixed CPU work").input<double>("value", "").output<double>("value", "")
-        .param("steps", int(1000000), "");
+    return NodeSpec("bench.Burn", "fixed CPU work").ports(kValue, kBurnt).options<BurnOptions>();
   }
-  void open(const OpenContext& c) override { steps_ = int(c.params().get_int("steps")); }
-  void process(ProcessContext& c) override {
-    c.output("value", burn(c.input<double>("value"), steps_));
-  }
+  void open(const OpenContext& c) override { steps_ = c.options<BurnOptions>().steps; }
+  void process(ProcessContext& c) override { kBurnt.send(c, burn(kValue(c), steps_)); }
 
  private:
-  int steps_ = 1000000;
+  int steps_ = 0;
 };
 
 Registry& registry() {
