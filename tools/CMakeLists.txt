@@ -1,5 +1,6 @@
 add_subdirectory(cli)
 add_subdirectory(repeatability)
+add_subdirectory(classify)
 if(VISATEC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

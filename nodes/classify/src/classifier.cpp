@@ -69,16 +69,28 @@ Classifier train_classifier(const Dataset& data, const ClassifierOptions& option
   c.feature_names = data.feature_names;
   c.class_names = data.class_names;
   c.code = OutputCode(options.code, data.classes());
-  c.scaling = options.standardize ? Standardization::fit(data.features) : Standardization::identity(data.dimensions());
+  c.scaling = Standardization::fit(data.features, options.scaling);
   const Eigen::MatrixXd x = c.scaling.apply(data.features);
   const Eigen::MatrixXd t = c.code.targets(data.labels);
   ClassifierTraining best;
+  best.training_errors = std::numeric_limits<int>::max();
+  best.loss = std::numeric_limits<double>::infinity();
+  Random seeds(options.seed);
   if (options.network == ModelKind::Rbf) {
     if (options.hidden > data.size())
       throw DataError(std::to_string(options.hidden) + " RBF centres for " + std::to_string(data.size()) + " samples");
-    c.rbf = train_rbf(x, t, options.hidden, options, options.seed);
-    best.training_errors = count_errors(c.code, c.rbf.forward(x), data.labels);
-    best.loss = 0.5 * (c.rbf.forward(x) - t).squaredNorm();
+    // Restarts are k-means starts.
+    for (int r = 0; r < options.restarts; ++r) {
+      RbfNetwork rbf = train_rbf(x, t, options.hidden, options, seeds.split());
+      const Eigen::MatrixXd y = rbf.forward(x);
+      const int wrong = count_errors(c.code, y, data.labels);
+      const double loss = 0.5 * (y - t).squaredNorm();
+      if (wrong < best.training_errors || (wrong == best.training_errors && loss < best.loss)) {
+        best = {loss, 0, r, wrong};
+        c.rbf = std::move(rbf);
+      }
+      if (options.stop_when_correct && best.training_errors == 0) break;
+    }
     if (report) *report = best;
     return c;
   }
@@ -92,9 +104,6 @@ Classifier train_classifier(const Dataset& data, const ClassifierOptions& option
   auto all_correct = [&](const Network& net) { return count_errors(c.code, net.forward(x), data.labels) == 0; };
   std::function<bool(const Network&)> stop;
   if (options.stop_when_correct) stop = all_correct;
-  Random seeds(options.seed);
-  best.training_errors = std::numeric_limits<int>::max();
-  best.loss = std::numeric_limits<double>::infinity();
   for (int r = 0; r < options.restarts; ++r) {
     Random random(seeds.split());
     Network net = initial_network(x, hidden, c.code.outputs(), hidden_kind, output_kind, options.slope, random);

@@ -4,11 +4,13 @@
 
 namespace visatec::classify {
 
-Standardization Standardization::fit(const Eigen::MatrixXd& x) {
+Standardization Standardization::fit(const Eigen::MatrixXd& x, ScalingKind kind) {
+  if (kind == ScalingKind::None) return identity(x.cols());
   Standardization s;
   s.mean = x.colwise().mean();
   const Eigen::RowVectorXd variance = (x.rowwise() - s.mean).array().square().colwise().mean().matrix();
-  s.scale.resize(x.cols());
+  s.scale.setOnes(x.cols());
+  if (kind == ScalingKind::Centre) return s;
   for (Eigen::Index j = 0; j < x.cols(); ++j) s.scale(j) = variance(j) > 0.0 ? 1.0 / std::sqrt(variance(j)) : 1.0;
   return s;
 }

@@ -2,7 +2,7 @@
 // The classifiers of seed chapter 3 behind one interface, so that all compare
 // in one run: SLHP and MLHP (hypersphere neurons), SLP and MLP (perceptrons),
 // each trained by back-propagation, and an RBF network. Inputs are
-// standardised with the training data's statistics, classes coded one-hot or
+// scaled with the training data's statistics, classes coded one-hot or
 // binary on the outputs.
 //
 //   classify::ClassifierOptions options;
@@ -56,7 +56,7 @@ struct ClassifierOptions : TrainingOptions, RbfOptions {
   // Ends training (and further restarts) once every training sample is
   // classified correctly.
   bool stop_when_correct = false;
-  bool standardize = true;
+  ScalingKind scaling = ScalingKind::Standardize;
   std::uint64_t seed = 1;
 
   template <class Schema>
@@ -97,12 +97,15 @@ struct ClassifierOptions : TrainingOptions, RbfOptions {
     s.field("tolerance", member_of<O>(&ClassifierOptions::tolerance), "stop below this loss per sample")
         .minimum(0);
     s.field("restarts", member_of<O>(&ClassifierOptions::restarts),
-            "random initialisations; the network with the fewest training errors, then the lowest loss, is kept")
+            "random initialisations (rbf: k-means starts); the one with the fewest training errors, then the "
+            "lowest loss, is kept")
         .range(1, 10000);
     s.field("stop_when_correct", member_of<O>(&ClassifierOptions::stop_when_correct),
             "stop training, and restarting, once every training sample is classified correctly");
-    s.field("standardize", member_of<O>(&ClassifierOptions::standardize),
-            "scale each feature to zero mean and unit variance on the training data");
+    s.field("scaling", member_of<O>(&ClassifierOptions::scaling),
+            "features as they are, centred, or centred and divided by their standard deviation (on the training "
+            "data); features that share a unit keep their metric with centre",
+            {{"none", ScalingKind::None}, {"centre", ScalingKind::Centre}, {"standardize", ScalingKind::Standardize}});
     s.field("seed", member_of<O>(&ClassifierOptions::seed), "of the initial weights and the k-means start");
     s.field("width_scale", member_of<O>(&ClassifierOptions::width_scale),
             "rbf: a unit's width is this times its mean distance to its nearest centres")
@@ -124,8 +127,8 @@ struct ClassifierOptions : TrainingOptions, RbfOptions {
 };
 
 struct ClassifierTraining {
-  double loss = 0.0;           // networks: the kept restart's final loss
-  int iterations = 0;          // the kept restart's
+  double loss = 0.0;           // the kept restart's final loss (squared error for rbf)
+  int iterations = 0;          // the kept restart's; 0 for rbf
   int restart = 0;             // which restart was kept
   int training_errors = 0;
 };
