@@ -9,7 +9,7 @@
 
 using namespace visatec::classify;
 
-TEST_CASE("a point inside or outside a known sphere is classified analytically", "[classify][hypersphere]") {
+TEST_CASE("classify: a point inside or outside a known sphere is classified analytically", "[classify][hypersphere]") {
   const Eigen::Vector3d c(1.0, 2.0, -1.0);
   const double r = 1.5;
   for (const double kappa : {2.0, 0.5, -3.0}) {
@@ -34,7 +34,7 @@ TEST_CASE("a point inside or outside a known sphere is classified analytically",
   }
 }
 
-TEST_CASE("the embedding is the conformal scalar product", "[classify][hypersphere]") {
+TEST_CASE("classify: the embedding is the conformal scalar product", "[classify][hypersphere]") {
   // X . Y = -1/2 (x - y)^2 for two embedded points (a sphere of radius 0).
   const Eigen::Vector2d x(0.3, -2.0), y(1.1, 0.7);
   CHECK(propagate(NeuronKind::Hypersphere, hypersphere_weights(y, 0.0), x) ==
@@ -50,7 +50,7 @@ TEST_CASE("the embedding is the conformal scalar product", "[classify][hypersphe
   CHECK(hypersphere_geometry(imaginary).radius_squared == Approx(-0.25));
 }
 
-TEST_CASE("an infinite radius gives the perceptron's output", "[classify][hypersphere]") {
+TEST_CASE("classify: an infinite radius gives the perceptron's output", "[classify][hypersphere]") {
   const Eigen::Vector3d p(0.5, -1.0, 2.0);
   const Eigen::Vector3d u = Eigen::Vector3d(1.0, 2.0, -2.0).normalized();
   // The perceptron of the plane u . (x - p) = 0: weights (u, u . p).

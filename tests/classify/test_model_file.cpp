@@ -28,7 +28,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 }  // namespace
 
-TEST_CASE("a saved model loads and predicts exactly the same", "[classify][model]") {
+TEST_CASE("classify: a saved model loads and predicts exactly the same", "[classify][model]") {
   const Dataset data = small_data();
   const auto dir = std::filesystem::temp_directory_path() / ("visatec_classify_model_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -50,7 +50,7 @@ TEST_CASE("a saved model loads and predicts exactly the same", "[classify][model
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("a corrupt model file is a clear error", "[classify][model]") {
+TEST_CASE("classify: a corrupt model file is a clear error", "[classify][model]") {
   ClassifierOptions o;
   o.network = ModelKind::Mlhp;
   o.hidden = 2;
@@ -90,7 +90,7 @@ TEST_CASE("a corrupt model file is a clear error", "[classify][model]") {
   CHECK_THROWS_WITH(load_model("/nonexistent/model.json"), Contains("cannot read model file '/nonexistent/model.json'"));
 }
 
-TEST_CASE("CSV data: header, names, integer labels and errors with their line", "[classify][data]") {
+TEST_CASE("classify: CSV data: header, names, integer labels and errors with their line", "[classify][data]") {
   const Dataset d = small_data();
   CHECK(d.size() == 9);
   CHECK(d.dimensions() == 2);
@@ -110,4 +110,15 @@ TEST_CASE("CSV data: header, names, integer labels and errors with their line", 
   CHECK(iris.size() == 150);
   CHECK(iris.dimensions() == 4);
   CHECK(iris.class_names == std::vector<std::string>{"setosa", "versicolor", "virginica"});
+}
+
+TEST_CASE("classify: scaling: centred features keep their metric", "[classify][data]") {
+  const Eigen::MatrixXd x = (Eigen::MatrixXd(3, 2) << 1, 10, 2, 20, 3, 60).finished();
+  const Standardization centre = Standardization::fit(x, ScalingKind::Centre);
+  CHECK(centre.scale == Eigen::RowVector2d(1, 1));
+  CHECK(centre.apply(x).colwise().sum().norm() < 1e-12);
+  const Standardization z = Standardization::fit(x, ScalingKind::Standardize);
+  const Eigen::MatrixXd y = z.apply(x);
+  CHECK(y.col(1).squaredNorm() / 3 == Approx(1.0));
+  CHECK(Standardization::fit(x, ScalingKind::None).apply(x) == x);
 }

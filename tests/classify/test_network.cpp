@@ -26,7 +26,7 @@ struct Shape {
 
 }  // namespace
 
-TEST_CASE("gradients match finite differences", "[classify][network]") {
+TEST_CASE("classify: gradients match finite differences", "[classify][network]") {
   const Shape shapes[] = {
       {"slhp", {}, NeuronKind::Hypersphere, NeuronKind::Hypersphere},
       {"slp", {}, NeuronKind::Perceptron, NeuronKind::Perceptron},
@@ -82,7 +82,7 @@ TEST_CASE("gradients match finite differences", "[classify][network]") {
     }
 }
 
-TEST_CASE("a single-layer hypersphere network is the neuron of the seed", "[classify][network]") {
+TEST_CASE("classify: a single-layer hypersphere network is the neuron of the seed", "[classify][network]") {
   Network net;
   net.slope = 2.0;
   net.layers.push_back({NeuronKind::Hypersphere, Eigen::MatrixXd(1, 4)});
@@ -94,7 +94,7 @@ TEST_CASE("a single-layer hypersphere network is the neuron of the seed", "[clas
                                           x.row(i).transpose(), 2.0)));
 }
 
-TEST_CASE("output codes as in table 3.1", "[classify][code]") {
+TEST_CASE("classify: output codes as in table 3.1", "[classify][code]") {
   const OutputCode c2(CodeKind::Binary, 3);
   REQUIRE(c2.outputs() == 2);
   CHECK(c2.code(0) == Eigen::Vector2d(1, 0));

@@ -42,7 +42,7 @@ ClassifierOptions options_for(ModelKind model) {
 
 }  // namespace
 
-TEST_CASE("training is deterministic from the seed", "[classify][training]") {
+TEST_CASE("classify: training is deterministic from the seed", "[classify][training]") {
   const Dataset data = disc_and_ring(3, 30);
   for (const ModelKind model : {ModelKind::Slhp, ModelKind::Mlhp, ModelKind::Slp, ModelKind::Mlp, ModelKind::Rbf})
     for (const Optimizer optimizer : {Optimizer::LevenbergMarquardt, Optimizer::Rprop}) {
@@ -59,7 +59,7 @@ TEST_CASE("training is deterministic from the seed", "[classify][training]") {
     }
 }
 
-TEST_CASE("one hypersphere neuron separates a disc that a perceptron cannot", "[classify][training]") {
+TEST_CASE("classify: one hypersphere neuron separates a disc that a perceptron cannot", "[classify][training]") {
   const Dataset data = disc_and_ring(5, 40);
   ClassifierOptions o;
   o.code = CodeKind::Binary;  // two classes: one output neuron
@@ -77,7 +77,7 @@ TEST_CASE("one hypersphere neuron separates a disc that a perceptron cannot", "[
   CHECK(report.training_errors >= 20);
 }
 
-TEST_CASE("Rprop with cross-entropy trains too", "[classify][training]") {
+TEST_CASE("classify: Rprop with cross-entropy trains too", "[classify][training]") {
   const Dataset data = disc_and_ring(8, 30);
   ClassifierOptions o;
   o.network = ModelKind::Mlhp;
@@ -90,7 +90,7 @@ TEST_CASE("Rprop with cross-entropy trains too", "[classify][training]") {
   CHECK(report.training_errors == 0);
 }
 
-TEST_CASE("stop_when_correct ends training once the training data is right", "[classify][training]") {
+TEST_CASE("classify: stop_when_correct ends training once the training data is right", "[classify][training]") {
   const Dataset data = disc_and_ring(9, 30);
   ClassifierOptions o;
   o.network = ModelKind::Slhp;
@@ -104,7 +104,7 @@ TEST_CASE("stop_when_correct ends training once the training data is right", "[c
   CHECK(early.iterations < full.iterations);
 }
 
-TEST_CASE("k-means finds separated clusters; an RBF network with a centre per sample interpolates",
+TEST_CASE("classify: k-means finds separated clusters; an RBF network with a centre per sample interpolates",
           "[classify][rbf]") {
   Random random(2);
   Eigen::MatrixXd x(60, 2);
