@@ -26,8 +26,10 @@ ClassifierOptions search_options(ModelKind network, const Settings& settings) {
   o.iterations = settings.iterations;
   o.restarts = settings.restarts;
   o.stop_when_correct = true;
-  // Both coordinates (spirals) or all projections (PCA) share one unit.
-  o.scaling = ScalingKind::Centre;
+  // Standardised (the library's default); Levenberg-Marquardt's damping is
+  // not scale-free, and the spirals' MLP trains far worse on centred
+  // coordinates (4 training errors at 26-35 hidden instead of none at 26).
+  o.scaling = ScalingKind::Standardize;
   o.seed = settings.seed;
   return o;
 }

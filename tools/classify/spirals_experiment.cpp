@@ -75,7 +75,7 @@ std::string run_spirals(const Settings& settings, Progress& progress) {
      << "194 points, three turns. The fewest hidden neurons (RBF: centres) that classify all 194 correctly; sizes "
      << "tried: 1-12, then steps of 2, 5 and 10; per size up to " << settings.restarts
      << " initialisations of Levenberg-Marquardt, " << settings.iterations
-     << " iterations each (RBF: k-means starts). MLHP: hypersphere hidden and output neurons. Maps: white and black "
+     << " iterations each (RBF: k-means starts); coordinates standardised. MLHP: hypersphere hidden and output neurons. Maps: white and black "
         "the two classes, grey unreliable (confidence below 0.5, i.e. an output more than 0.25 from its code).\n\n"
      << "| network | fewest hidden, 100 % | map | seed |\n|---|---|---|---|\n";
   for (const Row& r : rows) {

@@ -50,7 +50,7 @@ struct ClassifierOptions : TrainingOptions, RbfOptions {
   int hidden = 4;  // hidden neurons; RBF: centres
   CodeKind code = CodeKind::Binary;
   // The output layer of MLHP (MLP's is always perceptrons).
-  NeuronKind mlhp_output = NeuronKind::Perceptron;
+  NeuronKind mlhp_output = NeuronKind::Hypersphere;
   double slope = 1.0;
   int restarts = 1;
   // Ends training (and further restarts) once every training sample is
