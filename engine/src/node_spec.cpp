@@ -67,6 +67,11 @@ NodeSpec& NodeSpec::required_param(std::string name, ParamType type, std::string
   return add_param(std::move(name), type, std::nullopt, std::move(doc));
 }
 
+NodeSpec& NodeSpec::param_spec(ParamSpec spec) {
+  params_.push_back(std::move(spec));
+  return *this;
+}
+
 NodeSpec& NodeSpec::range(double lo, double hi) {
   if (params_.empty()) throw std::logic_error("NodeSpec::range() before any param()");
   params_.back().minimum = lo;
@@ -87,7 +92,31 @@ NodeSpec& NodeSpec::choices(std::vector<std::string> allowed) {
 std::vector<OptionsCheck::Problem> NodeSpec::check_options(const Params& params,
                                                           const std::filesystem::path& graph_dir) const {
   OptionsCheck check(graph_dir);
-  if (!options_binding_) return {};
+  if (load_code_ && deferred_code_checks_) {
+    // The rules and checks are code in the module: load it, which attaches the
+    // binding to this contract. The hook is copied: loading clears it.
+    auto load = load_code_;
+    try {
+      load();
+    } catch (const std::exception& e) {
+      check.node_error(std::string("its options cannot be checked: ") + e.what());
+      return check.problems();
+    }
+  }
+  // Declared checks: the contract alone says them, no code runs.
+  for (const auto& p : params_) {
+    if (!p.existing_path || !params.has(p.name)) continue;
+    const auto* text = std::get_if<std::string>(&params.value(p.name));
+    if (!text || text->empty()) continue;
+    const std::filesystem::path path = detail::resolve_against(graph_dir, *text);
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec)) continue;
+    std::string why = "'";  // appended, not `"'" + ...`: GCC 12 warns about that (-Wrestrict)
+    why += path.string();
+    why += "' does not exist";
+    check.error(p.name, std::move(why));
+  }
+  if (!options_binding_) return check.problems();
   std::shared_ptr<const void> bound;
   try {
     bound = options_binding_->bind(params, graph_dir);
@@ -101,6 +130,34 @@ std::vector<OptionsCheck::Problem> NodeSpec::check_options(const Params& params,
     check.node_error(std::string("the check of its options failed: ") + e.what());
   }
   return check.problems();
+}
+
+bool NodeSpec::has_code_checks() const {
+  if (deferred_) return deferred_code_checks_;
+  return options_binding_ && options_binding_->has_checks();
+}
+
+NodeSpec& NodeSpec::deferred(std::function<void()> load, bool code_checks) {
+  deferred_ = true;
+  deferred_code_checks_ = code_checks;
+  load_code_ = std::move(load);
+  return *this;
+}
+
+void NodeSpec::attach_code(const NodeSpec& loaded) {
+  if (loaded.inputs_.size() != inputs_.size() || loaded.outputs_.size() != outputs_.size())
+    throw std::logic_error("node type '" + type_ + "': the loaded contract has other ports");
+  for (std::size_t i = 0; i < inputs_.size(); ++i) inputs_[i].key = input_keys_[i] = loaded.inputs_[i].key;
+  for (std::size_t i = 0; i < outputs_.size(); ++i) outputs_[i].key = output_keys_[i] = loaded.outputs_[i].key;
+  options_binding_ = loaded.options_binding_;
+  load_code_ = nullptr;
+}
+
+void NodeSpec::detach_code(std::function<void()> load) {
+  for (std::size_t i = 0; i < inputs_.size(); ++i) inputs_[i].key = input_keys_[i] = nullptr;
+  for (std::size_t i = 0; i < outputs_.size(); ++i) outputs_[i].key = output_keys_[i] = nullptr;
+  options_binding_.reset();
+  load_code_ = std::move(load);
 }
 
 NodeKind NodeSpec::kind() const {

@@ -75,6 +75,9 @@ std::string ParamSpec::check(const ParamValue& value) const {
     const double v = got == ParamType::Int ? double(std::get<std::int64_t>(value)) : std::get<double>(value);
     if (out_of_range(v))
       return "parameter '" + name + "' = " + format_param(value) + " is outside its range " + range_text();
+    if (const auto* i = std::get_if<std::int64_t>(&value); i && int_limits && (*i < int_limits->first || *i > int_limits->second))
+      return "parameter '" + name + "' = " + format_param(value) + " does not fit its field, [" +
+             std::to_string(int_limits->first) + ", " + std::to_string(int_limits->second) + "]";
   }
   if (got == ParamType::FloatList) {
     const auto& list = std::get<std::vector<double>>(value);

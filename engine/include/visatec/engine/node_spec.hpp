@@ -93,6 +93,8 @@ class NodeSpec {
   NodeSpec& param(std::string name, std::string default_value, std::string doc);
   NodeSpec& param(std::string name, std::vector<double> default_value, std::string doc);
   NodeSpec& required_param(std::string name, ParamType type, std::string doc);
+  // A parameter declared in full (a contract read from a module's manifest).
+  NodeSpec& param_spec(ParamSpec spec);
   NodeSpec& range(double minimum, double maximum);
   NodeSpec& minimum(double minimum);
   NodeSpec& choices(std::vector<std::string> allowed);
@@ -118,9 +120,30 @@ class NodeSpec {
   // Null when the node reads its parameters by name.
   const OptionsBinding* options_binding() const { return options_binding_.get(); }
 
-  // Everything open() could refuse about these parameters: the options
-  // struct's binding, its rules and its static checks. Empty when fine.
+  // Everything open() could refuse about these parameters: paths that must
+  // exist, the options struct's binding, its rules and its static checks.
+  // Empty when fine.
   std::vector<OptionsCheck::Problem> check_options(const Params& params, const std::filesystem::path& graph_dir) const;
+  // Whether checking the options runs code of the node type: its options
+  // binding has rules or static checks (for a deferred contract: its manifest
+  // says so).
+  bool has_code_checks() const;
+
+  // A contract read from a module's manifest, without the code behind it (the
+  // Registry makes these). `load` loads the module, whose registration attaches
+  // the code to this contract in place (attach_code); check_options() calls it
+  // first when `code_checks` is set, the Registry's factory on the first node.
+  NodeSpec& deferred(std::function<void()> load, bool code_checks);
+  bool is_deferred() const { return deferred_; }
+  // Fills a deferred contract with the code of the same contract loaded from
+  // its module: the port declarations and the options binding (its factory,
+  // set by the Registry, reaches the module's). Pointers into this contract
+  // (its ports, its parameters) stay valid. Throws std::logic_error when the
+  // ports differ.
+  void attach_code(const NodeSpec& loaded);
+  // Takes the code out again (its module failed to register and is closed);
+  // `load` is the hook for the next try.
+  void detach_code(std::function<void()> load);
 
   // The index of a typed port declaration, or -1 when it is not in the contract.
   int input_index(const void* key) const {
@@ -168,6 +191,9 @@ class NodeSpec {
   std::shared_ptr<const OptionsBinding> options_binding_;
   bool concurrent_ = false;
   Factory factory_;
+  bool deferred_ = false;
+  bool deferred_code_checks_ = false;
+  std::function<void()> load_code_;
 };
 
 }  // namespace visatec

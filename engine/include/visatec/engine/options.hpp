@@ -26,6 +26,7 @@
 #include <initializer_list>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <typeinfo>
@@ -67,6 +68,9 @@ class OptionsBinding {
   // Cross-parameter rules, then the static check.
   virtual void check(const void* options, OptionsCheck& check) const = 0;
   virtual const std::type_info& type() const = 0;
+  // Whether there are rules or static checks: code that must run to check the
+  // options (the module is loaded for it); without, the contract says it all.
+  virtual bool has_checks() const { return true; }
 };
 
 namespace detail {
@@ -116,6 +120,15 @@ class OptionsSchema {
       spec().default_value.reset();
       return *this;
     }
+    // A path that must exist when set. Declared rather than checked in code, it
+    // is part of the contract, so `validate` checks it without loading the
+    // node type's module.
+    Field& existing_path() {
+      if (spec().type != ParamType::String) throw std::logic_error("existing_path() on a field that is not a path");
+      spec().path = true;
+      spec().existing_path = true;
+      return *this;
+    }
 
    private:
     ParamSpec& spec() { return schema_->params_[index_]; }
@@ -137,6 +150,12 @@ class OptionsSchema {
     } else if constexpr (std::is_integral_v<F>) {
       spec.type = ParamType::Int;
       spec.default_value = ParamValue(std::int64_t(defaults.*member));
+      constexpr auto low = std::numeric_limits<F>::min();
+      constexpr auto high = std::numeric_limits<F>::max();
+      if constexpr (std::is_signed_v<F> ? sizeof(F) < sizeof(std::int64_t) : true)
+        spec.int_limits = {std::int64_t(low), std::uint64_t(high) > std::uint64_t(std::numeric_limits<std::int64_t>::max())
+                                                  ? std::numeric_limits<std::int64_t>::max()
+                                                  : std::int64_t(high)};
       set = [member, name](Options& o, const ParamValue& v, const std::filesystem::path&) {
         const std::int64_t i = std::get<std::int64_t>(v);
         if (i < std::int64_t(std::numeric_limits<F>::min()) || std::uint64_t(i) > std::uint64_t(std::numeric_limits<F>::max()))
@@ -266,6 +285,7 @@ class OptionsSchema {
       for (const auto& c : schema_.checks_) c(o, check);
     }
     const std::type_info& type() const override { return typeid(Options); }
+    bool has_checks() const override { return !schema_.rules_.empty() || !schema_.checks_.empty(); }
 
    private:
     OptionsSchema schema_;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -33,9 +34,14 @@ struct ParamSpec {
   std::vector<ParamValue> choices;
   std::optional<std::size_t> length;  // FloatList: the exact element count (6 for a pose)
   bool path = false;                  // String: a file or folder, relative to the graph file
+  // Path: the file or folder must exist (checked from the contract alone, so
+  // `validate` needs no code of the node type); an empty value is not checked.
+  bool existing_path = false;
+  // Int: the bounds of the options field's C++ type when narrower than 64 bits.
+  std::optional<std::pair<std::int64_t, std::int64_t>> int_limits;
   std::string doc;
   bool required() const { return !default_value.has_value(); }
-  // Empty when `value` satisfies type, range and choices, else why not.
+  // Empty when `value` satisfies type, range, choices and the field's type, else why not.
   std::string check(const ParamValue& value) const;
 };
 
