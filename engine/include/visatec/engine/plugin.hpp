@@ -8,7 +8,7 @@
 #include "visatec/engine/registry.hpp"
 
 // Bumped whenever Node, NodeSpec, Value or Registry change layout.
-#define VISATEC_PLUGIN_ABI_VERSION 1
+#define VISATEC_PLUGIN_ABI_VERSION 2
 #define VISATEC_PLUGIN_ENTRY_NAME "visatec_plugin_entry"
 
 #define VISATEC_PLUGIN(registry_name)                                                        \

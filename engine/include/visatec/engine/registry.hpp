@@ -2,11 +2,15 @@
 // Registry: every node type and value type a run can use. Built-in areas add
 // theirs through explicit calls (no static initialisers a linker could drop);
 // plugins add theirs through their entry point when loaded. This is the seed's
-// Dynamic Module Service: modules found by the contract they publish.
+// Dynamic Module Service: modules found by the contract they publish. A module
+// with a manifest (module_manifest.hpp) publishes it without being loaded: its
+// node types are known from the manifest, and the module is loaded when one of
+// them is first needed (a node is made, or options checked by code).
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <typeinfo>
@@ -65,17 +69,50 @@ class Registry {
   std::vector<const TypeInfo*> types() const;
   std::vector<std::string> node_type_names() const;
 
-  // Loads a plugin shared library and runs its entry point. Loading the same
-  // file twice is a no-op. Throws RegistryError naming the file and the cause.
+  // A plugin: through its manifest when one lies beside it (X.so -> X.json,
+  // see add_manifest), else the shared library is loaded and its entry point
+  // run at once. Loading the same file twice is a no-op. Throws RegistryError
+  // naming the file and the cause.
   void load_plugin(const std::filesystem::path& library);
+  // Loads the shared library and runs its entry point now, manifest or not.
+  void load_library(const std::filesystem::path& library);
+  // The libraries loaded so far (plugins and modules), in load order.
   const std::vector<std::filesystem::path>& plugins() const { return plugin_paths_; }
 
+  // Reads a module manifest: its node types and value types are registered at
+  // once, with factories and literal parsers that load the module on first
+  // use. Reading the same manifest twice is a no-op. Throws RegistryError
+  // naming the file when it is malformed, its module is missing or a type is
+  // offered twice; nothing of it is registered then.
+  void add_manifest(const std::filesystem::path& manifest);
+  // Every manifest (*.json) in `directory`, in name order.
+  void add_module_directory(const std::filesystem::path& directory);
+  // Loads the module a node type was read from (no-op when its code is loaded
+  // or it has no module). Throws RegistryError.
+  void load_module_of(std::string_view node_type);
+  // The library a node type comes from (a module or plugin); empty when it
+  // was registered in-process.
+  std::filesystem::path module_of(std::string_view node_type) const;
+  // Called with each library after it loaded (tests count them).
+  void on_library_loaded(std::function<void(const std::filesystem::path&)> hook) { library_loaded_ = std::move(hook); }
+
  private:
+  struct Module;
+  Module* find_module(const std::filesystem::path& library) const;
+  void load_module(Module& module);
+  void check_spec(const NodeSpec& spec) const;
+
   std::map<std::string, NodeSpec, std::less<>> nodes_;
   std::map<std::string, TypeInfo, std::less<>> types_;
   std::string loading_library_ = "built-in";  // who add_type_info() is called by
   std::vector<std::filesystem::path> plugin_paths_;
-  std::vector<std::shared_ptr<void>> plugin_handles_;
+  std::vector<std::shared_ptr<void>> plugin_handles_;  // declared first of the code's owners: closed last
+  std::vector<std::unique_ptr<Module>> modules_;
+  std::map<std::string, Module*, std::less<>> node_modules_;  // node type -> the library offering it
+  std::map<std::string, Module*, std::less<>> type_modules_;  // value type -> the manifest offering it
+  Module* loading_module_ = nullptr;                          // whose entry point runs now
+  std::recursive_mutex load_mutex_;                           // a plugin may load another
+  std::function<void(const std::filesystem::path&)> library_loaded_;
 };
 
 // The closest candidate to `name` by edit distance, or "" when none is close.
