@@ -15,3 +15,14 @@ visatec_library(visatec_builtin_nodes SOURCES builtin_nodes.cpp
 target_include_directories(visatec_builtin_nodes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(FILES include/visatec/nodes/builtin_nodes.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/visatec/nodes)
+
+# The same areas as loadable modules with manifests, for the `visatec` program
+# (engine/README.md, "Modules and manifests").
+include(VisatecModule)
+visatec_add_module(image LIBRARY visatec_nodes_image)
+visatec_add_module(features LIBRARY visatec_features REGISTER register_feature_nodes)
+visatec_add_module(camera LIBRARY visatec_nodes_camera)
+visatec_add_module(calib LIBRARY visatec_nodes_calib)
+visatec_add_module(robot LIBRARY visatec_nodes_robot)
+visatec_add_module(pose LIBRARY visatec_pose)
+visatec_add_module(servo LIBRARY visatec_servo)
