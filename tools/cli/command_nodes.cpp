@@ -3,54 +3,18 @@
 #include <iostream>
 #include <memory>
 
-#include <nlohmann/json.hpp>
-
 #include "commands.hpp"
 #include "registry_setup.hpp"
+#include "visatec/engine/module_manifest.hpp"
 
 namespace visatec::cli {
 
 namespace {
 
-nlohmann::json to_json(const ParamValue& v) {
-  return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
-}
-
-nlohmann::json spec_json(const NodeSpec& spec) {
-  using nlohmann::json;
-  auto ports = [](const std::vector<PortSpec>& list, bool inputs) {
-    json out = json::array();
-    for (const auto& p : list) {
-      json port = {{"name", p.name}, {"type", p.type}, {"doc", p.doc}};
-      if (inputs) port["optional"] = p.optional;
-      out.push_back(port);
-    }
-    return out;
-  };
-  json params = json::array();
-  for (const auto& p : spec.params()) {
-    json param = {{"name", p.name}, {"type", to_string(p.type)}, {"doc", p.doc},
-                  {"default", p.default_value ? to_json(*p.default_value) : json(nullptr)},
-                  {"required", p.required()}};
-    if (p.minimum) param["minimum"] = *p.minimum;
-    if (p.maximum) param["maximum"] = *p.maximum;
-    if (!p.choices.empty()) {
-      json choices = json::array();
-      for (const auto& c : p.choices) choices.push_back(to_json(c));
-      param["choices"] = choices;
-    }
-    if (p.length) param["length"] = *p.length;
-    if (p.path) param["path"] = true;
-    params.push_back(param);
-  }
-  return {{"type", spec.type()},       {"doc", spec.doc()},         {"kind", to_string(spec.kind())},
-          {"concurrent", spec.is_concurrent()}, {"inputs", ports(spec.inputs(), true)},
-          {"outputs", ports(spec.outputs(), false)}, {"params", params}};
-}
-
-void print_spec(const NodeSpec& spec) {
+void print_spec(const Registry& registry, const NodeSpec& spec) {
   std::cout << spec.type() << "  (" << to_string(spec.kind()) << (spec.is_concurrent() ? ", concurrent" : ", serial")
             << ")\n  " << spec.doc() << "\n";
+  if (const auto module = registry.module_of(spec.type()); !module.empty()) std::cout << "  module: " << module.string() << "\n";
   auto ports = [](const char* title, const std::vector<PortSpec>& list) {
     std::cout << "\n  " << title << ":\n";
     if (list.empty()) std::cout << "    (none)\n";
@@ -88,7 +52,8 @@ void add_nodes_command(CLI::App& app, CommandResult& result) {
   CLI::App* nodes = app.add_subcommand("nodes", "list node types, or describe one, with ports and parameters");
   nodes->add_option("type", *type, "a node type, e.g. image.GaussianBlur");
   nodes->add_flag("--json", *json_output,
-                  "print a JSON array of {type, doc, inputs:[{name,type,doc}], outputs, params:[{name,type,default,doc}]}");
+                  "print a JSON array of {type, doc, kind, concurrent, options_checks, inputs:[{name,type,doc,optional}], "
+                  "outputs, params:[{name,type,default,required,doc,...}], module}, as the modules' manifests hold them");
   nodes->add_option("--plugin", *plugins, "load a plugin library first (repeatable)")->take_all();
   nodes->callback([&result, type, json_output, plugins] {
     Registry registry;
@@ -111,13 +76,11 @@ void add_nodes_command(CLI::App& app, CommandResult& result) {
       specs = registry.nodes();
     }
     if (*json_output) {
-      nlohmann::json out = nlohmann::json::array();
-      for (const auto* s : specs) out.push_back(spec_json(*s));
-      std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+      std::cout << node_types_json(registry, specs) << "\n";
       return;
     }
     if (!type->empty()) {
-      print_spec(*specs.front());
+      print_spec(registry, *specs.front());
       return;
     }
     for (const auto* s : specs) {
