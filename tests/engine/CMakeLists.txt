@@ -1,5 +1,5 @@
 visatec_add_plugin(visatec_test_nodes plugin/test_nodes_plugin.cpp)
-visatec_add_plugin(visatec_review_failing_plugin plugin/review_failing_plugin.cpp)
+visatec_add_plugin(visatec_review_failing_plugin NO_MANIFEST plugin/review_failing_plugin.cpp)
 
 file(GLOB VISATEC_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 visatec_test(visatec_engine_tests SOURCES ${VISATEC_ENGINE_TEST_SOURCES}
@@ -8,7 +8,8 @@ visatec_test(visatec_engine_tests SOURCES ${VISATEC_ENGINE_TEST_SOURCES}
 add_dependencies(visatec_engine_tests visatec visatec_test_nodes visatec_review_failing_plugin)
 target_compile_definitions(visatec_engine_tests PRIVATE
   VISATEC_TEST_PLUGIN="$<TARGET_FILE:visatec_test_nodes>" VISATEC_CLI="$<TARGET_FILE:visatec>"
-  VISATEC_REVIEW_FAILING_PLUGIN="$<TARGET_FILE:visatec_review_failing_plugin>")
+  VISATEC_REVIEW_FAILING_PLUGIN="$<TARGET_FILE:visatec_review_failing_plugin>"
+  VISATEC_MODULE_DIR="${PROJECT_BINARY_DIR}/lib/visatec/modules")
 
 # The out-of-tree plugin: install visatec to a scratch prefix, build the sample
 # plugin against it with find_package(visatec), and run it in a graph.

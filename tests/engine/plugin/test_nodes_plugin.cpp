@@ -1,11 +1,16 @@
 // Nodes for engine tests, loaded as a plugin (so the CLI tests also exercise
-// plugin loading): counters, arithmetic, delays, CPU work and failures.
+// plugin loading): counters, arithmetic, delays, CPU work and failures; robot
+// commands; options checked by declaration and by code (module manifests).
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 
 #include "visatec/engine/builtin_types.hpp"
+#include "visatec/engine/formats/robot_state.hpp"
 #include "visatec/engine/plugin.hpp"
 
 namespace {
@@ -100,6 +105,71 @@ class FailNode : public Node {
   std::int64_t at_ = 3;
 };
 
+class HoldNode : public Node {
+ public:
+  static constexpr Input<double> kValue{"value", "any number: one command a tick"};
+  static constexpr Output<RobotCommand> kCommand{"command", "hold"};
+  static NodeSpec spec() { return NodeSpec("test.Hold", "A robot command to hold, every tick.").ports(kValue, kCommand); }
+  void process(ProcessContext& c) override {
+    (void)kValue(c);
+    kCommand.send(c, RobotCommand::hold());
+  }
+};
+
+// A file that must exist, said in the contract: validate checks it without code.
+struct ReadTextOptions {
+  std::filesystem::path path;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("path", &ReadTextOptions::path, "a text file").existing_path().required();
+  }
+};
+
+class ReadTextNode : public Node {
+ public:
+  static constexpr Output<std::string> kText{"text", "the file's first line"};
+  static NodeSpec spec() {
+    return NodeSpec("test.ReadText", "The first line of a file, every tick.").ports(kText).options<ReadTextOptions>();
+  }
+  void open(const OpenContext& c) override {
+    std::ifstream in(c.options<ReadTextOptions>().path);
+    if (!in) throw std::runtime_error("cannot open " + c.options<ReadTextOptions>().path.string());
+    std::getline(in, line_);
+  }
+  void process(ProcessContext& c) override { kText.send(c, line_); }
+
+ private:
+  std::string line_;
+};
+
+// A rule between two parameters: code that only the plugin can run.
+struct CheckedOptions {
+  int low = 0;
+  int high = 1;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("low", &CheckedOptions::low, "the lower bound");
+    s.field("high", &CheckedOptions::high, "the upper bound");
+    s.rule("high", [](const CheckedOptions& o) { return o.high > o.low ? "" : "must be above low"; });
+  }
+};
+
+class CheckedNode : public Node {
+ public:
+  static constexpr Input<double> kValue{"value", "a number"};
+  static constexpr Output<double> kClamped{"value", "the number clamped to [low, high]"};
+  static NodeSpec spec() {
+    return NodeSpec("test.Clamp", "Clamps a number to [low, high].").ports(kValue, kClamped).options<CheckedOptions>();
+  }
+  void open(const OpenContext& c) override { options_ = c.options<CheckedOptions>(); }
+  void process(ProcessContext& c) override {
+    kClamped.send(c, std::clamp(kValue(c), double(options_.low), double(options_.high)));
+  }
+
+ private:
+  CheckedOptions options_;
+};
+
 }  // namespace
 
 VISATEC_PLUGIN(registry) {
@@ -107,4 +177,7 @@ VISATEC_PLUGIN(registry) {
   registry.add<AddNode>();
   registry.add<SpinNode>();
   registry.add<FailNode>();
+  registry.add<HoldNode>();
+  registry.add<ReadTextNode>();
+  registry.add<CheckedNode>();
 }
