@@ -1,9 +1,12 @@
-# visatec_engine: value types, node contracts, the registry and plugins, the YAML
-# graph loader, the oneTBB scheduler and tracing.
+# visatec_formats (value formats, OpenCV core and Eigen only), then
+# visatec_engine: node contracts, the registry and plugins, the YAML graph
+# loader, the oneTBB scheduler and tracing.
+add_subdirectory(formats)
+
 file(GLOB_RECURSE VISATEC_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 visatec_library(visatec_engine
   SOURCES ${VISATEC_ENGINE_SOURCES}
-  PUBLIC_DEPS opencv_core Eigen3::Eigen yaml-cpp
+  PUBLIC_DEPS visatec_formats opencv_core Eigen3::Eigen yaml-cpp
   PRIVATE_DEPS TBB::tbb spdlog::spdlog nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
 add_library(visatec::engine ALIAS visatec_engine)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
