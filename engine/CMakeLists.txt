@@ -1,7 +1,9 @@
-# visatec_formats (value formats, OpenCV core and Eigen only), then
-# visatec_engine: node contracts, the registry and plugins, the YAML graph
-# loader, the oneTBB scheduler and tracing.
+# The layers below every area: visatec_formats (value formats, OpenCV core and
+# Eigen only) and visatec_support (running programs), then visatec_engine:
+# node contracts, the registry and plugins, the YAML graph loader, the oneTBB
+# scheduler and tracing.
 add_subdirectory(formats)
+add_subdirectory(support)
 
 file(GLOB_RECURSE VISATEC_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 visatec_library(visatec_engine

@@ -11,7 +11,7 @@
 #include <opencv2/imgproc.hpp>
 #include <spdlog/spdlog.h>
 
-#include "visatec/sim/process.hpp"
+#include "visatec/engine/process.hpp"
 #include "visatec/sim/scene_coordinates.hpp"
 #include "visatec/sim/sim_error.hpp"
 #include "visatec/sim/temporary_directory.hpp"
@@ -26,7 +26,10 @@ std::string number(double value) {
 }
 
 std::string vector_sdl(const Eigen::Vector3d& v) {
-  return "<" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + ">";
+  // Appended, not "<" + string: GCC 12 reports a false -Wrestrict on that.
+  std::string sdl = "<";
+  sdl += number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + ">";
+  return sdl;
 }
 
 // POV-Ray strings treat backslash as an escape and end at a quote.
@@ -216,11 +219,22 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
   }
   spdlog::debug("sim: {} views of {} in {}", wMc.size(), scene_file.string(), dir.string());
 
-  const auto log = dir / "povray.log";
-  const auto result = run_process(argv, dir, {"HOME=" + dir.string()}, log, options.timeout);
-  if (result.exit_status != 0)
+  ProcessResult result;
+  try {
+    // HOME: the povray.conf written above.
+    result = run_process({.argv = argv,
+                          .working_directory = dir,
+                          .environment = {{"HOME", dir.string()}},
+                          .timeout = options.timeout,
+                          .merge_stderr = true,
+                          .check_exit_status = false});
+  } catch (const ProcessError& e) {
+    throw SimError(e.what());
+  }
+  if (options.keep_temporary_files) write_text(dir / "povray.log", result.output);
+  if (result.exit_code != 0)
     throw SimError("povray (" + options.povray.string() + ") failed on " + scene_file.string() + " with exit status " +
-                   std::to_string(result.exit_status) + ":\n" + file_tail(log));
+                   std::to_string(result.exit_code) + ":\n" + output_tail(result.output));
 
   std::vector<std::filesystem::path> frames;
   for (const auto& entry : std::filesystem::directory_iterator(dir / "frames"))
@@ -229,7 +243,7 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
   std::sort(frames.begin(), frames.end());
   if (frames.size() != wMc.size())
     throw SimError("povray (" + options.povray.string() + ") wrote " + std::to_string(frames.size()) + " images for " +
-                   std::to_string(wMc.size()) + " views of " + scene_file.string() + ":\n" + file_tail(log));
+                   std::to_string(wMc.size()) + " views of " + scene_file.string() + ":\n" + output_tail(result.output));
   std::vector<cv::Mat> images;
   for (const auto& frame : frames) {
     cv::Mat image = cv::imread(frame.string(), cv::IMREAD_COLOR);

@@ -1,5 +1,5 @@
 # End-to-end runs of the shipped pipelines through the `visatec` program.
 file(GLOB PIPELINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-visatec_test(visatec_pipeline_tests SOURCES ${PIPELINE_TEST_SOURCES} LIBS visatec_engine)
+visatec_test(visatec_pipeline_tests SOURCES ${PIPELINE_TEST_SOURCES} LIBS visatec_engine visatec_support)
 add_dependencies(visatec_pipeline_tests visatec)
 target_compile_definitions(visatec_pipeline_tests PRIVATE VISATEC_CLI="$<TARGET_FILE:visatec>")

@@ -2,13 +2,14 @@
 // failing povray, deterministic output, batch equals single views, lights.
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <filesystem>
 #include <fstream>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "sim_test_support.hpp"
-#include "visatec/sim/process.hpp"
 #include "visatec/sim/render.hpp"
 #include "visatec/sim/sim_error.hpp"
 #include "visatec/sim/temporary_directory.hpp"
@@ -74,13 +75,19 @@ TEST_CASE("a scene error reports povray's own message", "[sim][errors]") {
                     Catch::Contains("Background must be 1, 2, 3 or 4"));
 }
 
-TEST_CASE("an unresponsive program is killed after the timeout", "[sim][errors]") {
+TEST_CASE("an unresponsive povray is killed after the timeout", "[sim][errors]") {
   sim::TemporaryDirectory folder;
+  // A shell that waits for a child of its own: the kill must reach both.
+  const auto hang = folder.path() / "hanging-povray";
+  std::ofstream(hang) << "#!/bin/sh\nsleep 30\necho never\n";
+  std::filesystem::permissions(hang, std::filesystem::perms::owner_all);
+  auto options = fast_options();
+  options.povray = hang;
+  options.timeout = std::chrono::seconds(1);
   const auto start = std::chrono::steady_clock::now();
-  CHECK_THROWS_WITH(sim::run_process({"sleep", "30"}, folder.path(), {}, folder.path() / "log.txt",
-                                     std::chrono::milliseconds(200)),
-                    Catch::Contains("did not finish") && Catch::Contains("killed"));
-  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(10));
+  CHECK_THROWS_WITH(sim::render(scene_path("workplace.pov"), kSmall, overview(), options),
+                    Catch::Contains("did not finish within 1 s") && Catch::Contains("killed"));
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(3));
 }
 
 TEST_CASE("renders are deterministic and a batch renders the same views as single runs", "[sim]") {

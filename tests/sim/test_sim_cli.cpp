@@ -6,7 +6,7 @@
 
 #include "sim_test_support.hpp"
 #include "visatec/engine/formats/camera_model.hpp"
-#include "visatec/sim/process.hpp"
+#include "visatec/engine/process.hpp"
 #include "visatec/sim/temporary_directory.hpp"
 
 using namespace visatec;
@@ -14,10 +14,18 @@ using visatec::sim::testing::scene_path;
 
 namespace {
 
-int visatec_cli(const std::vector<std::string>& args, const std::filesystem::path& folder) {
+// The exit code; the program's output goes to `output` when given.
+int visatec_cli(const std::vector<std::string>& args, const std::filesystem::path& folder,
+                std::string* output = nullptr) {
   std::vector<std::string> argv = {(std::filesystem::path(VISATEC_BINARY_DIR) / "bin" / "visatec").string()};
   argv.insert(argv.end(), args.begin(), args.end());
-  return sim::run_process(argv, folder, {}, folder / "cli.log", std::chrono::seconds(120)).exit_status;
+  auto result = run_process({.argv = argv,
+                             .working_directory = folder,
+                             .timeout = std::chrono::seconds(120),
+                             .merge_stderr = true,
+                             .check_exit_status = false});
+  if (output) *output = std::move(result.output);
+  return result.exit_code;
 }
 
 }  // namespace
@@ -40,8 +48,9 @@ TEST_CASE("visatec sim render writes one view and reports errors by exit status"
   CHECK(visatec_cli({"sim", "render", "--scene", scene, "--pose", pose, "--width", "32", "--height", "24", "--povray",
                      "false", "-o", out},
                     folder.path()) == 1);
-  REQUIRE(visatec_cli({"sim", "render", "--help"}, folder.path()) == 0);
-  CHECK_THAT(sim::file_tail(folder.path() / "cli.log", 100000), Catch::Contains("CAMERA in the WORLD (wMc)"));
+  std::string help;
+  REQUIRE(visatec_cli({"sim", "render", "--help"}, folder.path(), &help) == 0);
+  CHECK_THAT(help, Catch::Contains("CAMERA in the WORLD (wMc)"));
 }
 
 TEST_CASE("pipelines/calibrate_camera.yaml calibrates OpenCV's sample boards through `visatec run`", "[calib][cli]") {

@@ -1,0 +1,1 @@
+visatec_test(visatec_process_tests SOURCES test_process.cpp LIBS visatec_support)
