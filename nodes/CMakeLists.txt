@@ -1,5 +1,6 @@
 # Node libraries. Each keeps its algorithms usable without the engine and adds a
 # register_<area>_nodes(Registry&) function; visatec_builtin_nodes calls them all.
+add_subdirectory(plot)
 add_subdirectory(image)
 add_subdirectory(features)
 add_subdirectory(camera)

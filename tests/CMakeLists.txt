@@ -15,6 +15,7 @@ function(visatec_test name)
 endfunction()
 
 add_subdirectory(process)
+add_subdirectory(plot)
 add_subdirectory(engine)
 add_subdirectory(features)
 add_subdirectory(sim)

@@ -1,14 +1,12 @@
 // Review regressions around the engine core: plugin loading that fails
 // half-way, traces with free-text graph names, the HTML viewer's template,
-// gnuplot scripts, and the CLI's dot output and option bounds.
+// and the CLI's dot output and option bounds.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "support/process_helpers.hpp"
-#include "visatec/engine/plot.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/trace.hpp"
 
@@ -16,12 +14,6 @@ namespace fs = std::filesystem;
 using namespace visatec;
 
 namespace {
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
@@ -73,28 +65,6 @@ TEST_CASE("the HTML viewer substitutes its template once") {
   CHECK(count(page, "<title>visatec trace: @DATA@ &amp; @TITLE@</title>") == 1);
   CHECK(count(page, "\"cat\":\"@TITLE@\"") == 1);  // the data keep their text too
   CHECK(count(page, "\"events\":[") == 1);          // the payload is in the page once
-}
-
-TEST_CASE("plot titles cannot run commands, and the data keep full precision") {
-  const auto dir = fs::temp_directory_path() / "visatec_review_plot";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const auto marker = dir / "ran";
-  PlotOptions options;
-  options.title = "it's `touch " + marker.string() + "`";
-  options.x_label = "x \"quoted\" \\ back\nslash";
-  std::vector<PlotSeries> series{{"series `touch " + marker.string() + "`", {1234567.891, 1234567.892}, {0.1, 0.2}}};
-  try {
-    write_line_plot(dir / "plot.svg", series, options);
-    CHECK(fs::exists(dir / "plot.svg"));
-  } catch (const std::exception& e) {
-    WARN("gnuplot unavailable: " << e.what());
-  }
-  CHECK_FALSE(fs::exists(marker));  // gnuplot expands `...` inside double quotes
-  const std::string data = slurp(dir / "plot.svg.dat");
-  CHECK(data.find("1234567.891") != std::string::npos);
-  CHECK(data.find("1234567.892") != std::string::npos);
-  fs::remove_all(dir);
 }
 
 TEST_CASE("visatec graph quotes graph names in dot, and run bounds --threads") {

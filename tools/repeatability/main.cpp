@@ -19,6 +19,7 @@
 
 #include "repeatability_detectors.hpp"
 #include "repeatability_report.hpp"
+#include "visatec/plot/plot.hpp"
 #include "visatec/features/point_feature_input.hpp"
 #include "visatec/features/repeatability.hpp"
 
@@ -118,19 +119,14 @@ int main(int argc, char** argv) {
     std::cout << summary;
     std::ofstream(out_dir / "summary.txt") << summary;
     spdlog::info("wrote {}", (out_dir / "repeatability.csv").string());
-    if (!tools::gnuplot_available()) {
+    if (!plot::gnuplot_available()) {
       spdlog::warn("gnuplot is not installed: no PNG plots. The CSV and the gnuplot scripts (*.gp) are in {}; install "
                    "gnuplot (Debian: gnuplot-nox) and run `gnuplot <image>.gp` there.",
                    out_dir.string());
       return 0;
     }
     for (const auto& script : scripts) {
-      const std::string command =
-          "cd '" + out_dir.string() + "' && gnuplot '" + script.filename().string() + "'";
-      if (std::system(command.c_str()) != 0) {
-        spdlog::error("gnuplot failed on {}", script.string());
-        return 1;
-      }
+      plot::run_gnuplot(script.filename(), out_dir);  // the scripts name their data relative to out_dir
       spdlog::info("wrote {}", (out_dir / (script.stem().string() + "_repeatability.png")).string());
     }
   } catch (const std::exception& e) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -98,8 +97,6 @@ std::vector<fs::path> write_repeatability_plots(const fs::path& directory,
   }
   return scripts;
 }
-
-bool gnuplot_available() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
 
 std::string repeatability_summary(const std::vector<features::RepeatabilityRow>& rows) {
   // (image, transformation, epsilon, detector) -> (sum, count), in first-seen detector order.

@@ -21,9 +21,6 @@ std::vector<std::filesystem::path> write_repeatability_plots(const std::filesyst
                                                              const std::vector<std::string>& detectors,
                                                              const std::vector<double>& epsilons);
 
-// True when `gnuplot` runs on this machine.
-bool gnuplot_available();
-
 // Mean repeatability (percent) per image, transformation, detector and epsilon, as a text table.
 std::string repeatability_summary(const std::vector<features::RepeatabilityRow>& rows);
 

@@ -1,20 +1,16 @@
-#include "visatec/engine/plot.hpp"
+#include "visatec/plot/plot.hpp"
 
-#include <spawn.h>
-#include <fcntl.h>
-#include <cerrno>
-#include <sys/wait.h>
-
+#include <chrono>
 #include <fstream>
 #include <stdexcept>
 
-extern char** environ;
+#include "visatec/engine/process.hpp"
 
-namespace visatec {
+namespace visatec::plot {
 
 namespace {
 // A gnuplot single-quoted string: no backslash escapes and, unlike double
-// quotes, no `command` substitution (a title with backquotes ran a shell).
+// quotes, no `command` substitution (a title with backquotes would run a shell).
 std::string quoted(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
@@ -23,10 +19,37 @@ std::string quoted(const std::string& s) {
   }
   return out + "'";
 }
+
+// A plot takes well under a second; a gnuplot that hangs must not hang its caller.
+constexpr std::chrono::seconds kGnuplotTimeout{60};
 }  // namespace
 
-void write_line_plot(const std::filesystem::path& file, const std::vector<PlotSeries>& series,
-                     const PlotOptions& options) {
+void run_gnuplot(const std::filesystem::path& script, const std::filesystem::path& working_directory) {
+  ProcessOptions gnuplot;
+  gnuplot.argv = {"gnuplot", script.string()};
+  gnuplot.working_directory = working_directory;
+  gnuplot.timeout = kGnuplotTimeout;
+  try {
+    run_process(gnuplot);
+  } catch (const ProcessError& e) {
+    throw std::runtime_error("gnuplot failed on " + script.string() + " (Debian package gnuplot-nox): " + e.what());
+  }
+}
+
+bool gnuplot_available() {
+  ProcessOptions version;
+  version.argv = {"gnuplot", "--version"};
+  version.timeout = kGnuplotTimeout;
+  try {
+    run_process(version);
+    return true;
+  } catch (const ProcessError&) {
+    return false;
+  }
+}
+
+void write_line_plot(const std::filesystem::path& file, const std::vector<Series>& series,
+                     const LinePlotOptions& options) {
   const std::string data_file = file.string() + ".dat";
   {
     std::ofstream data(data_file);
@@ -57,27 +80,12 @@ void write_line_plot(const std::filesystem::path& file, const std::vector<PlotSe
     gp << "\n";
     if (!gp) throw std::runtime_error(script_file + ": cannot write the gnuplot script");
   }
-  // gnuplot by argv, never through a shell.
-  pid_t pid = 0;
-  std::string program = "gnuplot";
-  char* argv[] = {program.data(), const_cast<char*>(script_file.c_str()), nullptr};
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  const int spawned = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0)
-    throw std::runtime_error("cannot run gnuplot to draw " + file.string() +
-                             " (install the Debian package gnuplot-nox); the data are in " + data_file);
-  int status = 0;
-  // A signal (Ctrl-C, with the CLI's handler) interrupts waitpid: wait again,
-  // or a still-running gnuplot would count as a success.
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error("lost track of gnuplot drawing " + file.string());
+  try {
+    run_gnuplot(script_file);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot draw " + file.string() + ": " + e.what() + "; the data are in " + data_file);
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("gnuplot failed to draw " + file.string() + " (script " + script_file + ")");
   std::filesystem::remove(script_file);
 }
 
-}  // namespace visatec
+}  // namespace visatec::plot
