@@ -1,3 +1,4 @@
+add_subdirectory(trace_html)
 add_subdirectory(cli)
 add_subdirectory(repeatability)
 if(VISATEC_BUILD_BENCHMARKS)

@@ -3,7 +3,7 @@ visatec_add_plugin(visatec_review_failing_plugin plugin/review_failing_plugin.cp
 
 file(GLOB VISATEC_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 visatec_test(visatec_engine_tests SOURCES ${VISATEC_ENGINE_TEST_SOURCES}
-  LIBS visatec_engine visatec_support visatec_nodes_image visatec_builtin_nodes TBB::tbb
+  LIBS visatec_engine visatec_support visatec_trace_html visatec_nodes_image visatec_builtin_nodes TBB::tbb
        nlohmann_json::nlohmann_json opencv_imgcodecs)
 add_dependencies(visatec_engine_tests visatec visatec_test_nodes visatec_review_failing_plugin)
 target_compile_definitions(visatec_engine_tests PRIVATE

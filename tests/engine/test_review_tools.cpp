@@ -9,9 +9,11 @@
 #include "support/process_helpers.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/trace.hpp"
+#include "visatec/tools/trace_html.hpp"
 
 namespace fs = std::filesystem;
 using namespace visatec;
+using visatec::tools::render_trace_html;
 
 namespace {
 std::size_t count(const std::string& text, const std::string& what) {

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "visatec/engine/trace.hpp"
+#include "visatec/tools/trace_html.hpp"
 
 namespace visatec::cli {
 
@@ -34,7 +35,7 @@ void add_trace_commands(CLI::App& app, CommandResult& result) {
   html->callback([&result, html_file, html_out] {
     try {
       Trace t = read_trace(*html_file);
-      std::string page = render_trace_html(t, summarize_trace(t));
+      std::string page = tools::render_trace_html(t, summarize_trace(t));
       std::ofstream out(*html_out, std::ios::binary | std::ios::trunc);
       if (!out) throw std::runtime_error(*html_out + ": cannot write");
       out << page;

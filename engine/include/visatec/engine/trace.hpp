@@ -59,8 +59,4 @@ struct TraceSummary {
 TraceSummary summarize_trace(const Trace& trace);
 std::string format_summary(const TraceSummary& summary);
 
-// One self-contained HTML page: per-thread timeline (zoom, pan, hover) and the
-// per-node table. No network access needed.
-std::string render_trace_html(const Trace& trace, const TraceSummary& summary);
-
 }  // namespace visatec

@@ -3,9 +3,9 @@
 // network access, no external script: the file can be mailed or archived.
 #include <nlohmann/json.hpp>
 
-#include "visatec/engine/trace.hpp"
+#include "visatec/tools/trace_html.hpp"
 
-namespace visatec {
+namespace visatec::tools {
 
 namespace {
 
@@ -193,4 +193,4 @@ std::string render_trace_html(const Trace& trace, const TraceSummary& summary) {
   return page;
 }
 
-}  // namespace visatec
+}  // namespace visatec::tools
