@@ -14,6 +14,7 @@ function(visatec_test name)
   catch_discover_tests(${name} PROPERTIES TIMEOUT 300)
 endfunction()
 
+add_subdirectory(headers)
 add_subdirectory(process)
 add_subdirectory(plot)
 add_subdirectory(engine)
