@@ -1,6 +1,8 @@
 # cmake --install: headers, libraries, the CLI and a CMake package, so that out
 # of tree `find_package(visatec)` + `visatec_add_plugin(NAME SOURCES...)` works.
 include(CMakePackageConfigHelpers)
+# Every visatec_library() target: visatec_formats, visatec_support,
+# visatec_engine, visatec_plot, the area libraries.
 get_property(_visatec_libraries GLOBAL PROPERTY VISATEC_INSTALLED_LIBRARIES)
 install(TARGETS ${_visatec_libraries} EXPORT visatecTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

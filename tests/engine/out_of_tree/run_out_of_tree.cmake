@@ -1,6 +1,7 @@
 # Installs visatec into a scratch prefix, builds nodes/sample_plugin against it
 # with find_package(visatec), and runs the plugin in a graph with the
-# installed CLI. Any failing step fails the test.
+# installed CLI; builds a program that links visatec::visatec_formats only.
+# Any failing step fails the test.
 set(work ${BINARY_DIR}/out_of_tree)
 file(REMOVE_RECURSE ${work})
 function(step)
@@ -24,4 +25,12 @@ step(${work}/prefix/bin/visatec run ${SOURCE_DIR}/tests/engine/out_of_tree/sampl
 if(NOT EXISTS ${work}/images/inverted_0.png)
   message(FATAL_ERROR "the graph with the out-of-tree plugin wrote no image")
 endif()
-message(STATUS "out-of-tree plugin built, loaded and run")
+# An algorithm library's use: visatec::visatec_formats alone.
+step(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/engine/out_of_tree/formats_only -B ${work}/formats_only -G ${GENERATOR}
+     -DCMAKE_PREFIX_PATH=${work}/prefix -DCMAKE_BUILD_TYPE=Release)
+step(${CMAKE_COMMAND} --build ${work}/formats_only)
+step(${work}/formats_only/formats_only)
+if(NOT step_output MATCHES "^\\[0.1, 0.2, 0.5, 0, 0, 0\\] 319.5 239.5")
+  message(FATAL_ERROR "the formats-only program printed:\n${step_output}")
+endif()
+message(STATUS "out-of-tree plugin built, loaded and run; formats-only program built and run")
