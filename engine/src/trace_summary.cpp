@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <utility>
 
 #include "visatec/engine/trace.hpp"
 
@@ -61,6 +62,7 @@ TraceSummary summarize_trace(const Trace& trace) {
   // on long chains. A node already on the path (a malformed trace with a
   // cycle) counts as 0, which cuts the cycle.
   struct Frame {
+    explicit Frame(std::string id) : node(std::move(id)) {}
     std::string node;
     std::size_t next = 0;
     double tail = 0;
