@@ -1,4 +1,5 @@
 add_subdirectory(manifest)
+add_subdirectory(trace_html)
 add_subdirectory(cli)
 add_subdirectory(repeatability)
 if(VISATEC_BUILD_BENCHMARKS)

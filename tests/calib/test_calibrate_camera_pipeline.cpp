@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "visatec/engine/formats/camera_model.hpp"
-#include "visatec/sim/process.hpp"
+#include "support/process_helpers.hpp"
 #include "visatec/sim/temporary_directory.hpp"
 
 using namespace visatec;
@@ -12,7 +12,11 @@ namespace {
 int visatec_cli(const std::vector<std::string>& args, const std::filesystem::path& folder) {
   std::vector<std::string> argv = {(std::filesystem::path(VISATEC_BINARY_DIR) / "bin" / "visatec").string()};
   argv.insert(argv.end(), args.begin(), args.end());
-  return sim::run_process(argv, folder, {}, folder / "cli.log", std::chrono::seconds(120)).exit_status;
+  const auto result = visatec::run_process({.argv = argv, .working_directory = folder,
+                                            .timeout = std::chrono::seconds(120), .merge_stderr = true,
+                                            .check_exit_status = false});
+  INFO(result.output);
+  return result.exit_code;
 }
 
 }  // namespace

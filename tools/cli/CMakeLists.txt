@@ -6,7 +6,7 @@
 # the program loads no OpenCV imgcodecs/videoio nor their dependency trees.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(visatec ${CLI_SOURCES})
-target_link_libraries(visatec PRIVATE visatec_engine visatec_robot
+target_link_libraries(visatec PRIVATE visatec_engine visatec_robot visatec_trace_html
   CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json TBB::tbb ${CMAKE_DL_LIBS})
 target_compile_definitions(visatec PRIVATE VISATEC_VERSION="${PROJECT_VERSION}"
   VISATEC_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")

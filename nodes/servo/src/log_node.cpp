@@ -10,7 +10,7 @@
 
 #include "servo_nodes.hpp"
 #include "visatec/engine/node.hpp"
-#include "visatec/engine/plot.hpp"
+#include "visatec/plot/plot.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/servo/search_and_center.hpp"
 
@@ -89,13 +89,13 @@ class LogNode : public Node {
     // gnuplot refuses an empty data set: a run that never saw the object has nothing to draw.
     if (plot_path_.empty() || errors_.x.empty()) return;
     errors_.title = "image error";
-    PlotOptions options;
+    plot::LinePlotOptions options;
     options.title = "Centring: image error against iteration";
     options.x_label = "iteration";
     options.y_label = "distance to the principal point (px)";
     options.log_y = true;
     try {
-      write_line_plot(plot_path_, {errors_}, options);
+      plot::write_line_plot(plot_path_, {errors_}, options);
       spdlog::info("servo plot: {}", plot_path_.string());
     } catch (const std::exception& e) {
       spdlog::warn("{}", e.what());
@@ -105,7 +105,7 @@ class LogNode : public Node {
  private:
   std::filesystem::path csv_path_, plot_path_;
   std::ofstream csv_;
-  PlotSeries errors_;
+  plot::Series errors_;
   servo::ServoStatus last_;
   std::int64_t rows_ = 0;
 };
