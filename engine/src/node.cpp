@@ -28,18 +28,6 @@ void ProcessContext::output_value(std::size_t index, Value value) {
   outputs_[index] = std::move(value);
 }
 
-// MIGRATION ONLY: lookups by name.
-const Value& ProcessContext::input_value(std::string_view name) const {
-  const int i = spec_->input_index(name);
-  if (i < 0) throw std::logic_error("node type '" + spec_->type() + "' has no input '" + std::string(name) + "'");
-  return inputs_[i];
-}
-void ProcessContext::output_value(std::string_view name, Value value) {
-  const int i = spec_->output_index(name);
-  if (i < 0) throw std::logic_error("node type '" + spec_->type() + "' has no output '" + std::string(name) + "'");
-  output_value(std::size_t(i), std::move(value));
-}
-
 namespace detail {
 
 const Value& input_value(const ProcessContext& context, const void* key) {

@@ -32,60 +32,8 @@ NodeSpec& NodeSpec::set_options(const std::vector<ParamSpec>& params, std::share
   return *this;
 }
 
-NodeSpec& NodeSpec::add_param(std::string name, ParamType type, std::optional<ParamValue> def, std::string doc) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = type;
-  p.default_value = std::move(def);
-  p.doc = std::move(doc);
-  params_.push_back(std::move(p));
-  return *this;
-}
-
-NodeSpec& NodeSpec::param(std::string name, bool v, std::string doc) {
-  return add_param(std::move(name), ParamType::Bool, ParamValue(v), std::move(doc));
-}
-NodeSpec& NodeSpec::param(std::string name, int v, std::string doc) {
-  return add_param(std::move(name), ParamType::Int, ParamValue(std::int64_t(v)), std::move(doc));
-}
-NodeSpec& NodeSpec::param(std::string name, std::int64_t v, std::string doc) {
-  return add_param(std::move(name), ParamType::Int, ParamValue(v), std::move(doc));
-}
-NodeSpec& NodeSpec::param(std::string name, double v, std::string doc) {
-  return add_param(std::move(name), ParamType::Float, ParamValue(v), std::move(doc));
-}
-NodeSpec& NodeSpec::param(std::string name, const char* v, std::string doc) {
-  return add_param(std::move(name), ParamType::String, ParamValue(std::string(v)), std::move(doc));
-}
-NodeSpec& NodeSpec::param(std::string name, std::string v, std::string doc) {
-  return add_param(std::move(name), ParamType::String, ParamValue(std::move(v)), std::move(doc));
-}
-NodeSpec& NodeSpec::param(std::string name, std::vector<double> v, std::string doc) {
-  return add_param(std::move(name), ParamType::FloatList, ParamValue(std::move(v)), std::move(doc));
-}
-NodeSpec& NodeSpec::required_param(std::string name, ParamType type, std::string doc) {
-  return add_param(std::move(name), type, std::nullopt, std::move(doc));
-}
-
 NodeSpec& NodeSpec::param_spec(ParamSpec spec) {
   params_.push_back(std::move(spec));
-  return *this;
-}
-
-NodeSpec& NodeSpec::range(double lo, double hi) {
-  if (params_.empty()) throw std::logic_error("NodeSpec::range() before any param()");
-  params_.back().minimum = lo;
-  params_.back().maximum = hi;
-  return *this;
-}
-NodeSpec& NodeSpec::minimum(double lo) {
-  if (params_.empty()) throw std::logic_error("NodeSpec::minimum() before any param()");
-  params_.back().minimum = lo;
-  return *this;
-}
-NodeSpec& NodeSpec::choices(std::vector<std::string> allowed) {
-  if (params_.empty()) throw std::logic_error("NodeSpec::choices() before any param()");
-  params_.back().choices.assign(allowed.begin(), allowed.end());
   return *this;
 }
 

@@ -65,19 +65,6 @@ class ProcessContext {
   const Value& input_value(std::size_t index) const { return inputs_[index]; }
   void output_value(std::size_t index, Value value);
 
-  // MIGRATION ONLY (removed once every node uses typed ports): lookups by name.
-  bool has(std::string_view input) const { return !input_value(input).empty(); }
-  const Value& input_value(std::string_view name) const;
-  template <class T>
-  const T& input(std::string_view name) const {
-    return input_value(name).get<T>();
-  }
-  void output_value(std::string_view name, Value value);
-  template <class T>
-  void output(std::string_view name, T value) {
-    output_value(name, Value::make<T>(std::move(value)));
-  }
-
   // A source calls this when it has nothing more to give: the run ends after
   // the ticks already in flight.
   void end_of_stream() { end_of_stream_ = true; }

@@ -37,21 +37,8 @@ class NodeSpec {
   NodeSpec() = default;
   NodeSpec(std::string type, std::string doc) : type_(std::move(type)), doc_(std::move(doc)) {}
 
-  template <class T>
-  NodeSpec& input(std::string name, std::string doc) {
-    return add_input(std::move(name), TypeName<T>::value, std::move(doc), false);
-  }
-  template <class T>
-  NodeSpec& optional_input(std::string name, std::string doc) {
-    return add_input(std::move(name), TypeName<T>::value, std::move(doc), true);
-  }
-  NodeSpec& any_input(std::string name, std::string doc) {
-    return add_input(std::move(name), kAnyType, std::move(doc), false);
-  }
-  template <class T>
-  NodeSpec& output(std::string name, std::string doc) {
-    return add_output(std::move(name), TypeName<T>::value, std::move(doc));
-  }
+  // Ports by name and type name, for contracts built at run time (a manifest,
+  // a binding to another language); typed nodes use ports().
   NodeSpec& add_input(std::string name, std::string type, std::string doc, bool optional, const void* key = nullptr);
   NodeSpec& add_output(std::string name, std::string type, std::string doc, const void* key = nullptr);
 
@@ -83,21 +70,8 @@ class NodeSpec {
     return set_options(schema.params(), schema.binding());
   }
 
-  // Parameters; the type follows the default. range() and choices() refine the
-  // parameter declared last.
-  NodeSpec& param(std::string name, bool default_value, std::string doc);
-  NodeSpec& param(std::string name, int default_value, std::string doc);
-  NodeSpec& param(std::string name, std::int64_t default_value, std::string doc);
-  NodeSpec& param(std::string name, double default_value, std::string doc);
-  NodeSpec& param(std::string name, const char* default_value, std::string doc);
-  NodeSpec& param(std::string name, std::string default_value, std::string doc);
-  NodeSpec& param(std::string name, std::vector<double> default_value, std::string doc);
-  NodeSpec& required_param(std::string name, ParamType type, std::string doc);
   // A parameter declared in full (a contract read from a module's manifest).
   NodeSpec& param_spec(ParamSpec spec);
-  NodeSpec& range(double minimum, double maximum);
-  NodeSpec& minimum(double minimum);
-  NodeSpec& choices(std::vector<std::string> allowed);
 
   // process() is safe to call from several threads at once for different ticks.
   NodeSpec& concurrent(bool yes = true) {
@@ -164,7 +138,6 @@ class NodeSpec {
   int output_index(std::string_view name) const;  // -1 when absent
 
  private:
-  NodeSpec& add_param(std::string name, ParamType type, std::optional<ParamValue> def, std::string doc);
   NodeSpec& set_options(const std::vector<ParamSpec>& params, std::shared_ptr<const OptionsBinding> binding);
   template <class T>
   void add_port(const Input<T>& p) {
