@@ -2,9 +2,13 @@
 
 namespace visatec {
 
+std::string to_string(const SourceLocation& where) {
+  if (!where.has_position()) return where.file;
+  return where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+}
+
 std::string format_diagnostic(const Diagnostic& d) {
-  std::string out = d.where.file + ":" + std::to_string(d.where.line) + ":" + std::to_string(d.where.column) +
-                    ": error: " + d.message;
+  std::string out = to_string(d.where) + ": error: " + d.message;
   for (const auto& note : d.notes) out += "\n  note: " + note;
   return out;
 }

@@ -9,9 +9,15 @@ namespace visatec {
 
 struct SourceLocation {
   std::string file;
-  int line = 1;    // 1-based
+  int line = 1;    // 1-based; 0 for a place that is no file position
   int column = 1;  // 1-based
+  // A place named in words, for graphs built in code: "<builder>:node 'blur'".
+  static SourceLocation unknown(std::string label) { return SourceLocation{std::move(label), 0, 0}; }
+  bool has_position() const { return line > 0; }
 };
+
+// "FILE:LINE:COL", or the label of a place without a position.
+std::string to_string(const SourceLocation& where);
 
 struct Diagnostic {
   SourceLocation where;
@@ -19,7 +25,8 @@ struct Diagnostic {
   std::vector<std::string> notes;  // printed on their own lines after the error
 };
 
-// "FILE:LINE:COL: error: MESSAGE" followed by "  note: ..." lines.
+// "FILE:LINE:COL: error: MESSAGE" (or "LABEL: error: MESSAGE") followed by
+// "  note: ..." lines.
 std::string format_diagnostic(const Diagnostic& diagnostic);
 std::string format_diagnostics(const std::vector<Diagnostic>& diagnostics);
 
