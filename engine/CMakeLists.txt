@@ -1,9 +1,10 @@
-# visatec_engine: value types, node contracts, the registry and plugins, the YAML
-# graph loader, the oneTBB scheduler and tracing.
+# visatec_engine: value types, node contracts, the registry and plugins, the
+# graph builder and its YAML front end, the oneTBB scheduler and tracing.
+# yaml-cpp is private: no public header names it, so plugins need none of it.
 file(GLOB_RECURSE VISATEC_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 visatec_library(visatec_engine
   SOURCES ${VISATEC_ENGINE_SOURCES}
-  PUBLIC_DEPS opencv_core Eigen3::Eigen yaml-cpp
-  PRIVATE_DEPS TBB::tbb spdlog::spdlog nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
+  PUBLIC_DEPS opencv_core Eigen3::Eigen
+  PRIVATE_DEPS yaml-cpp TBB::tbb spdlog::spdlog nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
 add_library(visatec::engine ALIAS visatec_engine)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

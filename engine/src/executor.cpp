@@ -141,10 +141,8 @@ class GraphRun {
 
  private:
   void build_nodes() {
-    std::map<std::string, int> index;
-    nodes_.reserve(graph_.nodes.size());
-    for (const auto& def : graph_.nodes) {
-      index[def.id] = int(nodes_.size());
+    nodes_.reserve(graph_.nodes().size());
+    for (const auto& def : graph_.nodes()) {
       auto n = std::make_unique<RuntimeNode>();
       n->definition = &def;
       n->spec = def.spec;
@@ -159,12 +157,11 @@ class GraphRun {
     }
     std::vector<int> ordinary_inputs(nodes_.size(), 0), ordinary_consumers(nodes_.size(), 0);
     std::vector<int> producer_of_single(nodes_.size(), -1);
-    for (const auto& e : graph_.edges) {
-      const int from = index.at(e.from_node), to = index.at(e.to_node);
+    // Ports are indices already: the graph resolved every name when it was built.
+    for (const auto& e : graph_.edges()) {
+      const int from = e.from.node, to = e.to.node, out = e.from.port, in = e.to.port;
       RuntimeNode& producer = *nodes_[from];
       RuntimeNode& consumer = *nodes_[to];
-      const int out = producer.spec->output_index(e.from_port);
-      const int in = consumer.spec->input_index(e.to_port);
       producer.consumers[out].push_back(Consumer{to, in, e.feedback});
       consumer.connected[in] = true;
       consumer.expected_arrivals += 1;
@@ -388,9 +385,10 @@ class GraphRun {
     std::vector<std::pair<std::string, std::string>> names;
     for (const auto& n : nodes_) names.emplace_back(n->definition->id, n->spec->type());
     Trace trace = recorder_->collect(start, names);
-    trace.graph_name = graph_.name;
+    trace.graph_name = graph_.name();
     for (const auto& n : nodes_) trace.nodes.push_back(n->definition->id);
-    for (const auto& e : graph_.edges) trace.edges.push_back({e.from_node, e.to_node, e.feedback});
+    for (const auto& e : graph_.edges())
+      trace.edges.push_back({graph_.node(e.from.node).id, graph_.node(e.to.node).id, e.feedback});
     trace.wall_us = report_.wall_seconds * 1e6;
     write_trace(trace, options_.trace_file);
   }
@@ -424,9 +422,10 @@ class GraphRun {
 }  // namespace
 
 RunOptions merge_run_settings(const GraphDefinition& graph, RunOptions options) {
-  if (options.threads <= 0 && graph.run.threads) options.threads = *graph.run.threads;
-  if (options.max_in_flight <= 0 && graph.run.max_in_flight) options.max_in_flight = *graph.run.max_in_flight;
-  if (options.max_ticks < 0 && graph.run.max_ticks) options.max_ticks = *graph.run.max_ticks;
+  const GraphRunSettings& run = graph.run();
+  if (options.threads <= 0 && run.threads) options.threads = *run.threads;
+  if (options.max_in_flight <= 0 && run.max_in_flight) options.max_in_flight = *run.max_in_flight;
+  if (options.max_ticks < 0 && run.max_ticks) options.max_ticks = *run.max_ticks;
   return options;
 }
 

@@ -17,36 +17,33 @@ namespace visatec {
 
 namespace {
 
-std::array<double, 6> six_numbers(const YAML::Node& node) {
-  auto v = node.as<std::vector<double>>();
-  if (v.size() != 6) throw YAML::Exception(node.Mark(), "a pose needs 6 numbers [x, y, z, rx, ry, rz]");
+std::array<double, 6> six_numbers(const Literal& literal) {
+  if (literal.as_list().size() != 6) throw LiteralError("a pose needs 6 numbers [x, y, z, rx, ry, rz]");
+  const auto v = literal.as_doubles();
   return {v[0], v[1], v[2], v[3], v[4], v[5]};
 }
 
 // Robot command literals for feedback seeds: hold, or {move_to: [...]} / {move_by: [...]}.
-Value command_from_yaml(const YAML::Node& node) {
-  if (node.IsScalar() && node.as<std::string>() == "hold") return Value::make(RobotCommand::hold());
-  if (node.IsMap() && node["move_to"])
-    return Value::make(RobotCommand::move_to(Pose::from_array(six_numbers(node["move_to"]))));
-  if (node.IsMap() && node["move_by"])
-    return Value::make(RobotCommand::move_by(Pose::from_array(six_numbers(node["move_by"]))));
-  throw YAML::Exception(node.Mark(), "a robot command is 'hold', {move_to: [6 numbers]} or {move_by: [6 numbers]}");
+Value command_from_literal(const Literal& literal) {
+  if (literal.is_scalar() && literal.as_string() == "hold") return Value::make(RobotCommand::hold());
+  if (const Literal* to = literal.find("move_to")) return Value::make(RobotCommand::move_to(Pose::from_array(six_numbers(*to))));
+  if (const Literal* by = literal.find("move_by")) return Value::make(RobotCommand::move_by(Pose::from_array(six_numbers(*by))));
+  throw LiteralError("a robot command is 'hold', {move_to: [6 numbers]} or {move_by: [6 numbers]}");
 }
 
 }  // namespace
 
 Registry::Registry() {
   add_type<cv::Mat>("an image (cv::Mat, any depth and channel count), shared without copies");
-  add_type<bool>("a boolean", [](const YAML::Node& n) { return Value::make(n.as<bool>()); });
-  add_type<std::int64_t>("a 64-bit integer", [](const YAML::Node& n) { return Value::make(n.as<std::int64_t>()); });
-  add_type<double>("a double", [](const YAML::Node& n) { return Value::make(n.as<double>()); });
-  add_type<std::string>("a string", [](const YAML::Node& n) { return Value::make(n.as<std::string>()); });
-  add_type<std::vector<double>>("a list of doubles",
-                                [](const YAML::Node& n) { return Value::make(n.as<std::vector<double>>()); });
+  add_type<bool>("a boolean", [](const Literal& l) { return Value::make(l.as_bool()); });
+  add_type<std::int64_t>("a 64-bit integer", [](const Literal& l) { return Value::make(l.as_int()); });
+  add_type<double>("a double", [](const Literal& l) { return Value::make(l.as_double()); });
+  add_type<std::string>("a string", [](const Literal& l) { return Value::make(l.as_string()); });
+  add_type<std::vector<double>>("a list of doubles", [](const Literal& l) { return Value::make(l.as_doubles()); });
   add_type<Pose>("a rigid transform [x, y, z, rx, ry, rz] (metres, rotation vector)",
-                 [](const YAML::Node& n) { return Value::make(Pose::from_array(six_numbers(n))); });
+                 [](const Literal& l) { return Value::make(Pose::from_array(six_numbers(l))); });
   add_type<RobotState>("the robot's tool pose wMt and motion status");
-  add_type<RobotCommand>("a robot motion: hold, move_to wMt or move_by tMt'", command_from_yaml);
+  add_type<RobotCommand>("a robot motion: hold, move_to wMt or move_by tMt'", command_from_literal);
   add_type<CameraModel>("pin-hole intrinsics, distortion and camera pose wMc");
   add_type<Keypoints>("image keypoints with a response and named attributes");
 }
@@ -57,23 +54,30 @@ Registry::~Registry() {
   types_.clear();
 }
 
-void Registry::add_spec(NodeSpec spec) {
-  if (spec.type().empty()) throw RegistryError("a node type needs a name");
-  if (!spec.make()) throw RegistryError("node type '" + spec.type() + "' has no factory");
-  if (nodes_.count(spec.type())) throw RegistryError("node type '" + spec.type() + "' is registered twice");
-  auto check_unique = [&](const std::vector<PortSpec>& ports, const char* what) {
+std::string contract_problem(const NodeSpec& spec) {
+  if (spec.type().empty()) return "a node type needs a name";
+  if (!spec.make()) return "node type '" + spec.type() + "' has no factory";
+  auto duplicate = [&](const std::vector<PortSpec>& ports, const char* what) -> std::string {
     for (std::size_t i = 0; i < ports.size(); ++i)
       for (std::size_t j = i + 1; j < ports.size(); ++j)
         if (ports[i].name == ports[j].name)
-          throw RegistryError("node type '" + spec.type() + "' declares " + what + " '" + ports[i].name + "' twice");
+          return "node type '" + spec.type() + "' declares " + what + " '" + ports[i].name + "' twice";
+    return {};
   };
-  check_unique(spec.inputs(), "input");
-  check_unique(spec.outputs(), "output");
+  if (std::string why = duplicate(spec.inputs(), "input"); !why.empty()) return why;
+  if (std::string why = duplicate(spec.outputs(), "output"); !why.empty()) return why;
   for (const auto& p : spec.params())
     if (p.default_value) {
       std::string why = p.check(*p.default_value);
-      if (!why.empty()) throw RegistryError("node type '" + spec.type() + "': default of " + why);
+      if (!why.empty()) return "node type '" + spec.type() + "': default of " + why;
     }
+  return {};
+}
+
+void Registry::add_spec(NodeSpec spec) {
+  if (!spec.type().empty() && spec.make() && nodes_.count(spec.type()))
+    throw RegistryError("node type '" + spec.type() + "' is registered twice");
+  if (std::string why = contract_problem(spec); !why.empty()) throw RegistryError(why);
   std::string name = spec.type();
   nodes_.emplace(std::move(name), std::move(spec));
 }

@@ -363,7 +363,7 @@ TEST_CASE_METHOD(ReviewFixture, "every tick reaches every node of every graph sh
           INFO("concurrent node " << node);
           CHECK(sorted_ticks(node) == range(kTicks));
         }
-        CHECK(g_review.closed == int(g.nodes.size()));
+        CHECK(g_review.closed == int(g.nodes().size()));
       }
   }
 }
@@ -445,7 +445,7 @@ TEST_CASE_METHOD(ReviewFixture, "a failure with ticks in flight, several termina
     CHECK(report.error == "node 'acc' (review.ConcurrentSum) failed at tick 4: review failure");
     CHECK(report.ticks == 5);
     CHECK(ticks("a") == range(4));
-    CHECK(g_review.closed == int(g.nodes.size()));
+    CHECK(g_review.closed == int(g.nodes().size()));
   }
 }
 

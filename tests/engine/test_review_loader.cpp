@@ -80,14 +80,14 @@ TEST_CASE("whole numbers are decimal: a leading zero is not octal") {
   // yaml-cpp's own conversion read 010 as 8 and threw on 08.
   auto l = load("run: {max_ticks: 010, threads: 08}\nnodes:\n  read: {type: image.Read, params: {path: x.png}}\n");
   REQUIRE(l.result.ok());
-  CHECK(*l.result.graph->run.max_ticks == 10);
-  CHECK(*l.result.graph->run.threads == 8);
+  CHECK(*l.result.graph->run().max_ticks == 10);
+  CHECK(*l.result.graph->run().threads == 8);
   auto p = load("params: {n: 010, f: +2.5, e: 1E3, inf: .inf}\nnodes:\n  read: {type: image.Read, params: {path: x.png}}\n");
   REQUIRE(p.result.ok());
-  CHECK(std::get<std::int64_t>(p.result.graph->params.at("n")) == 10);
-  CHECK(std::get<double>(p.result.graph->params.at("f")) == Approx(2.5));
-  CHECK(std::get<double>(p.result.graph->params.at("e")) == Approx(1000));
-  CHECK(std::isinf(std::get<double>(p.result.graph->params.at("inf"))));
+  CHECK(std::get<std::int64_t>(p.result.graph->params().at("n")) == 10);
+  CHECK(std::get<double>(p.result.graph->params().at("f")) == Approx(2.5));
+  CHECK(std::get<double>(p.result.graph->params().at("e")) == Approx(1000));
+  CHECK(std::isinf(std::get<double>(p.result.graph->params().at("inf"))));
 }
 
 TEST_CASE("a substituted value that is not YAML is a type mismatch, not a crash") {
@@ -180,7 +180,7 @@ TEST_CASE("bools read the same in graph parameters and node parameters") {
   // !!str keeps a number as text, as quotes do.
   auto s = load("params: {n: !!str 5}\nnodes:\n  read: {type: image.Read, params: {path: x.png}}\n");
   REQUIRE(s.result.ok());
-  CHECK(std::get<std::string>(s.result.graph->params.at("n")) == "5");
+  CHECK(std::get<std::string>(s.result.graph->params().at("n")) == "5");
 }
 
 TEST_CASE("a node reading its own output needs a feedback edge; with one it is accepted") {
@@ -226,10 +226,10 @@ TEST_CASE("a long-form edge shared through a YAML alias keeps its feedback flag 
   INFO(format_diagnostics(r.diagnostics));
   REQUIRE(r.ok());
   int feedback_edges = 0;
-  for (const auto& e : r.graph->edges)
+  for (const auto& e : r.graph->edges())
     if (e.feedback) {
       ++feedback_edges;
-      CHECK(e.from_node == "b");
+      CHECK(r.graph->node(e.from.node).id == "b");
       CHECK(e.seed.get<double>() == 0.0);
     }
   CHECK(feedback_edges == 2);
@@ -246,7 +246,7 @@ TEST_CASE("a chain of 20000 nodes loads, is checked for cycles and runs") {
     yaml += "  n" + std::to_string(i) + ": {type: test.Add, inputs: {value: n" + std::to_string(i - 1) + ".value}}\n";
   LoadResult ok = load_graph_text(yaml, "chain.yaml", registry);
   REQUIRE(ok.ok());
-  CHECK(ok.graph->edges.size() == std::size_t(kNodes - 1));
+  CHECK(ok.graph->edges().size() == std::size_t(kNodes - 1));
   RunOptions options;
   options.threads = 2;
   RunReport report = run_graph(*ok.graph, options);

@@ -106,7 +106,7 @@ void add_graph_commands(CLI::App& app, CommandResult& result) {
       result.exit_code = 1;
       return;
     }
-    spdlog::info("{}: {} ticks in {:.3f} s{}", graph->name.empty() ? run_args->file : graph->name, report.ticks,
+    spdlog::info("{}: {} ticks in {:.3f} s{}", graph->name().empty() ? run_args->file : graph->name(), report.ticks,
                  report.wall_seconds, report.interrupted ? " (interrupted)" : "");
     if (!trace_file->empty()) spdlog::info("trace written to {}", *trace_file);
     result.exit_code = report.interrupted ? 130 : 0;
@@ -123,7 +123,7 @@ void add_graph_commands(CLI::App& app, CommandResult& result) {
       result.exit_code = 2;
       return;
     }
-    std::cout << validate_args->file << ": ok (" << graph->nodes.size() << " nodes, " << graph->edges.size()
+    std::cout << validate_args->file << ": ok (" << graph->nodes().size() << " nodes, " << graph->edges().size()
               << " edges)\n";
   });
 
@@ -141,20 +141,22 @@ void add_graph_commands(CLI::App& app, CommandResult& result) {
       return;
     }
     if (*format == "dot") {
-      std::cout << "digraph " << dot_id(graph->name.empty() ? "graph" : graph->name) << " {\n  rankdir=LR;\n"
+      std::cout << "digraph " << dot_id(graph->name().empty() ? "graph" : graph->name()) << " {\n  rankdir=LR;\n"
                 << "  node [shape=record, fontname=\"Helvetica\"];\n";
-      for (const auto& n : graph->nodes)
-        std::cout << "  " << dot_id(n.id) << " [label=\"" << n.id << "\\n" << n.spec->type() << "\"];\n";
-      for (const auto& e : graph->edges)
-        std::cout << "  " << dot_id(e.from_node) << " -> " << dot_id(e.to_node) << " [label=\"" << e.from_port
-                  << " → " << e.to_port << "\"" << (e.feedback ? ", style=dashed, constraint=false" : "") << "];\n";
+      for (const auto& n : graph->nodes())
+        std::cout << "  " << dot_id(n.id) << " [label=\"" << n.id << "\\n" << n.type() << "\"];\n";
+      for (const auto& e : graph->edges())
+        std::cout << "  " << dot_id(graph->node(e.from.node).id) << " -> " << dot_id(graph->node(e.to.node).id)
+                  << " [label=\"" << graph->output(e.from).name << " → " << graph->input(e.to).name << "\""
+                  << (e.feedback ? ", style=dashed, constraint=false" : "") << "];\n";
       std::cout << "}\n";
     } else {
       std::cout << "flowchart LR\n";
-      for (const auto& n : graph->nodes) std::cout << "  " << n.id << "[\"" << n.id << "<br/>" << n.spec->type() << "\"]\n";
-      for (const auto& e : graph->edges)
-        std::cout << "  " << e.from_node << (e.feedback ? " -. " : " -- ") << "\"" << e.from_port << " → "
-                  << e.to_port << "\"" << (e.feedback ? " .-> " : " --> ") << e.to_node << "\n";
+      for (const auto& n : graph->nodes()) std::cout << "  " << n.id << "[\"" << n.id << "<br/>" << n.type() << "\"]\n";
+      for (const auto& e : graph->edges())
+        std::cout << "  " << graph->node(e.from.node).id << (e.feedback ? " -. " : " -- ") << "\""
+                  << graph->output(e.from).name << " → " << graph->input(e.to).name << "\""
+                  << (e.feedback ? " .-> " : " --> ") << graph->node(e.to.node).id << "\n";
     }
   });
 }

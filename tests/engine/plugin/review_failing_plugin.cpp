@@ -22,8 +22,8 @@ class FirstNode : public visatec::Node {
 VISATEC_VALUE_TYPE(review_failing::Token, "review_failing_token");
 
 VISATEC_PLUGIN(registry) {
-  registry.add_type<review_failing::Token>("a token", [](const YAML::Node& n) {
-    return visatec::Value::make(review_failing::Token{n.as<std::string>()});
+  registry.add_type<review_failing::Token>("a token", [](const visatec::Literal& l) {
+    return visatec::Value::make(review_failing::Token{l.as_string()});
   });
   registry.add<review_failing::FirstNode>();
   registry.add<review_failing::FirstNode>();  // throws RegistryError: registered twice

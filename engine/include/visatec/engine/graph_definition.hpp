@@ -1,12 +1,17 @@
 #pragma once
-// GraphDefinition: a graph file after loading and checking. Every node has a
-// registered spec and fully resolved, checked parameters; every edge joins an
-// existing output to an existing input of a matching type. The executor runs it.
+// GraphDefinition: a checked graph, as GraphBuilder::build() (and the YAML
+// loader through it) returns it, immutable. Nodes are held by index, in the
+// order they were added; every edge joins an output port to an input port by
+// node and port index, resolved once, so that the executor never looks a name
+// up. Ids, types, parameters and source locations stay for tools and messages.
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "visatec/engine/diagnostics.hpp"
@@ -16,11 +21,21 @@
 
 namespace visatec {
 
+namespace detail {
+class BuildRun;
+}
+
+// A port of a node in a graph: node index, and the port's index among the
+// node's inputs or outputs (NodeSpec::inputs() / outputs()).
+struct PortRef {
+  int node = -1;
+  int port = -1;
+  friend bool operator==(const PortRef&, const PortRef&) = default;
+};
+
 struct EdgeDefinition {
-  std::string from_node;
-  std::string from_port;
-  std::string to_node;
-  std::string to_port;
+  PortRef from;  // an output
+  PortRef to;    // an input
   // A feedback edge carries the value of tick t to tick t + 1; `seed` is what
   // the consumer sees at tick 0.
   bool feedback = false;
@@ -30,12 +45,18 @@ struct EdgeDefinition {
 
 struct NodeDefinition {
   std::string id;
-  const NodeSpec* spec = nullptr;
-  Params params;
+  const NodeSpec* spec = nullptr;  // never null in a built graph
+  Params params;                   // every declared parameter, defaults filled in
   SourceLocation where;
   // Where each parameter was written (its value, or the --set on the command
   // line); parameters left at their defaults are absent.
   std::map<std::string, SourceLocation, std::less<>> param_where;
+  // Per input port: the index of the edge into it, or -1 when unconnected.
+  std::vector<int> input_edges;
+  // Per output port: the indices of the edges out of it.
+  std::vector<std::vector<int>> output_edges;
+
+  const std::string& type() const { return spec->type(); }
 };
 
 // Run settings a graph may carry in its `run:` section; the command line wins.
@@ -45,18 +66,44 @@ struct GraphRunSettings {
   std::optional<int> max_in_flight;
 };
 
-struct GraphDefinition {
-  std::string name;
-  std::string description;
-  std::filesystem::path file;  // the YAML file (empty when built in code)
-  std::map<std::string, ParamValue> params;  // graph parameters after --set
-  std::vector<std::filesystem::path> plugins;
-  std::vector<NodeDefinition> nodes;  // in file order
-  std::vector<EdgeDefinition> edges;
-  GraphRunSettings run;
+class GraphDefinition {
+ public:
+  const std::string& name() const { return name_; }
+  const std::string& description() const { return description_; }
+  const std::filesystem::path& file() const { return file_; }  // empty when built in code
+  // The folder relative parameter paths were resolved against.
+  const std::filesystem::path& directory() const { return directory_; }
+  const std::map<std::string, ParamValue>& params() const { return params_; }  // graph parameters after --set
+  const std::vector<std::filesystem::path>& plugins() const { return plugins_; }
+  const GraphRunSettings& run() const { return run_; }
 
-  const NodeDefinition* find_node(const std::string& id) const;
-  std::filesystem::path directory() const { return file.empty() ? std::filesystem::path() : file.parent_path(); }
+  const std::vector<NodeDefinition>& nodes() const { return nodes_; }  // in the order they were added
+  const std::vector<EdgeDefinition>& edges() const { return edges_; }
+  const NodeDefinition& node(int index) const { return nodes_[std::size_t(index)]; }
+  const NodeDefinition* find_node(std::string_view id) const;
+  int node_index(std::string_view id) const;  // -1 when absent
+
+  const PortSpec& output(PortRef port) const { return node(port.node).spec->outputs()[std::size_t(port.port)]; }
+  const PortSpec& input(PortRef port) const { return node(port.node).spec->inputs()[std::size_t(port.port)]; }
+  // "node.port", for messages and tools.
+  std::string output_name(PortRef port) const;
+  std::string input_name(PortRef port) const;
+
+ private:
+  friend class GraphBuilder;
+  friend class detail::BuildRun;
+  std::string name_;
+  std::string description_;
+  std::filesystem::path file_;
+  std::filesystem::path directory_;
+  std::map<std::string, ParamValue> params_;
+  std::vector<std::filesystem::path> plugins_;
+  GraphRunSettings run_;
+  std::vector<NodeDefinition> nodes_;
+  std::vector<EdgeDefinition> edges_;
+  std::unordered_map<std::string, int> index_;  // node id -> index
+  // Contracts given to the builder directly rather than through the registry.
+  std::vector<std::shared_ptr<const NodeSpec>> own_specs_;
 };
 
 }  // namespace visatec

@@ -1,13 +1,15 @@
 #pragma once
 // Loading a graph file: parse the YAML, load its plugins, resolve ${params}
-// and --set overrides, check every node, parameter and edge against the
-// registered contracts, and report all problems at once.
+// and --set overrides, and hand every node, parameter and edge with its
+// FILE:LINE:COL to a GraphBuilder, which checks them against the registered
+// contracts; all problems are reported at once.
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "visatec/engine/diagnostics.hpp"
+#include "visatec/engine/graph_builder.hpp"
 #include "visatec/engine/graph_definition.hpp"
 #include "visatec/engine/registry.hpp"
 
@@ -21,11 +23,8 @@ struct LoadOptions {
   std::vector<std::filesystem::path> plugins;
 };
 
-struct LoadResult {
-  std::optional<GraphDefinition> graph;  // set when there are no diagnostics
-  std::vector<Diagnostic> diagnostics;
-  bool ok() const { return graph.has_value(); }
-};
+// The graph when there are no diagnostics.
+using LoadResult = BuildResult;
 
 // Loads plugins into `registry` (the graph's `plugins:` and options.plugins).
 LoadResult load_graph_file(const std::filesystem::path& file, Registry& registry, const LoadOptions& options = {});

@@ -12,8 +12,7 @@
 #include <typeinfo>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
-
+#include "visatec/engine/literal.hpp"
 #include "visatec/engine/node.hpp"
 #include "visatec/engine/node_spec.hpp"
 #include "visatec/engine/value.hpp"
@@ -23,8 +22,10 @@ namespace visatec {
 struct TypeInfo {
   std::string name;
   std::string doc;
-  // Parses a YAML literal (a feedback seed, say); empty when the type has none.
-  std::function<Value(const YAML::Node&)> from_yaml;
+  // Reads the type's literal form (a feedback seed, say), throwing
+  // LiteralError (or any std::exception) with why not; empty when the type has
+  // no literal form.
+  std::function<Value(const Literal&)> from_literal;
   // The C++ type behind the name (typeid's mangled name, equal across
   // libraries) and who registered it: "built-in" or a plugin's file.
   std::string cpp_type;
@@ -52,8 +53,8 @@ class Registry {
   void add_spec(NodeSpec spec);  // throws RegistryError on a duplicate or invalid contract
 
   template <class T>
-  void add_type(std::string doc, std::function<Value(const YAML::Node&)> from_yaml = {}) {
-    add_type_info(TypeInfo{TypeName<T>::value, std::move(doc), std::move(from_yaml), typeid(T).name(), {}});
+  void add_type(std::string doc, std::function<Value(const Literal&)> from_literal = {}) {
+    add_type_info(TypeInfo{TypeName<T>::value, std::move(doc), std::move(from_literal), typeid(T).name(), {}});
   }
   // A second registration of a name for the same C++ type keeps the first; for
   // another C++ type it throws RegistryError naming both libraries.
@@ -77,6 +78,10 @@ class Registry {
   std::vector<std::filesystem::path> plugin_paths_;
   std::vector<std::shared_ptr<void>> plugin_handles_;
 };
+
+// Why Registry::add_spec would refuse a contract (no name, no factory, a port
+// declared twice, an invalid default), or "" when it is fine.
+std::string contract_problem(const NodeSpec& spec);
 
 // The closest candidate to `name` by edit distance, or "" when none is close.
 std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates);
