@@ -57,7 +57,7 @@ std::vector<fs::path> broken_graphs() {
 
 }  // namespace
 
-TEST_CASE("the broken-graph corpus covers at least 25 error classes") { CHECK(broken_graphs().size() >= 25); }
+TEST_CASE("the broken-graph corpus covers at least 60 error classes") { CHECK(broken_graphs().size() >= 60); }
 
 TEST_CASE("every broken graph exits 2 with its FILE:LINE:COL diagnostic") {
   for (const auto& file : broken_graphs()) {

@@ -1,7 +1,10 @@
 // Nodes for engine tests, loaded as a plugin (so the CLI tests also exercise
-// plugin loading): counters, arithmetic, delays, CPU work and failures.
+// plugin loading): counters, arithmetic, delays, CPU work and failures, and a
+// node type whose options have a rule and a static check.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <stdexcept>
 #include <thread>
 
@@ -100,9 +103,46 @@ class FailNode : public Node {
   std::int64_t at_ = 3;
 };
 
+// Options with a cross-parameter rule and a static check, so that the broken
+// graph corpus covers the node types' own option checks.
+struct ClampOptions {
+  double low = 0.0;
+  double high = 1.0;
+  std::filesystem::path limits_file;  // must exist when set
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("low", &ClampOptions::low, "the smallest value let through");
+    s.field("high", &ClampOptions::high, "the largest value let through");
+    s.field("limits_file", &ClampOptions::limits_file, "a file that must exist (empty: none)");
+    s.rule("high", [](const ClampOptions& o) {
+      return o.high >= o.low ? std::string() : std::string("must be at least 'low'");
+    });
+    s.check([](const ClampOptions& o, OptionsCheck& c) {
+      std::error_code ec;
+      if (!o.limits_file.empty() && !std::filesystem::exists(o.limits_file, ec))
+        c.error("limits_file", "file " + o.limits_file.string() + " does not exist");
+    });
+  }
+};
+
+class ClampNode : public Node {
+ public:
+  static constexpr Input<double> kValue{"value", "a number"};
+  static constexpr Output<double> kClamped{"value", "the number within [low, high]"};
+  static NodeSpec spec() {
+    return NodeSpec("test.Clamp", "Clamps values to [low, high].").ports(kValue, kClamped).options<ClampOptions>();
+  }
+  void open(const OpenContext& c) override { options_ = c.options<ClampOptions>(); }
+  void process(ProcessContext& c) override { kClamped.send(c, std::clamp(kValue(c), options_.low, options_.high)); }
+
+ private:
+  ClampOptions options_;
+};
+
 }  // namespace
 
 VISATEC_PLUGIN(registry) {
+  registry.add<ClampNode>();
   registry.add<CounterNode>();
   registry.add<AddNode>();
   registry.add<SpinNode>();

@@ -1,0 +1,3 @@
+# expect: 3:8: the graph has no nodes
+graph: empty
+nodes: {}
