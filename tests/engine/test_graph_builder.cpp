@@ -11,6 +11,7 @@
 #include "visatec/engine/executor.hpp"
 #include "visatec/engine/graph_builder.hpp"
 #include "visatec/engine/registry.hpp"
+#include "visatec/nodes/builtin_nodes.hpp"
 
 using namespace visatec;
 
@@ -436,4 +437,24 @@ TEST_CASE("builder: every problem at once, in the order of the calls") {
   CHECK(r.diagnostics[1].message == "a front end's own problem");
   CHECK(r.diagnostics[2].message.find("parameter 'mode'") != std::string::npos);
   CHECK(r.diagnostics[3].message.find("unknown node type 'gb.Colect'") != std::string::npos);
+}
+
+TEST_CASE("the engine README's example builds, and its misspelt type is reported as shown") {
+  Registry builtin;
+  register_builtin_nodes(builtin);
+  GraphBuilder b(builtin);
+  b.add_node("read", "image.Read").param("path", "frames/*.png");
+  b.add_node("blur", "image.GaussianBlur").param("sigma", 2.0);
+  b.add_node("sobel", "image.Sobel");
+  b.connect("read", "image", "blur", "image");
+  b.connect("blur", "image", "sobel", "image");
+  BuildResult r = b.build();
+  INFO(format_diagnostics(r.diagnostics));
+  REQUIRE(r.ok());
+  CHECK(r.graph->edges().size() == 2);
+  GraphBuilder typo(builtin);
+  typo.add_node("blur", "image.GausianBlur");
+  CHECK(only_error(typo).rfind("<builder>:node 'blur': error: node 'blur': unknown node type 'image.GausianBlur'; did "
+                               "you mean 'image.GaussianBlur'?",
+                               0) == 0);
 }
