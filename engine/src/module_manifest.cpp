@@ -280,7 +280,7 @@ std::string manifest_json(const Registry& registry, const std::filesystem::path&
     const TypeInfo* info = registry.find_type(name);
     if (!info) throw RegistryError("manifest of '" + module.string() + "': no value type '" + name + "'");
     types.push_back({{"name", info->name}, {"doc", info->doc}, {"cpp_type", info->cpp_type},
-                     {"literal", bool(info->from_yaml)}});
+                     {"literal", bool(info->from_literal)}});
   }
   json nodes = json::array();
   for (const auto& type : node_types) {

@@ -116,7 +116,7 @@ TEST_CASE("every node area builds as a module whose manifest equals its in-proce
     REQUIRE(m);
     CHECK(m->doc == t->doc);
     CHECK(m->cpp_type == t->cpp_type);
-    CHECK(bool(m->from_yaml) == bool(t->from_yaml));
+    CHECK(bool(m->from_literal) == bool(t->from_literal));
   }
   // Each node type names the module it comes from.
   CHECK(from_manifests.module_of("image.GaussianBlur") == fs::weakly_canonical(kModules / "image.so"));
@@ -261,7 +261,7 @@ TEST_CASE("validate checks declared paths from the manifest and loads a module o
                           dir)
               .ok());
     // An int field's C++ type bounds it, from the manifest too.
-    auto wide = load_graph_text(graph("  n: {type: test.Counter}\n  c: {type: test.Clamp, params: {low: 3000000000}, "
+    auto wide = load_graph_text(graph("  n: {type: test.Counter}\n  c: {type: test.ClampInt, params: {low: 3000000000}, "
                                       "inputs: {value: n.value}}\n"),
                                 "g.yaml", registry, {}, dir);
     REQUIRE(wide.diagnostics.size() == 1);
@@ -272,15 +272,15 @@ TEST_CASE("validate checks declared paths from the manifest and loads a module o
     Registry registry;
     LoadCounter counter(registry);
     registry.load_plugin(VISATEC_TEST_PLUGIN);
-    const NodeSpec* clamp = registry.find_node("test.Clamp");
+    const NodeSpec* clamp = registry.find_node("test.ClampInt");
     REQUIRE(clamp);
     CHECK(clamp->has_code_checks());
-    auto r = load_graph_text(graph("  n: {type: test.Counter}\n  c:\n    type: test.Clamp\n    params: {low: 5, high: 2}\n"
+    auto r = load_graph_text(graph("  n: {type: test.Counter}\n  c:\n    type: test.ClampInt\n    params: {low: 5, high: 2}\n"
                                    "    inputs: {value: n.value}\n"),
                              "g.yaml", registry, {}, dir);
     REQUIRE(r.diagnostics.size() == 1);
     CHECK(r.diagnostics[0].where.line == 6);
-    CHECK(r.diagnostics[0].message == "node 'c' (test.Clamp): parameter 'high': must be above low");
+    CHECK(r.diagnostics[0].message == "node 'c' (test.ClampInt): parameter 'high': must be above low");
     CHECK(counter.loaded.size() == 1);  // the rule is code in the plugin
     CHECK(clamp->options_binding());   // attached in place
   }
