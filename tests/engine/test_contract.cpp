@@ -30,6 +30,7 @@ struct ContractOptions {
   Shape shape = Shape::Disc;
   double low = 0;
   double high = 1;
+  int stop_at = -1;  // negative: never
 
   template <class Schema>
   static void describe(Schema& s) {
@@ -44,6 +45,7 @@ struct ContractOptions {
     s.field("shape", &ContractOptions::shape, "window shape", {{"square", Shape::Square}, {"disc", Shape::Disc}});
     s.field("low", &ContractOptions::low, "lower bound");
     s.field("high", &ContractOptions::high, "upper bound");
+    s.field("stop_at", &ContractOptions::stop_at, "tick to stop at; < 0: never");
     s.rule("high", [](const ContractOptions& o) {
       return o.high > o.low ? std::string() : "must be above 'low' (" + std::to_string(o.low) + ")";
     });
@@ -172,6 +174,7 @@ TEST_CASE("options: binding fills the struct, resolves paths and converts names 
   CHECK(o.offset == std::array<double, 3>{7, 8, 9});
   CHECK(o.ksize == 3);
   CHECK(o.label == "none");
+  CHECK(o.stop_at == -1);  // a negative int binds
 }
 
 TEST_CASE("options: rules and static checks name the parameter they refuse") {

@@ -41,7 +41,7 @@ TEST_CASE("every pipeline and every valid test graph opens once validate accepts
     INFO(format_diagnostics(loaded.diagnostics));
     REQUIRE(loaded.ok());
     const GraphDefinition& graph = *loaded.graph;
-    for (const auto& node : graph.nodes) {
+    for (const auto& node : graph.nodes()) {
       INFO("node '" << node.id << "' (" << node.spec->type() << ")");
       std::unique_ptr<Node> instance = node.spec->make()();
       REQUIRE(instance);

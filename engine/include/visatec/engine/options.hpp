@@ -158,7 +158,9 @@ class OptionsSchema {
                                                   : std::int64_t(high)};
       set = [member, name](Options& o, const ParamValue& v, const std::filesystem::path&) {
         const std::int64_t i = std::get<std::int64_t>(v);
-        if (i < std::int64_t(std::numeric_limits<F>::min()) || std::uint64_t(i) > std::uint64_t(std::numeric_limits<F>::max()))
+        // A negative value is compared as signed: cast to unsigned it would look huge.
+        if (i < std::int64_t(std::numeric_limits<F>::min()) ||
+            (i >= 0 && std::uint64_t(i) > std::uint64_t(std::numeric_limits<F>::max())))
           detail::throw_param_error(name, "= " + std::to_string(i) + " does not fit its field");
         o.*member = F(i);
       };
