@@ -144,7 +144,9 @@ nodes:
     ::execl(VISATEC_CLI, VISATEC_CLI, "run", graph.c_str(), "--trace", trace.c_str(), nullptr);
     ::_exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  // Long enough for the program to start and install its handler on a loaded
+  // machine; the run is endless, so waiting longer only adds trace events.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   ::kill(pid, SIGINT);
   int status = 0;
   const auto start = std::chrono::steady_clock::now();
