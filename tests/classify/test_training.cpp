@@ -104,7 +104,7 @@ TEST_CASE("stop_when_correct ends training once the training data is right", "[c
   CHECK(early.iterations < full.iterations);
 }
 
-TEST_CASE("k-means finds separated clusters; an RBF network with a centre per sample interpolates",
+TEST_CASE("k-means finds separated clusters, an RBF network with a centre per sample interpolates",
           "[classify][rbf]") {
   Random random(2);
   Eigen::MatrixXd x(60, 2);

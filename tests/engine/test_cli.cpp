@@ -95,7 +95,7 @@ TEST_CASE("visatec nodes --json lists every type with ports and params") {
   CHECK(unknown.output.find("did you mean 'image.Sobel'?") != std::string::npos);
 }
 
-TEST_CASE("a failing node exits 1 naming node, type and tick; outputs already written stay") {
+TEST_CASE("a failing node exits 1 naming node, type and tick, outputs already written stay") {
   const fs::path dir = scratch("failure");
   const fs::path graph = write_file(dir / "fail.yaml", R"(
 plugins: [")" + std::string(VISATEC_TEST_PLUGIN) + R"("]
@@ -160,7 +160,7 @@ nodes:
   CHECK(doc["traceEvents"].size() > 10);
 }
 
-TEST_CASE("trace summary and trace html work on a real trace; the page renders in headless Chromium") {
+TEST_CASE("trace summary and trace html work on a real trace, the page renders in headless Chromium") {
   const fs::path dir = scratch("html");
   const fs::path trace = dir / "edges.json";
   auto run = run_process({VISATEC_CLI, "run", std::string(VISATEC_SOURCE_DIR) + "/pipelines/example_edges.yaml",

@@ -161,7 +161,7 @@ TEST_CASE("validate and graph load no module") {
   }
 }
 
-TEST_CASE("run loads only the modules its graph uses; without image I/O no OpenCV imgcodecs") {
+TEST_CASE("run loads only the modules its graph uses, without image I/O no OpenCV imgcodecs") {
   const fs::path dir = scratch("run");
   const fs::path graph = write_file(dir / "robot.yaml", R"(
 plugins: [")" + std::string(VISATEC_TEST_PLUGIN) + R"("]
@@ -204,7 +204,7 @@ TEST_CASE("a graph that reads images loads the image module and imgcodecs") {
   CHECK(libraries.find("libopencv_imgcodecs") != std::string::npos);
 }
 
-TEST_CASE("a plugin with a manifest loads on first need; one without loads at once") {
+TEST_CASE("a plugin with a manifest loads on first need, one without loads at once") {
   SECTION("with its manifest beside it") {
     REQUIRE(fs::is_regular_file(manifest_path_for(VISATEC_TEST_PLUGIN)));
     Registry registry;

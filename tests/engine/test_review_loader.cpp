@@ -187,7 +187,7 @@ TEST_CASE("bools read the same in graph parameters and node parameters") {
   CHECK(std::get<std::string>(s.result.graph->params().at("n")) == "5");
 }
 
-TEST_CASE("a node reading its own output needs a feedback edge; with one it is accepted") {
+TEST_CASE("a node reading its own output needs a feedback edge, with one it is accepted") {
   Registry registry;
   register_builtin_nodes(registry);
   registry.load_plugin(VISATEC_TEST_PLUGIN);

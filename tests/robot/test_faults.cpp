@@ -49,7 +49,7 @@ void first_good_move(LineProtocolRobot& robot) {
 
 }  // namespace
 
-TEST_CASE("fault drop: the link dies on a request; the client errors, then reconnects", "[robot][faults]") {
+TEST_CASE("fault drop: the link dies on a request, the client errors, then reconnects", "[robot][faults]") {
   const Link link = GENERATE(Link::Tcp, Link::Pty);
   INFO("link " << to_string(link));
   ControllerFaults faults;
