@@ -56,7 +56,7 @@ json contracts(const std::string& nodes_json) {
 // Runs the CLI with the dynamic loader reporting every library it opens to a
 // file (not to stderr, where it would mix with the output).
 struct TracedRun {
-  test::ProcessResult result;
+  visatec::ProcessResult result;
   std::string libraries;  // the loader's report
 };
 TracedRun run_traced(const std::vector<std::string>& argv) {
