@@ -1,12 +1,18 @@
 // Nodes for engine tests, loaded as a plugin (so the CLI tests also exercise
-// plugin loading): counters, arithmetic, delays, CPU work and failures.
+// plugin loading): counters, arithmetic, delays, CPU work and failures; robot
+// commands; options checked by declaration and by code (module manifests, the
+// broken-graph corpus).
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 
 #include "visatec/engine/builtin_types.hpp"
+#include "visatec/engine/formats/robot_state.hpp"
 #include "visatec/engine/plugin.hpp"
 
 namespace {
@@ -134,11 +140,116 @@ class FailNode : public Node {
   FailOptions options_;
 };
 
+class HoldNode : public Node {
+ public:
+  static constexpr Input<double> kValue{"value", "any number: one command a tick"};
+  static constexpr Output<RobotCommand> kCommand{"command", "hold"};
+  static NodeSpec spec() { return NodeSpec("test.Hold", "A robot command to hold, every tick.").ports(kValue, kCommand); }
+  void process(ProcessContext& c) override {
+    (void)kValue(c);
+    kCommand.send(c, RobotCommand::hold());
+  }
+};
+
+// A file that must exist, said in the contract: validate checks it without code.
+struct ReadTextOptions {
+  std::filesystem::path path;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("path", &ReadTextOptions::path, "a text file").existing_path().required();
+  }
+};
+
+class ReadTextNode : public Node {
+ public:
+  static constexpr Output<std::string> kText{"text", "the file's first line"};
+  static NodeSpec spec() {
+    return NodeSpec("test.ReadText", "The first line of a file, every tick.").ports(kText).options<ReadTextOptions>();
+  }
+  void open(const OpenContext& c) override {
+    std::ifstream in(c.options<ReadTextOptions>().path);
+    if (!in) throw std::runtime_error("cannot open " + c.options<ReadTextOptions>().path.string());
+    std::getline(in, line_);
+  }
+  void process(ProcessContext& c) override { kText.send(c, line_); }
+
+ private:
+  std::string line_;
+};
+
+// A rule between two parameters: code that only the plugin can run.
+struct CheckedOptions {
+  int low = 0;
+  int high = 1;
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("low", &CheckedOptions::low, "the lower bound");
+    s.field("high", &CheckedOptions::high, "the upper bound");
+    s.rule("high", [](const CheckedOptions& o) { return o.high > o.low ? "" : "must be above low"; });
+  }
+};
+
+class CheckedNode : public Node {
+ public:
+  static constexpr Input<double> kValue{"value", "a number"};
+  static constexpr Output<double> kClamped{"value", "the number clamped to [low, high]"};
+  static NodeSpec spec() {
+    return NodeSpec("test.ClampInt", "Clamps a number to the integers [low, high].").ports(kValue, kClamped).options<CheckedOptions>();
+  }
+  void open(const OpenContext& c) override { options_ = c.options<CheckedOptions>(); }
+  void process(ProcessContext& c) override {
+    kClamped.send(c, std::clamp(kValue(c), double(options_.low), double(options_.high)));
+  }
+
+ private:
+  CheckedOptions options_;
+};
+
+// Options with a cross-parameter rule and a static check, so that the broken
+// graph corpus covers the node types' own option checks.
+struct ClampOptions {
+  double low = 0.0;
+  double high = 1.0;
+  std::filesystem::path limits_file;  // must exist when set
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("low", &ClampOptions::low, "the smallest value let through");
+    s.field("high", &ClampOptions::high, "the largest value let through");
+    s.field("limits_file", &ClampOptions::limits_file, "a file that must exist (empty: none)");
+    s.rule("high", [](const ClampOptions& o) {
+      return o.high >= o.low ? std::string() : std::string("must be at least 'low'");
+    });
+    s.check([](const ClampOptions& o, OptionsCheck& c) {
+      std::error_code ec;
+      if (!o.limits_file.empty() && !std::filesystem::exists(o.limits_file, ec))
+        c.error("limits_file", "file " + o.limits_file.string() + " does not exist");
+    });
+  }
+};
+
+class ClampNode : public Node {
+ public:
+  static constexpr Input<double> kValue{"value", "a number"};
+  static constexpr Output<double> kClamped{"value", "the number within [low, high]"};
+  static NodeSpec spec() {
+    return NodeSpec("test.Clamp", "Clamps values to [low, high].").ports(kValue, kClamped).options<ClampOptions>();
+  }
+  void open(const OpenContext& c) override { options_ = c.options<ClampOptions>(); }
+  void process(ProcessContext& c) override { kClamped.send(c, std::clamp(kValue(c), options_.low, options_.high)); }
+
+ private:
+  ClampOptions options_;
+};
+
 }  // namespace
 
 VISATEC_PLUGIN(registry) {
+  registry.add<ClampNode>();
   registry.add<CounterNode>();
   registry.add<AddNode>();
   registry.add<SpinNode>();
   registry.add<FailNode>();
+  registry.add<HoldNode>();
+  registry.add<ReadTextNode>();
+  registry.add<CheckedNode>();
 }
