@@ -1,6 +1,6 @@
 // Two of the seed's experiments (3.1.4) as regressions, with the options of
 // visatec-classify-experiments: Iris C2 on its fixed split, and an MLHP with
-// 8 hidden neurons on the two spirals.
+// 6 hidden neurons on the two spirals.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -41,7 +41,7 @@ TEST_CASE("classify: Iris C2: the SLHP misclassifies at most 7 of 111 test vecto
   CHECK(report.training_errors >= 3);
 }
 
-TEST_CASE("classify: two spirals: an MLHP with 8 hidden neurons classifies all 194 points", "[classify][seed]") {
+TEST_CASE("classify: two spirals: an MLHP with 6 hidden neurons classifies all 194 points", "[classify][seed]") {
   Dataset d;
   d.feature_names = {"x", "y"};
   d.class_names = {"spiral_1", "spiral_2"};
@@ -56,15 +56,16 @@ TEST_CASE("classify: two spirals: an MLHP with 8 hidden neurons classifies all 1
   }
   ClassifierOptions o;
   o.network = ModelKind::Mlhp;
-  o.hidden = 8;
+  o.hidden = 6;
   o.mlhp_output = NeuronKind::Hypersphere;
   o.iterations = 2000;
-  o.restarts = 5;  // the tool's search (100 initialisations) stops at the fifth
+  o.restarts = 23;  // the tool's search (up to 100 initialisations) stops at the 23rd
   o.stop_when_correct = true;
-  o.scaling = ScalingKind::Centre;
+  o.scaling = ScalingKind::Standardize;
   o.seed = 1;
   ClassifierTraining report;
   const Classifier mlhp = train_classifier(d, o, &report);
   CHECK(report.training_errors == 0);
+  CHECK(report.restart == 22);
   CHECK(mlhp.errors(d) == 0);
 }

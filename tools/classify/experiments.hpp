@@ -22,7 +22,8 @@ struct Settings {
   std::uint64_t fixed_split = 1;  // Iris: the split reported alone
   int restarts = 100;        // hidden-neuron searches: initialisations per size
   int iterations = 2000;     // hidden-neuron searches: Levenberg-Marquardt iterations per initialisation
-  int max_hidden = 200;      // hidden-neuron searches: the largest size tried
+  int max_hidden = 200;      // hidden-neuron searches: the largest size tried (RBF)
+  int max_hidden_trained = 40;  // the same for MLHP and MLP, whose training is slower
   int render_size = 128;     // object views: pixels
   // objects: whose principal components, each in turn (0 socket, 1 motor housing, 2 milk carton)
   std::vector<int> pca_objects = {0, 1, 2};

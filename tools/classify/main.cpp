@@ -32,7 +32,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   app.add_option("--iterations", s.iterations, "spirals and objects: Levenberg-Marquardt iterations")
       ->check(CLI::Range(1, 1000000));
-  app.add_option("--max-hidden", s.max_hidden, "spirals and objects: the largest hidden size tried")
+  app.add_option("--max-hidden", s.max_hidden, "spirals and objects: the largest RBF size tried")
+      ->check(CLI::Range(1, 10000));
+  app.add_option("--max-hidden-trained", s.max_hidden_trained,
+                 "spirals and objects: the largest MLHP and MLP size tried")
       ->check(CLI::Range(1, 10000));
   app.add_option("--render-size", s.render_size, "objects: rendered view size, pixels")->check(CLI::Range(48, 1024));
   app.add_option("--pca-objects", s.pca_objects,

@@ -127,7 +127,8 @@ std::string run_projection(const std::vector<ObjectViews>& objects, int projecti
   progress(topic + ": 1080 vectors, " + std::to_string(training.size()) + " train, " + std::to_string(test.size()) +
            " test");
 
-  const std::vector<int> sizes = hidden_schedule(std::min(settings.max_hidden, int(training.size())));
+  const std::vector<int> sizes = hidden_schedule(std::min(settings.max_hidden_trained, int(training.size())));
+  const std::vector<int> rbf_sizes = hidden_schedule(std::min(settings.max_hidden, int(training.size())));
   auto options = [&](ModelKind k) {
     ClassifierOptions o = search_options(k, settings);
     o.code = CodeKind::Binary;
@@ -136,7 +137,7 @@ std::string run_projection(const std::vector<ObjectViews>& objects, int projecti
   SearchResult mlhp, mlp, rbf;
   tbb::parallel_invoke([&] { mlhp = fewest_hidden(topic, "MLHP", training, options(ModelKind::Mlhp), sizes, progress); },
                        [&] { mlp = fewest_hidden(topic, "MLP", training, options(ModelKind::Mlp), sizes, progress); },
-                       [&] { rbf = fewest_hidden(topic, "RBF", training, options(ModelKind::Rbf), sizes, progress); });
+                       [&] { rbf = fewest_hidden(topic, "RBF", training, options(ModelKind::Rbf), rbf_sizes, progress); });
   struct Row {
     const SearchResult* result;
     ModelKind kind;
@@ -178,8 +179,9 @@ std::string run_objects(const Settings& settings, Progress& progress) {
      << " pixels; the camera turns about the object instead of a turntable), the object cropped to its bounding "
         "square and scaled to 35 x 35, projected onto the first three principal components of one object's views "
         "(the seed took its second object, the bridge; here each object in turn). Every third view (120 per "
-        "object, 360 in all) trains, the other 720 test; outputs binary-coded (1, 0), (0, 1), (1, 1). Training as "
-        "for the spirals; at the seed's sizes the best of all initialisations by training error. Figures: "
+        "object, 360 in all) trains, the other 720 test; outputs binary-coded (1, 0), (0, 1), (1, 1). Training and "
+        "sizes as for the spirals (inputs standardised); at the seed's sizes the best of all initialisations by "
+        "training error. Figures: "
         "[objects_views.png](objects_views.png) (fig. 3.4, every 30 degrees), "
         "[objects_components.png](objects_components.png) (fig. 3.5: mean and ten components per object), "
         "[objects_mlhp_map_power_socket.png](objects_mlhp_map_power_socket.png), "

@@ -57,13 +57,14 @@ std::string lower(std::string s) {
 
 std::string run_spirals(const Settings& settings, Progress& progress) {
   const Dataset d = two_spirals();
-  const std::vector<int> sizes = hidden_schedule(std::min(settings.max_hidden, int(d.size())));
-  progress("spirals: 194 points; hidden sizes up to " + std::to_string(sizes.back()) + ", " +
-           std::to_string(settings.restarts) + " initialisations each");
+  const std::vector<int> sizes = hidden_schedule(std::min(settings.max_hidden_trained, int(d.size())));
+  const std::vector<int> rbf_sizes = hidden_schedule(std::min(settings.max_hidden, int(d.size())));
+  progress("spirals: 194 points; hidden sizes up to " + std::to_string(sizes.back()) + " (RBF " +
+           std::to_string(rbf_sizes.back()) + "), " + std::to_string(settings.restarts) + " initialisations each");
   SearchResult mlhp, mlp, rbf;
   tbb::parallel_invoke([&] { mlhp = fewest_hidden("spirals", "MLHP", d, search_options(ModelKind::Mlhp, settings), sizes, progress); },
                        [&] { mlp = fewest_hidden("spirals", "MLP", d, search_options(ModelKind::Mlp, settings), sizes, progress); },
-                       [&] { rbf = fewest_hidden("spirals", "RBF", d, search_options(ModelKind::Rbf, settings), sizes, progress); });
+                       [&] { rbf = fewest_hidden("spirals", "RBF", d, search_options(ModelKind::Rbf, settings), rbf_sizes, progress); });
   struct Row {
     const SearchResult* result;
     int seed_hidden;
@@ -73,10 +74,12 @@ std::string run_spirals(const Settings& settings, Progress& progress) {
   std::ostringstream md;
   md << "### Two spirals (seed fig. 3.3)\n\n"
      << "194 points, three turns. The fewest hidden neurons (RBF: centres) that classify all 194 correctly; sizes "
-     << "tried: 1-12, then steps of 2, 5 and 10; per size up to " << settings.restarts
-     << " initialisations of Levenberg-Marquardt, " << settings.iterations
-     << " iterations each (RBF: k-means starts); coordinates standardised. MLHP: hypersphere hidden and output neurons. Maps: white and black "
-        "the two classes, grey unreliable (confidence below 0.5, i.e. an output more than 0.25 from its code).\n\n"
+     << "tried: 1-12, then steps of 2 to 30, of 5 to 100, then of 10, up to " << sizes.back() << " (RBF "
+     << rbf_sizes.back() << "); per size up to " << settings.restarts << " initialisations of Levenberg-Marquardt, "
+     << settings.iterations
+     << " iterations each (RBF: k-means starts); coordinates standardised. MLHP: hypersphere hidden and output "
+        "neurons. Maps: white and black the two classes, grey unreliable (confidence below 0.5, i.e. an output more "
+        "than 0.25 from its code).\n\n"
      << "| network | fewest hidden, 100 % | map | seed |\n|---|---|---|---|\n";
   for (const Row& r : rows) {
     const std::string file = "spirals_" + lower(r.result->name) + ".png";
