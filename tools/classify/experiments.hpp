@@ -20,6 +20,7 @@ struct Settings {
   std::uint64_t seed = 1;
   int splits = 20;           // Iris: random splits
   std::uint64_t fixed_split = 1;  // Iris: the split reported alone
+  ScalingKind iris_scaling = ScalingKind::Centre;
   int restarts = 100;        // hidden-neuron searches: initialisations per size
   int iterations = 2000;     // hidden-neuron searches: Levenberg-Marquardt iterations per initialisation
   int max_hidden = 200;      // hidden-neuron searches: the largest size tried (RBF)

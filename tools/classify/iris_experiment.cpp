@@ -37,7 +37,7 @@ std::pair<Dataset, Dataset> random_split(const Dataset& data, std::size_t count,
 
 // Rprop on the cross-entropy with a little weight decay; the features share a
 // unit (cm), so they are centred but keep their metric.
-ClassifierOptions iris_options(const Network& n, CodeKind code, std::uint64_t seed) {
+ClassifierOptions iris_options(const Network& n, CodeKind code, ScalingKind scaling, std::uint64_t seed) {
   ClassifierOptions o;
   o.network = n.kind;
   o.code = code;
@@ -46,7 +46,7 @@ ClassifierOptions iris_options(const Network& n, CodeKind code, std::uint64_t se
   o.iterations = 500;
   o.restarts = 5;
   o.weight_decay = 0.01;
-  o.scaling = ScalingKind::Centre;
+  o.scaling = scaling;
   o.seed = seed;
   o.hidden = n.rbf_units > 0 ? n.rbf_units : (code == CodeKind::OneHot ? 3 : 2);
   return o;
@@ -88,7 +88,8 @@ std::string run_iris(const Settings& settings, Progress& progress) {
       for (int c = 0; c < 2; ++c) {
         ClassifierTraining report;
         const Classifier classifier =
-            train_classifier(train, iris_options(networks[n], codes[c], settings.seed + std::uint64_t(s)), &report);
+            train_classifier(train, iris_options(networks[n], codes[c], settings.iris_scaling, settings.seed + std::uint64_t(s)),
+                             &report);
         results[n][std::size_t(c)][std::size_t(s)] = {report.training_errors, classifier.errors(test)};
       }
     progress(s == 0 ? "iris: fixed split done" : "iris: split " + std::to_string(s) + " done");
@@ -101,7 +102,11 @@ std::string run_iris(const Settings& settings, Progress& progress) {
      << " random splits. C1: three output neurons, one-hot; C2: two output neurons, (1, 0), (0, 1), (1, 1). "
      << "SLHP and SLP: iRprop+ on the cross-entropy, 500 iterations, weight decay 0.01, best of 5 initialisations "
      << "by training error; RBF: k-means centres (best of 5 starts), as many as output neurons unless stated, "
-        "least-squares output. Features centred, not rescaled (one unit, cm).\n\n"
+        "least-squares output. Features "
+     << (settings.iris_scaling == ScalingKind::Centre        ? "centred, not rescaled (one unit, cm)"
+         : settings.iris_scaling == ScalingKind::Standardize ? "standardised"
+                                                             : "as they are")
+     << ".\n\n"
      << "| network | config | train (fixed) | test (fixed) | train, mean ± sd | test, mean ± sd | seed train | seed test |\n"
      << "|---|---|---|---|---|---|---|---|\n";
   for (int c = 0; c < 2; ++c)

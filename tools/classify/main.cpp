@@ -4,6 +4,7 @@
 // to the output folder; the rendered views are cached there.
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 
 #include <CLI/CLI.hpp>
@@ -28,6 +29,12 @@ int main(int argc, char** argv) {
   app.add_option("--seed", s.seed, "of the initial weights, the k-means starts and the random Iris splits");
   app.add_option("--iris-splits", s.splits, "random Iris splits")->check(CLI::Range(1, 1000));
   app.add_option("--iris-split", s.fixed_split, "the seed of the fixed Iris split");
+  app.add_option("--iris-scaling", s.iris_scaling,
+                 "Iris features: none, centre (default: the four share a unit, cm) or standardize")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, visatec::classify::ScalingKind>{
+          {"none", visatec::classify::ScalingKind::None},
+          {"centre", visatec::classify::ScalingKind::Centre},
+          {"standardize", visatec::classify::ScalingKind::Standardize}}));
   app.add_option("--restarts", s.restarts, "spirals and objects: initialisations per hidden size")
       ->check(CLI::Range(1, 100000));
   app.add_option("--iterations", s.iterations, "spirals and objects: Levenberg-Marquardt iterations")
