@@ -15,13 +15,11 @@ const char* to_string(NodeKind kind) {
 
 NodeSpec& NodeSpec::add_input(std::string name, std::string type, std::string doc, bool optional, const void* key) {
   inputs_.push_back(PortSpec{std::move(name), std::move(type), std::move(doc), optional, key});
-  input_keys_.push_back(key);
   return *this;
 }
 
 NodeSpec& NodeSpec::add_output(std::string name, std::string type, std::string doc, const void* key) {
   outputs_.push_back(PortSpec{std::move(name), std::move(type), std::move(doc), false, key});
-  output_keys_.push_back(key);
   return *this;
 }
 
@@ -95,15 +93,15 @@ NodeSpec& NodeSpec::deferred(std::function<void()> load, bool code_checks) {
 void NodeSpec::attach_code(const NodeSpec& loaded) {
   if (loaded.inputs_.size() != inputs_.size() || loaded.outputs_.size() != outputs_.size())
     throw std::logic_error("node type '" + type_ + "': the loaded contract has other ports");
-  for (std::size_t i = 0; i < inputs_.size(); ++i) inputs_[i].key = input_keys_[i] = loaded.inputs_[i].key;
-  for (std::size_t i = 0; i < outputs_.size(); ++i) outputs_[i].key = output_keys_[i] = loaded.outputs_[i].key;
+  for (std::size_t i = 0; i < inputs_.size(); ++i) inputs_[i].key = loaded.inputs_[i].key;
+  for (std::size_t i = 0; i < outputs_.size(); ++i) outputs_[i].key = loaded.outputs_[i].key;
   options_binding_ = loaded.options_binding_;
   load_code_ = nullptr;
 }
 
 void NodeSpec::detach_code(std::function<void()> load) {
-  for (std::size_t i = 0; i < inputs_.size(); ++i) inputs_[i].key = input_keys_[i] = nullptr;
-  for (std::size_t i = 0; i < outputs_.size(); ++i) outputs_[i].key = output_keys_[i] = nullptr;
+  for (std::size_t i = 0; i < inputs_.size(); ++i) inputs_[i].key = nullptr;
+  for (std::size_t i = 0; i < outputs_.size(); ++i) outputs_[i].key = nullptr;
   options_binding_.reset();
   load_code_ = std::move(load);
 }

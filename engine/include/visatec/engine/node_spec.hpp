@@ -121,13 +121,13 @@ class NodeSpec {
 
   // The index of a typed port declaration, or -1 when it is not in the contract.
   int input_index(const void* key) const {
-    for (std::size_t i = 0; i < input_keys_.size(); ++i)
-      if (input_keys_[i] == key) return int(i);
+    for (std::size_t i = 0; i < inputs_.size(); ++i)
+      if (inputs_[i].key == key) return int(i);
     return -1;
   }
   int output_index(const void* key) const {
-    for (std::size_t i = 0; i < output_keys_.size(); ++i)
-      if (output_keys_[i] == key) return int(i);
+    for (std::size_t i = 0; i < outputs_.size(); ++i)
+      if (outputs_[i].key == key) return int(i);
     return -1;
   }
 
@@ -158,9 +158,6 @@ class NodeSpec {
   std::vector<PortSpec> inputs_;
   std::vector<PortSpec> outputs_;
   std::vector<ParamSpec> params_;
-  // The port keys again, packed, for the per-tick lookup.
-  std::vector<const void*> input_keys_;
-  std::vector<const void*> output_keys_;
   std::shared_ptr<const OptionsBinding> options_binding_;
   bool concurrent_ = false;
   Factory factory_;
