@@ -56,6 +56,7 @@ json param_json(const ParamSpec& p) {
   if (p.length) param["length"] = *p.length;
   if (p.path) param["path"] = true;
   if (p.existing_path) param["existing_path"] = true;
+  if (p.output_file) param["output_file"] = p.extensions;
   if (p.int_limits) param["int_limits"] = {p.int_limits->first, p.int_limits->second};
   return param;
 }
@@ -183,6 +184,15 @@ class Reader {
     }
     p.path = flag(j, "path", where, false);
     p.existing_path = flag(j, "existing_path", where, false);
+    if (j.contains("output_file")) {
+      const json& e = j["output_file"];
+      if (!e.is_array()) fail(where + ".output_file must be a list of extensions");
+      for (const auto& x : e) {
+        if (!x.is_string()) fail(where + ".output_file must be a list of extensions");
+        p.extensions.push_back(x.get<std::string>());
+      }
+      p.output_file = true;
+    }
     if (j.contains("int_limits")) {
       const json& l = j["int_limits"];
       if (!l.is_array() || l.size() != 2 || !l[0].is_number_integer() || !l[1].is_number_integer())

@@ -1,5 +1,6 @@
 #include "visatec/engine/node_spec.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace visatec {
@@ -51,16 +52,27 @@ std::vector<OptionsCheck::Problem> NodeSpec::check_options(const Params& params,
   }
   // Declared checks: the contract alone says them, no code runs.
   for (const auto& p : params_) {
-    if (!p.existing_path || !params.has(p.name)) continue;
+    if (!(p.existing_path || p.output_file) || !params.has(p.name)) continue;
     const auto* text = std::get_if<std::string>(&params.value(p.name));
     if (!text || text->empty()) continue;
     const std::filesystem::path path = detail::resolve_against(graph_dir, *text);
-    std::error_code ec;
-    if (std::filesystem::exists(path, ec)) continue;
     std::string why = "'";  // appended, not `"'" + ...`: GCC 12 warns about that (-Wrestrict)
     why += path.string();
-    why += "' does not exist";
-    check.error(p.name, std::move(why));
+    std::error_code ec;
+    if (p.existing_path && !std::filesystem::exists(path, ec)) {
+      check.error(p.name, why + "' does not exist");
+      continue;
+    }
+    if (!p.output_file) continue;
+    if (!p.extensions.empty() &&
+        std::find(p.extensions.begin(), p.extensions.end(), path.extension().string()) == p.extensions.end()) {
+      why += "' must end in ";
+      for (std::size_t i = 0; i < p.extensions.size(); ++i)
+        why += (i == 0 ? "" : i + 1 == p.extensions.size() ? " or " : ", ") + p.extensions[i];
+      check.error(p.name, std::move(why));
+    } else if (std::filesystem::is_directory(path, ec)) {
+      check.error(p.name, why + "' is a folder");
+    }
   }
   if (!options_binding_) return check.problems();
   std::shared_ptr<const void> bound;

@@ -41,8 +41,8 @@ struct CalibrateCameraOptions {
              {"radial", calib::DistortionModel::Radial},
              {"full", calib::DistortionModel::Full}});
     s.field("path", &CalibrateCameraOptions::path,
-            "OpenCV calibration YAML written on calibration (its folder is created); empty: none");
-    s.rule("path", [](const CalibrateCameraOptions& o) { return calib::check_output_file(o.path); });
+            "OpenCV calibration YAML written on calibration (its folder is created); empty: none")
+        .output_file({".yaml", ".yml", ".xml", ".json"});
   }
 };
 

@@ -44,8 +44,8 @@ struct HandEyeOptions {
              {"andreff", HandEyeMethod::Andreff},
              {"daniilidis", HandEyeMethod::Daniilidis}});
     s.field("poses", &HandEyeOptions::poses, "solve after this many pose pairs; 0: at close").range(0, 100000);
-    s.field("path", &HandEyeOptions::path, "YAML file for the hand-eye pose (its folder is created); empty: none");
-    s.rule("path", [](const HandEyeOptions& o) { return calib::check_output_file(o.path); });
+    s.field("path", &HandEyeOptions::path, "YAML file for the hand-eye pose (its folder is created); empty: none")
+        .output_file({".yaml", ".yml", ".xml", ".json"});
     s.check([](const HandEyeOptions& o, OptionsCheck& c) {
       if (o.camera_file.empty()) return;
       try {

@@ -22,11 +22,11 @@ struct TrainOptions : classify::ClassifierOptions {
             "CSV: features in the first columns, the class (a name or an integer) in the last; a header row names "
             "the features, which classify.Predict then reads from keypoint attributes")
         .required();
-    s.field("model", &TrainOptions::model, "the model file to write (JSON); its folder is created").required();
+    s.field("model", &TrainOptions::model, "the model file to write (JSON); its folder is created")
+        .required()
+        .output_file();
     ClassifierOptions::describe_fields<TrainOptions>(s);
     s.check([](const TrainOptions& o, OptionsCheck& c) {
-      std::error_code ec;
-      if (std::filesystem::is_directory(o.model, ec)) c.error("model", std::string("'") + o.model.string() + "' is a folder");
       try {
         const classify::Dataset d = classify::read_csv(o.data);
         if (d.classes() < 2)

@@ -24,18 +24,10 @@ struct LogOptions {
 
   template <class Schema>
   static void describe(Schema& s) {
-    s.field("path", &LogOptions::path, "the CSV file (its folder is created); relative to the graph file").required();
-    s.field("plot", &LogOptions::plot, "PNG or SVG plot of the image error; empty: none");
-    s.rule("plot", [](const LogOptions& o) -> std::string {
-      if (o.plot.empty() || o.plot.extension() == ".png" || o.plot.extension() == ".svg") return "";
-      return "'" + o.plot.string() + "' must end in .png or .svg";
-    });
-    s.check([](const LogOptions& o, OptionsCheck& c) {
-      std::error_code error;
-      if (std::filesystem::is_directory(o.path, error)) c.error("path", "'" + o.path.string() + "' is a folder");
-      if (!o.plot.empty() && std::filesystem::is_directory(o.plot, error))
-        c.error("plot", "'" + o.plot.string() + "' is a folder");
-    });
+    s.field("path", &LogOptions::path, "the CSV file (its folder is created); relative to the graph file")
+        .required()
+        .output_file();
+    s.field("plot", &LogOptions::plot, "PNG or SVG plot of the image error; empty: none").output_file({".png", ".svg"});
   }
 };
 

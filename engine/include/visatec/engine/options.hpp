@@ -130,6 +130,16 @@ class OptionsSchema {
       return *this;
     }
 
+    // A file the node writes (a folder is refused; with extensions, the file
+    // must end in one of them), declared like existing_path().
+    Field& output_file(std::initializer_list<const char*> extensions = {}) {
+      if (spec().type != ParamType::String) throw std::logic_error("output_file() on a field that is not a path");
+      spec().path = true;
+      spec().output_file = true;
+      spec().extensions.assign(extensions.begin(), extensions.end());
+      return *this;
+    }
+
    private:
     ParamSpec& spec() { return schema_->params_[index_]; }
     OptionsSchema* schema_;

@@ -37,6 +37,10 @@ struct ParamSpec {
   // Path: the file or folder must exist (checked from the contract alone, so
   // `validate` needs no code of the node type); an empty value is not checked.
   bool existing_path = false;
+  // String: a file the node writes. When set it must not be a folder and, when
+  // `extensions` are given, must end in one of them.
+  bool output_file = false;
+  std::vector<std::string> extensions;
   // Int: the bounds of the options field's C++ type when narrower than 64 bits.
   std::optional<std::pair<std::int64_t, std::int64_t>> int_limits;
   std::string doc;
