@@ -8,6 +8,7 @@
 
 #include "visatec/classify/classifier.hpp"
 #include "visatec/classify/random.hpp"
+#include "visatec/classify/two_spirals.hpp"
 
 using namespace visatec::classify;
 
@@ -42,18 +43,7 @@ TEST_CASE("classify: Iris C2: the SLHP misclassifies at most 7 of 111 test vecto
 }
 
 TEST_CASE("classify: two spirals: an MLHP with 6 hidden neurons classifies all 194 points", "[classify][seed]") {
-  Dataset d;
-  d.feature_names = {"x", "y"};
-  d.class_names = {"spiral_1", "spiral_2"};
-  d.features.resize(194, 2);
-  d.labels.resize(194);
-  for (int i = 0; i < 97; ++i) {
-    const double angle = i * M_PI / 16.0, radius = 6.5 * (104 - i) / 104.0;
-    d.features.row(2 * i) << radius * std::sin(angle), radius * std::cos(angle);
-    d.features.row(2 * i + 1) = -d.features.row(2 * i);
-    d.labels(2 * i) = 0;
-    d.labels(2 * i + 1) = 1;
-  }
+  const Dataset d = two_spirals();
   ClassifierOptions o;
   o.network = ModelKind::Mlhp;
   o.hidden = 6;
