@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "support/scratch_files.hpp"
 #include "support/process_helpers.hpp"
 
 namespace fs = std::filesystem;
@@ -22,17 +23,9 @@ using visatec::test::run_process;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  fs::path dir = fs::path(VISATEC_BINARY_DIR) / "test_scratch" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return visatec::test::scratch_folder(name); }
 
-fs::path write_file(const fs::path& file, const std::string& text) {
-  std::ofstream(file) << text;
-  return file;
-}
+using visatec::test::write_file;
 
 }  // namespace
 

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/scratch_files.hpp"
 #include "support/process_helpers.hpp"
 #include "visatec/engine/executor.hpp"
 #include "visatec/engine/graph_loader.hpp"
@@ -27,24 +28,13 @@ using namespace visatec;
 namespace {
 
 const fs::path kModules = VISATEC_MODULE_DIR;
-const char* const kAreas[] = {"image", "features", "camera", "calib", "robot", "pose", "servo"};
+const char* const kAreas[] = {"image", "features", "camera", "calib", "robot", "pose", "servo", "classify"};
 
-fs::path scratch(const std::string& name) {
-  fs::path dir = fs::path(VISATEC_BINARY_DIR) / "test_scratch" / "modules" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return visatec::test::scratch_folder("modules/" + name); }
 
-fs::path write_file(const fs::path& file, const std::string& text) {
-  std::ofstream(file) << text;
-  return file;
-}
+using visatec::test::write_file;
 
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using visatec::test::read_file;
 
 // The contracts without the "module" each comes from.
 json contracts(const std::string& nodes_json) {

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "support/scratch_files.hpp"
 #include "support/process_helpers.hpp"
 #include "visatec/engine/formats/pose.hpp"
 
@@ -64,12 +65,7 @@ std::string start_pose(double x, double y) {
   return s.str();
 }
 
-fs::path scratch(const std::string& name) {
-  fs::path dir = fs::path(VISATEC_BINARY_DIR) / "test_scratch" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return visatec::test::scratch_folder(name); }
 
 // `visatec robotd` on a free loopback port; stops with the object.
 class Robotd {

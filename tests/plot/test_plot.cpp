@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/scratch_files.hpp"
 #include "visatec/plot/plot.hpp"
 
 namespace fs = std::filesystem;
@@ -18,12 +19,7 @@ std::string slurp(const fs::path& file) {
   s << in.rdbuf();
   return s.str();
 }
-fs::path scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("visatec_plot_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return visatec::test::scratch_folder("plot/" + name); }
 }  // namespace
 
 TEST_CASE("plot titles cannot run commands, and the data keep full precision", "[plot]") {

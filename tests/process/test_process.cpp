@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/scratch_files.hpp"
 #include "visatec/engine/process.hpp"
 
 namespace fs = std::filesystem;
@@ -22,12 +23,7 @@ ProcessResult shell(const std::string& script, ProcessOptions options = {}) {
   return run_process(options);
 }
 
-fs::path scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("visatec_process_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return visatec::test::scratch_folder("process/" + name); }
 
 }  // namespace
 
