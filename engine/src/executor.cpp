@@ -336,9 +336,13 @@ class GraphRun {
     Job next;
     if (n.primary >= 0) next = Job{job.tick, ValueArray(n.primary_input_count)};
     for (std::size_t o = 0; o < outputs; ++o) {
-      for (const Consumer& c : n.consumers[o]) {
-        if (c.node == n.primary && c.port == n.primary_port && !c.feedback) next.inputs[c.port] = out[o];
-        else arrive(c.node, c.feedback ? job.tick + 1 : job.tick, c.port, out[o]);
+      const auto& consumers = n.consumers[o];
+      for (std::size_t k = 0; k < consumers.size(); ++k) {
+        const Consumer& c = consumers[k];
+        // The last consumer takes the value itself: one reference count less per hop.
+        Value value = k + 1 == consumers.size() ? std::move(out[o]) : out[o];
+        if (c.node == n.primary && c.port == n.primary_port && !c.feedback) next.inputs[c.port] = std::move(value);
+        else arrive(c.node, c.feedback ? job.tick + 1 : job.tick, c.port, std::move(value));
       }
     }
     if (n.terminal) complete(job.tick);
