@@ -43,6 +43,10 @@ GraphBuilder& GraphBuilder::run_settings(GraphRunSettings settings) {
   impl_->graph.run_ = settings;
   return *this;
 }
+GraphBuilder& GraphBuilder::check_node_options(bool run) {
+  impl_->check_node_options = run;
+  return *this;
+}
 
 GraphBuilder::NodeBuilder GraphBuilder::add_node(std::string id, std::string_view type,
                                                  std::optional<SourceLocation> where) {
@@ -228,7 +232,7 @@ BuildResult BuildRun::run() {
   add_nodes();
   take_edges();
   apply_overrides();
-  check_node_options();
+  if (impl_.check_node_options) check_node_options();
   resolve_edges();
   check_required_inputs();
   check_cycles();

@@ -7,11 +7,11 @@
 #include <sstream>
 
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <spdlog/spdlog.h>
 
 #include "visatec/engine/process.hpp"
+#include "visatec/sim/ppm_image.hpp"
 #include "visatec/sim/scene_coordinates.hpp"
 #include "visatec/sim/sim_error.hpp"
 #include "visatec/sim/temporary_directory.hpp"
@@ -192,10 +192,10 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
 
   std::vector<std::string> argv = {options.povray.string(),
                                    "+I" + (dir / "main.pov").string(),
-                                   "+O" + (dir / "frames" / "view.png").string(),
+                                   "+O" + (dir / "frames" / "view.ppm").string(),
                                    "+W" + std::to_string(camera.width),
                                    "+H" + std::to_string(camera.height),
-                                   "+FN8",
+                                   "+FP8",  // PPM: read without OpenCV imgcodecs (ppm_image.hpp)
                                    "File_Gamma=1.0",  // linear output: pixel value proportional to light
                                    "-D",
                                    "-P",
@@ -238,7 +238,7 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
 
   std::vector<std::filesystem::path> frames;
   for (const auto& entry : std::filesystem::directory_iterator(dir / "frames"))
-    if (entry.path().extension() == ".png") frames.push_back(entry.path());
+    if (entry.path().extension() == ".ppm") frames.push_back(entry.path());
   // POV-Ray pads frame numbers to a common width, so name order is frame order.
   std::sort(frames.begin(), frames.end());
   if (frames.size() != wMc.size())
@@ -246,8 +246,8 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
                    std::to_string(wMc.size()) + " views of " + scene_file.string() + ":\n" + output_tail(result.output));
   std::vector<cv::Mat> images;
   for (const auto& frame : frames) {
-    cv::Mat image = cv::imread(frame.string(), cv::IMREAD_COLOR);
-    if (image.empty() || image.cols != camera.width || image.rows != camera.height)
+    cv::Mat image = read_ppm(frame);
+    if (image.type() != CV_8UC3 || image.cols != camera.width || image.rows != camera.height)
       throw SimError("povray wrote an unreadable or wrongly sized image " + frame.filename().string() + " for " +
                      scene_file.string());
     images.push_back(image);

@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <mutex>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "support/scratch_files.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/executor.hpp"
 #include "visatec/engine/graph_builder.hpp"
@@ -442,7 +445,12 @@ TEST_CASE("builder: every problem at once, in the order of the calls") {
 TEST_CASE("the engine README's example builds, and its misspelt type is reported as shown") {
   Registry builtin;
   register_builtin_nodes(builtin);
+  // Relative paths resolve against directory(): the example's frames are there.
+  const std::filesystem::path folder = visatec::test::scratch_folder("builder_readme");
+  std::filesystem::create_directories(folder / "frames");
+  REQUIRE(cv::imwrite((folder / "frames" / "000.png").string(), cv::Mat(4, 4, CV_8UC1, cv::Scalar(0))));
   GraphBuilder b(builtin);
+  b.directory(folder);
   b.add_node("read", "image.Read").param("path", "frames/*.png");
   b.add_node("blur", "image.GaussianBlur").param("sigma", 2.0);
   b.add_node("sobel", "image.Sobel");

@@ -6,8 +6,10 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -51,7 +53,8 @@ struct TracedRun {
 };
 TracedRun run_traced(const std::vector<std::string>& argv) {
   static int runs = 0;
-  const fs::path dir = scratch("ld_debug_" + std::to_string(++runs));
+  // ctest runs each test case in a process of its own, in parallel: the pid keeps their folders apart.
+  const fs::path dir = scratch("ld_debug_" + std::to_string(::getpid()) + "_" + std::to_string(++runs));
   ::setenv("LD_DEBUG", "files", 1);
   ::setenv("LD_DEBUG_OUTPUT", (dir / "ld").c_str(), 1);
   TracedRun run{test::run_process(argv), {}};
@@ -130,22 +133,40 @@ TEST_CASE("visatec nodes --json reads the manifests: the same contracts as in-pr
   CHECK(libraries.find("libopencv_imgcodecs") == std::string::npos);
 }
 
-TEST_CASE("validate and graph load no module") {
+TEST_CASE("graph loads no module; validate loads only those whose node types check their options in code") {
   const std::string pipeline = std::string(VISATEC_SOURCE_DIR) + "/pipelines/servo_center.yaml";
+  {
+    Registry registry;
+    LoadCounter counter(registry);
+    registry.add_module_directory(kModules);
+    LoadOptions structure_only;
+    structure_only.check_node_options = false;
+    LoadResult loaded = load_graph_file(pipeline, registry, structure_only);
+    INFO(format_diagnostics(loaded.diagnostics));
+    REQUIRE(loaded.ok());
+    CHECK(counter.loaded.empty());
+  }
+  // robot.Robot, camera.Sim and servo.SearchAndCenter have rules written as
+  // code; pose.Moments2D and servo.Log declare all their checks.
   Registry registry;
   LoadCounter counter(registry);
   registry.add_module_directory(kModules);
   LoadResult loaded = load_graph_file(pipeline, registry);
   INFO(format_diagnostics(loaded.diagnostics));
   REQUIRE(loaded.ok());
-  CHECK(counter.loaded.empty());
+  CHECK(std::set<fs::path>(counter.loaded.begin(), counter.loaded.end()) ==
+        std::set<fs::path>{fs::weakly_canonical(kModules / "robot.so"), fs::weakly_canonical(kModules / "camera.so"),
+                           fs::weakly_canonical(kModules / "servo.so")});
 
-  for (const char* command : {"validate", "graph"}) {
+  const std::map<std::string, std::set<std::string>> expected = {{"validate", {"robot", "camera", "servo"}},
+                                                                  {"graph", {}}};
+  for (const auto& [command, modules] : expected) {
     INFO(command);
     auto [r, libraries] = run_traced({VISATEC_CLI, command, pipeline});
     INFO(r.output);
     CHECK(r.exit_code == 0);
-    CHECK(opened_modules(libraries).empty());
+    CHECK(opened_modules(libraries) == modules);
+    // The simulator reads POV-Ray's PPM itself: no image codecs, no video.
     CHECK(libraries.find("libopencv_imgcodecs") == std::string::npos);
     CHECK(libraries.find("libopencv_videoio") == std::string::npos);
   }
@@ -167,14 +188,16 @@ nodes:
   LoadResult loaded = load_graph_file(graph, registry);
   INFO(format_diagnostics(loaded.diagnostics));
   REQUIRE(loaded.ok());
-  CHECK(counter.loaded.empty());  // the test plugin has a manifest too
+  // robot.Robot's rules are code: checking them loaded its module; the test
+  // plugin has a manifest too, and its node types check nothing in code.
+  REQUIRE(counter.loaded.size() == 1);
+  CHECK(counter.loaded[0] == fs::weakly_canonical(kModules / "robot.so"));
   RunReport report = run_graph(*loaded.graph, merge_run_settings(*loaded.graph, {}));
   INFO(report.error);
   REQUIRE(report.ok);
   CHECK(report.ticks == 3);
   REQUIRE(counter.loaded.size() == 2);
-  CHECK(counter.loaded[0] == fs::weakly_canonical(VISATEC_TEST_PLUGIN));
-  CHECK(counter.loaded[1] == fs::weakly_canonical(kModules / "robot.so"));
+  CHECK(counter.loaded[1] == fs::weakly_canonical(VISATEC_TEST_PLUGIN));
 
   auto [r, libraries] = run_traced({VISATEC_CLI, "run", graph.string()});
   INFO(r.output);

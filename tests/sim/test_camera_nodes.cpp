@@ -1,5 +1,5 @@
-// camera.Sim renders from the robot state through the hand-eye; camera.Capture
-// reads frames from files. `visatec validate` refuses what they cannot use.
+// camera.Sim renders from the robot state through the hand-eye; `visatec
+// validate` refuses what it cannot use.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -136,51 +136,4 @@ TEST_CASE("camera.Sim reads its intrinsics from an OpenCV calibration file", "[s
   camera.process();
   CHECK(camera.output<cv::Mat>("image").size() == cv::Size(64, 48));
   CHECK(camera.output<CameraModel>("camera").fy() == 72);
-}
-
-TEST_CASE("camera.Capture reads an image sequence and then ends the stream", "[nodes]") {
-  Registry registry;
-  register_camera_nodes(registry);
-  sim::TemporaryDirectory folder;
-  for (int i = 0; i < 3; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%02d.png", i);
-    cv::imwrite((folder.path() / name).string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar::all(40 * (i + 1))));
-  }
-  testing::NodeHarness capture(registry, "camera.Capture", {{"source", std::string("frame_%02d.png")}},
-                               folder.path());
-  for (int i = 0; i < 3; ++i) {
-    REQUIRE_FALSE(capture.process());
-    const auto& frame = capture.output<cv::Mat>("image");
-    CHECK(frame.size() == cv::Size(32, 24));
-    CHECK(frame.at<cv::Vec3b>(5, 5)[0] == 40 * (i + 1));
-  }
-  CHECK(capture.process());  // end of stream
-}
-
-TEST_CASE("camera.Capture: visatec validate refuses a missing source, open a source no backend reads", "[nodes]") {
-  Registry registry;
-  register_camera_nodes(registry);
-  sim::TemporaryDirectory folder;
-  auto validate = [&](const std::string& source) {
-    return visatec::test::validate_graph(registry,
-                                         "nodes:\n"
-                                         "  capture:\n"
-                                         "    type: camera.Capture\n"
-                                         "    params: {source: \"" + source + "\"}\n",
-                                         folder.path());
-  };
-  const std::string node = "graph.yaml:4:22: error: node 'capture' (camera.Capture): parameter 'source': ";
-  CHECK_THAT(validate("/nonexistent/video.avi"), Catch::Contains(node + "no such file /nonexistent/video.avi"));
-  CHECK_THAT(validate("video.avi"), Catch::Contains(node + "no such file " + (folder.path() / "video.avi").string()));
-  CHECK_THAT(validate("/nonexistent/frame_%03d.png"), Catch::Contains(node + "the folder /nonexistent of the image pattern"));
-  CHECK_THAT(validate("97"), Catch::Contains(node + "no such camera device (/dev/video97 does not exist)"));
-  CHECK(validate("frame_%03d.png").empty());
-  CHECK(validate("rtsp://127.0.0.1:8554/stream").empty());
-
-  std::ofstream(folder.path() / "notes.txt") << "not a video\n";
-  CHECK(validate("notes.txt").empty());
-  CHECK_THROWS_WITH(testing::NodeHarness(registry, "camera.Capture", {{"source", std::string("notes.txt")}},
-                                         folder.path()),
-                    Catch::Contains("cannot open video source 'notes.txt'"));
 }

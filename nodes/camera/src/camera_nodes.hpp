@@ -3,5 +3,4 @@
 namespace visatec {
 class Registry;
 void add_sim_node(Registry& registry);
-void add_capture_node(Registry& registry);
 }  // namespace visatec

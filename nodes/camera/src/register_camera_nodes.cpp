@@ -6,6 +6,5 @@
 namespace visatec {
 void register_camera_nodes(Registry& registry) {
   add_sim_node(registry);
-  add_capture_node(registry);
 }
 }  // namespace visatec

@@ -11,4 +11,5 @@ void add_sobel_node(Registry& registry);
 void add_threshold_node(Registry& registry);
 void add_mask_node(Registry& registry);
 void add_convert_node(Registry& registry);
+void add_capture_node(Registry& registry);
 }  // namespace visatec::image

@@ -11,6 +11,7 @@ void register_image_nodes(Registry& registry) {
   image::add_threshold_node(registry);
   image::add_mask_node(registry);
   image::add_convert_node(registry);
+  image::add_capture_node(registry);
 }
 
 }  // namespace visatec

@@ -85,6 +85,11 @@ class GraphBuilder {
   GraphBuilder& graph_param(std::string name, ParamValue value);  // recorded, for tools
   GraphBuilder& plugin(std::filesystem::path library);             // recorded, for tools
   GraphBuilder& run_settings(GraphRunSettings settings);
+  // false: build() skips the node types' own checks of their options (the
+  // rules and static checks of NodeSpec::options), which for a module's node
+  // type means loading the module. For tools that only show a graph's
+  // structure (`visatec graph`); such a graph may still fail at open().
+  GraphBuilder& check_node_options(bool run);
 
   // A node of a registered type, or of a contract given here (copied into the
   // graph; it needs a factory and is checked as Registry::add_spec would). The

@@ -1,5 +1,5 @@
 #pragma once
-// Camera nodes: camera.Sim (POV-Ray), camera.Capture (OpenCV VideoCapture).
+// Camera nodes: camera.Sim (POV-Ray).
 namespace visatec {
 class Registry;
 void register_camera_nodes(Registry& registry);

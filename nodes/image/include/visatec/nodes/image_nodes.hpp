@@ -7,6 +7,7 @@
 //   image.Threshold     image -> binary mask
 //   image.Mask          image, mask -> image where mask != 0
 //   image.Convert       image -> grey, float32 or 8-bit
+//   image.Capture       camera device, video file, image pattern or URL -> frames
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// camera.Capture: frames from a real camera (OpenCV VideoCapture) or a file.
+// image.Capture: frames from a real camera (OpenCV VideoCapture) or a file.
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
@@ -8,12 +8,12 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "camera_nodes.hpp"
+#include "image_nodes.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/node.hpp"
 #include "visatec/engine/registry.hpp"
 
-namespace visatec {
+namespace visatec::image {
 
 namespace {
 
@@ -79,7 +79,7 @@ class CaptureNode : public Node {
   static constexpr Output<cv::Mat> kImage{"image", "the frame, 8-bit BGR (or grey)"};
 
   static NodeSpec spec() {
-    return NodeSpec("camera.Capture",
+    return NodeSpec("image.Capture",
                     "Frames from a camera or a file through OpenCV VideoCapture: `source` is a device index (\"0\"), "
                     "a video file, an image sequence pattern (img_%03d.png) or a stream URL. Ends the run when the "
                     "source has no more frames.")
@@ -133,4 +133,4 @@ class CaptureNode : public Node {
 
 void add_capture_node(Registry& registry) { registry.add<CaptureNode>(); }
 
-}  // namespace visatec
+}  // namespace visatec::image
