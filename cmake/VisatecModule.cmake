@@ -1,7 +1,9 @@
-# visatec_add_module(AREA LIBRARY LIB [REGISTER FUNCTION]): the node area AREA as
-# a loadable module, lib/visatec/modules/AREA.so: the plugin entry point
-# calling FUNCTION(Registry&) (default register_AREA_nodes) of the area's
-# library LIB, and its manifest AREA.json beside it, written after each link.
+# visatec_add_module(AREA [LIBRARY LIB] [REGISTER FUNCTION]): the node area AREA
+# as a loadable module, lib/visatec/modules/AREA.so: the plugin entry point
+# calling FUNCTION(Registry&) (default register_AREA_nodes) of the area's node
+# library LIB (default visatec_AREA_nodes), and its manifest AREA.json beside
+# it, written after each link. The defaults are the naming rule; the options
+# are for plugins outside it.
 # Both are installed to LIBDIR/visatec/modules, where `visatec` looks.
 # The area's library stays a normal shared library: tests and embedders link
 # it and register its nodes in-process (visatec/nodes/builtin_nodes.hpp).
@@ -13,7 +15,7 @@ endif()
 function(visatec_add_module area)
   cmake_parse_arguments(ARG "" "LIBRARY;REGISTER" "" ${ARGN})
   if(NOT ARG_LIBRARY)
-    message(FATAL_ERROR "visatec_add_module(${area}): LIBRARY is required")
+    set(ARG_LIBRARY visatec_${area}_nodes)
   endif()
   if(NOT ARG_REGISTER)
     set(ARG_REGISTER register_${area}_nodes)

@@ -1,5 +1,8 @@
-# Node libraries. Each keeps its algorithms usable without the engine and adds a
-# register_<area>_nodes(Registry&) function; visatec_builtin_nodes calls them all.
+# Node areas, one naming rule (nodes/README.md): area A keeps its algorithms in
+# visatec_A (no engine) and its node adapters in visatec_A_nodes, which offers
+# register_A_nodes(Registry&) in visatec/A/A_nodes.hpp and builds as module
+# A.so; node type A.TypeName lives in nodes/A/src/type_name_node.cpp.
+# visatec_builtin_nodes registers every area in-process.
 add_subdirectory(plot)
 add_subdirectory(image)
 add_subdirectory(features)
@@ -13,7 +16,8 @@ add_subdirectory(sample_plugin)
 
 visatec_library(visatec_builtin_nodes SOURCES builtin_nodes.cpp
   PUBLIC_DEPS visatec_engine
-  PRIVATE_DEPS visatec_nodes_image visatec_features visatec_nodes_camera visatec_nodes_calib visatec_nodes_robot visatec_pose visatec_servo visatec_classify)
+  PRIVATE_DEPS visatec_image_nodes visatec_features_nodes visatec_camera_nodes visatec_calib_nodes visatec_robot_nodes
+    visatec_pose_nodes visatec_servo_nodes visatec_classify_nodes)
 target_include_directories(visatec_builtin_nodes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(FILES include/visatec/nodes/builtin_nodes.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/visatec/nodes)
@@ -21,11 +25,11 @@ install(FILES include/visatec/nodes/builtin_nodes.hpp DESTINATION ${CMAKE_INSTAL
 # The same areas as loadable modules with manifests, for the `visatec` program
 # (engine/README.md, "Modules and manifests").
 include(VisatecModule)
-visatec_add_module(image LIBRARY visatec_nodes_image)
-visatec_add_module(features LIBRARY visatec_features REGISTER register_feature_nodes)
-visatec_add_module(camera LIBRARY visatec_nodes_camera)
-visatec_add_module(calib LIBRARY visatec_nodes_calib)
-visatec_add_module(robot LIBRARY visatec_nodes_robot)
-visatec_add_module(pose LIBRARY visatec_pose)
-visatec_add_module(servo LIBRARY visatec_servo)
-visatec_add_module(classify LIBRARY visatec_classify)
+visatec_add_module(image)
+visatec_add_module(features)
+visatec_add_module(camera)
+visatec_add_module(calib)
+visatec_add_module(robot)
+visatec_add_module(pose)
+visatec_add_module(servo)
+visatec_add_module(classify)

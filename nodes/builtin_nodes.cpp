@@ -2,11 +2,11 @@
 
 #include "visatec/classify/classify_nodes.hpp"
 #include "visatec/engine/registry.hpp"
-#include "visatec/features/feature_nodes.hpp"
-#include "visatec/nodes/calib_nodes.hpp"
-#include "visatec/nodes/camera_nodes.hpp"
-#include "visatec/nodes/image_nodes.hpp"
-#include "visatec/nodes/robot_nodes.hpp"
+#include "visatec/features/features_nodes.hpp"
+#include "visatec/calib/calib_nodes.hpp"
+#include "visatec/camera/camera_nodes.hpp"
+#include "visatec/image/image_nodes.hpp"
+#include "visatec/robot/robot_nodes.hpp"
 #include "visatec/pose/pose_nodes.hpp"
 #include "visatec/servo/servo_nodes.hpp"
 
@@ -14,7 +14,7 @@ namespace visatec {
 
 void register_builtin_nodes(Registry& registry) {
   register_image_nodes(registry);
-  register_feature_nodes(registry);
+  register_features_nodes(registry);
   register_camera_nodes(registry);
   register_calib_nodes(registry);
   register_robot_nodes(registry);

@@ -123,6 +123,7 @@ bool BuildRun::read_seed(EdgeDefinition& edge, const EdgeRequest& e, const PortS
       error(where, "feedback edge into " + to_name + ": type '" + type + "' has no YAML form for a seed");
       return false;
     }
+    if (graph_.structure_only_) return true;  // the parser may be a module's code: not run
     try {
       seed = info->from_literal(*c.seed);
     } catch (const std::exception& ex) {

@@ -434,6 +434,14 @@ RunOptions merge_run_settings(const GraphDefinition& graph, RunOptions options) 
 }
 
 RunReport run_graph(const GraphDefinition& graph, const RunOptions& options) {
+  if (graph.structure_only()) {
+    RunReport refused;
+    refused.ok = false;
+    refused.error = "graph '" + graph.name() +
+                    "' was built structure only (GraphBuilder::structure_only): its option checks and feedback "
+                    "seeds were not run; build it again to run it";
+    return refused;
+  }
   // Bounded so that 2 x threads cannot overflow (the loader allows at most 1024).
   const int threads = std::clamp(options.threads > 0 ? options.threads : int(std::max(1u, std::thread::hardware_concurrency())),
                                  1, 4096);

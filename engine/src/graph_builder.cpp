@@ -43,8 +43,8 @@ GraphBuilder& GraphBuilder::run_settings(GraphRunSettings settings) {
   impl_->graph.run_ = settings;
   return *this;
 }
-GraphBuilder& GraphBuilder::check_node_options(bool run) {
-  impl_->check_node_options = run;
+GraphBuilder& GraphBuilder::structure_only(bool only) {
+  impl_->graph.structure_only_ = only;
   return *this;
 }
 
@@ -232,7 +232,7 @@ BuildResult BuildRun::run() {
   add_nodes();
   take_edges();
   apply_overrides();
-  if (impl_.check_node_options) check_node_options();
+  if (!impl_.graph.structure_only_) check_node_options();
   resolve_edges();
   check_required_inputs();
   check_cycles();

@@ -131,7 +131,6 @@ struct GraphBuilder::Impl {
   std::vector<detail::EdgeRequest> edges;
   std::vector<detail::OverrideRequest> overrides;
   std::vector<detail::ReportRequest> reports;
-  bool check_node_options = true;
   int seq = 0;
 };
 

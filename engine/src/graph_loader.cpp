@@ -49,7 +49,7 @@ class Loader {
     } catch (const std::exception& e) {
       error(doc_.top(), std::string("cannot load the graph: ") + e.what());
     }
-    builder_.file(graph_file).directory(base_).check_node_options(options_.check_node_options);
+    builder_.file(graph_file).directory(base_).structure_only(options_.structure_only);
     for (const auto& [name, value] : params_.values()) builder_.graph_param(name, value);
     return builder_.build();
   }

@@ -27,14 +27,6 @@ std::array<double, 6> six_numbers(const Literal& literal) {
   return {v[0], v[1], v[2], v[3], v[4], v[5]};
 }
 
-// Robot command literals for feedback seeds: hold, or {move_to: [...]} / {move_by: [...]}.
-Value command_from_literal(const Literal& literal) {
-  if (literal.is_scalar() && literal.as_string() == "hold") return Value::make(RobotCommand::hold());
-  if (const Literal* to = literal.find("move_to")) return Value::make(RobotCommand::move_to(Pose::from_array(six_numbers(*to))));
-  if (const Literal* by = literal.find("move_by")) return Value::make(RobotCommand::move_by(Pose::from_array(six_numbers(*by))));
-  throw LiteralError("a robot command is 'hold', {move_to: [6 numbers]} or {move_by: [6 numbers]}");
-}
-
 }  // namespace
 
 Registry::Registry() {
@@ -47,7 +39,9 @@ Registry::Registry() {
   add_type<Pose>("a rigid transform [x, y, z, rx, ry, rz] (metres, rotation vector)",
                  [](const Literal& l) { return Value::make(Pose::from_array(six_numbers(l))); });
   add_type<RobotState>("the robot's tool pose wMt and motion status");
-  add_type<RobotCommand>("a robot motion: hold, move_to wMt or move_by tMt'", command_from_literal);
+  // Its YAML form for seeds (hold, move_to, move_by) is the robot area's
+  // (register_robot_nodes), which adds it to this registration.
+  add_type<RobotCommand>("a robot motion: hold, move_to wMt or move_by tMt'");
   add_type<CameraModel>("pin-hole intrinsics, distortion and camera pose wMc");
   add_type<Keypoints>("image keypoints with a response and named attributes");
 }
@@ -65,6 +59,9 @@ struct Registry::Module {
   std::map<std::string, NodeSpec::Factory, std::less<>> factories;
   std::map<std::string, decltype(TypeInfo::from_literal), std::less<>> parsers;
   std::set<std::string, std::less<>> registered_types;
+  // Value types another library registered first, to which this one adds the
+  // literal parser (the manifest's entry says `literal`).
+  std::set<std::string, std::less<>> parser_types;
 
   std::string describe() const {
     return "plugin '" + given.string() + "'" + (manifest.empty() ? "" : " (manifest '" + manifest.string() + "')");
@@ -148,12 +145,17 @@ void Registry::add_type_info(TypeInfo info) {
     // its literal parser is the code behind the one already known.
     auto owner = type_modules_.find(info.name);
     if (loading_module_ && owner != type_modules_.end() && owner->second == loading_module_) {
-      if (first.doc != info.doc || bool(first.from_literal) != bool(info.from_literal))
+      const bool parser_only = loading_module_->parser_types.count(info.name) > 0;
+      if ((!parser_only && first.doc != info.doc) || bool(first.from_literal) != bool(info.from_literal))
         throw RegistryError("value type '" + info.name + "' differs from its manifest '" +
                             loading_module_->manifest.string() + "' (the manifest is older than the module: rebuild it)");
       loading_module_->parsers[info.name] = std::move(info.from_literal);
       loading_module_->registered_types.insert(info.name);
+      return;
     }
+    // A library may give the literal form a first registration lacked (the
+    // robot area parses the engine's RobotCommand); the first one given stays.
+    if (!first.from_literal && info.from_literal) it->second.from_literal = std::move(info.from_literal);
     return;
   }
   std::string name = info.name;
@@ -385,17 +387,28 @@ void Registry::add_manifest(const std::filesystem::path& file) {
     nodes_.emplace(std::move(type), std::move(spec));
   }
   for (const auto& t : manifest.value_types) {
-    if (types_.count(t.name)) continue;  // the same C++ type, registered first by another
-    TypeInfo info{t.name, t.doc, {}, t.cpp_type, "plugin '" + manifest.module.string() + "'"};
+    std::function<Value(const Literal&)> parser;
     if (t.literal) {
       const std::string name = t.name;
-      info.from_literal = [this, m, name](const auto& literal) -> Value {
+      parser = [this, m, name](const auto& literal) -> Value {
         load_module(*m);
         auto it = m->parsers.find(name);
         if (it == m->parsers.end() || !it->second) throw RegistryError(m->describe() + " parses no '" + name + "'");
         return it->second(literal);
       };
     }
+    if (auto known = types_.find(t.name); known != types_.end()) {
+      // The same C++ type, registered first by another: this module may add
+      // its literal form, as add_type_info() lets loaded code do.
+      if (parser && !known->second.from_literal) {
+        known->second.from_literal = std::move(parser);
+        m->parser_types.insert(t.name);
+        m->value_types.push_back(t.name);
+        type_modules_[t.name] = m;
+      }
+      continue;
+    }
+    TypeInfo info{t.name, t.doc, std::move(parser), t.cpp_type, "plugin '" + manifest.module.string() + "'"};
     m->value_types.push_back(t.name);
     type_modules_[t.name] = m;
     types_.emplace(t.name, std::move(info));

@@ -1,7 +1,11 @@
-file(GLOB_RECURSE SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+visatec_area_sources(ALGORITHMS NODES)
 visatec_library(visatec_features
-  SOURCES ${SOURCES}
-  PUBLIC_DEPS visatec_engine opencv_imgproc PkgConfig::FFTW3 Eigen3::Eigen
+  SOURCES ${ALGORITHMS}
+  PUBLIC_DEPS visatec_formats opencv_imgproc PkgConfig::FFTW3 Eigen3::Eigen
+  PRIVATE_DEPS spdlog::spdlog nlohmann_json::nlohmann_json)
+visatec_library(visatec_features_nodes
+  SOURCES ${NODES}
+  PUBLIC_DEPS visatec_engine visatec_features
   PRIVATE_DEPS spdlog::spdlog nlohmann_json::nlohmann_json)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The scene tensor's per-lane square roots vectorise only without errno (nothing

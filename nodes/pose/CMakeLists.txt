@@ -1,5 +1,8 @@
-file(GLOB_RECURSE SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-visatec_library(visatec_pose SOURCES ${SOURCES}
-  PUBLIC_DEPS visatec_engine opencv_core opencv_imgproc
+visatec_area_sources(ALGORITHMS NODES)
+visatec_library(visatec_pose SOURCES ${ALGORITHMS}
+  PUBLIC_DEPS visatec_formats opencv_core opencv_imgproc
+  PRIVATE_DEPS spdlog::spdlog)
+visatec_library(visatec_pose_nodes SOURCES ${NODES}
+  PUBLIC_DEPS visatec_engine visatec_pose
   PRIVATE_DEPS spdlog::spdlog)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,5 +1,8 @@
-file(GLOB_RECURSE SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-visatec_library(visatec_servo SOURCES ${SOURCES}
-  PUBLIC_DEPS visatec_engine visatec_pose opencv_core
+visatec_area_sources(ALGORITHMS NODES)
+visatec_library(visatec_servo SOURCES ${ALGORITHMS}
+  PUBLIC_DEPS visatec_formats visatec_pose opencv_core
+  PRIVATE_DEPS spdlog::spdlog)
+visatec_library(visatec_servo_nodes SOURCES ${NODES}
+  PUBLIC_DEPS visatec_engine visatec_servo
   PRIVATE_DEPS visatec_plot spdlog::spdlog)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -14,7 +14,7 @@
 #include "visatec/engine/formats/robot_state.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
-#include "visatec/nodes/calib_nodes.hpp"
+#include "visatec/calib/calib_nodes.hpp"
 #include "visatec/sim/temporary_directory.hpp"
 
 using namespace visatec;

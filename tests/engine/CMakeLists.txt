@@ -4,7 +4,7 @@ visatec_add_plugin(visatec_type_collision_plugin NO_MANIFEST plugin/type_collisi
 
 file(GLOB VISATEC_ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 visatec_test(visatec_engine_tests SOURCES ${VISATEC_ENGINE_TEST_SOURCES}
-  LIBS visatec_engine visatec_support visatec_trace_html visatec_nodes_image visatec_builtin_nodes TBB::tbb
+  LIBS visatec_engine visatec_support visatec_trace_html visatec_image_nodes visatec_builtin_nodes TBB::tbb
        nlohmann_json::nlohmann_json opencv_imgcodecs)
 add_dependencies(visatec_engine_tests visatec visatec_test_nodes visatec_review_failing_plugin
   visatec_type_collision_plugin)

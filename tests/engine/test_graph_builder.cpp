@@ -442,6 +442,35 @@ TEST_CASE("builder: every problem at once, in the order of the calls") {
   CHECK(r.diagnostics[3].message.find("unknown node type 'gb.Colect'") != std::string::npos);
 }
 
+TEST_CASE("builder: structure_only runs no option check or seed parser, and the result cannot run") {
+  auto loop = [] {
+    GraphBuilder b(registry());
+    b.add_node("count", "gb.Count");
+    b.add_node("sum", "gb.Scale");
+    b.connect("count", "value", "sum", "value");
+    return b;
+  };
+  GraphBuilder b = loop();
+  b.structure_only();
+  b.connect_feedback("sum", "value", "sum", "offset", Literal::scalar("lots"));  // parsed: not a float
+  b.add_node("window", "gb.Window").param("low", 5.0).param("high", 1.0);        // checked: high below low
+  b.connect("sum", "value", "window", "value");
+  b.add_node("typo", "gb.Colect");  // the structure is still checked
+  BuildResult r = b.build();
+  REQUIRE(r.diagnostics.size() == 1);
+  CHECK(r.diagnostics[0].message.find("unknown node type 'gb.Colect'") != std::string::npos);
+
+  GraphBuilder shown = loop();
+  shown.structure_only().connect_feedback("sum", "value", "sum", "offset", Literal::scalar("lots"));
+  BuildResult ok = shown.build();
+  INFO(format_diagnostics(ok.diagnostics));
+  REQUIRE(ok.ok());
+  CHECK(ok.graph->structure_only());
+  const RunReport report = run_graph(*ok.graph, {});
+  CHECK_FALSE(report.ok);
+  CHECK(report.error.find("was built structure only") != std::string::npos);
+}
+
 TEST_CASE("the engine README's example builds, and its misspelt type is reported as shown") {
   Registry builtin;
   register_builtin_nodes(builtin);

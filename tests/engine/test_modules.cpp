@@ -5,6 +5,7 @@
 // are one clear error naming the file.
 #include <catch2/catch.hpp>
 
+#include <cctype>
 #include <cstdlib>
 #include <unistd.h>
 #include <filesystem>
@@ -118,6 +119,50 @@ TEST_CASE("every node area builds as a module whose manifest equals its in-proce
   CHECK(counter.loaded.empty());
 }
 
+// TypeName -> type_name, the node file's stem ("Moments2D" -> "moments_2d").
+std::string snake_case(const std::string& name) {
+  std::string out;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    const bool upper = std::isupper(static_cast<unsigned char>(c));
+    const bool digit = std::isdigit(static_cast<unsigned char>(c));
+    const bool after_lower = i > 0 && std::islower(static_cast<unsigned char>(name[i - 1]));
+    const bool after_letter = i > 0 && std::isalpha(static_cast<unsigned char>(name[i - 1]));
+    if (i > 0 && ((upper && after_lower) || (digit && after_letter)))  // "2D" stays one word
+      out += '_';
+    out += char(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return out;
+}
+
+TEST_CASE("every built-in node type follows the naming rule: module, node file, header, snake_case names") {
+  CHECK(snake_case("Moments2D") == "moments_2d");
+  CHECK(snake_case("SceneTensor2D") == "scene_tensor_2d");
+  CHECK(snake_case("KeypointsWriteJson") == "keypoints_write_json");
+  Registry registry;
+  registry.add_module_directory(kModules);
+  const fs::path nodes = fs::path(VISATEC_SOURCE_DIR) / "nodes";
+  const std::regex snake("[a-z][a-z0-9]*(_[a-z0-9]+)*");
+  const json types = json::parse(node_types_json(registry, registry.nodes()));
+  REQUIRE(types.size() > 20);
+  for (const auto& t : types) {
+    const std::string type = t["type"];
+    INFO(type);
+    const auto dot = type.find('.');
+    REQUIRE(dot != std::string::npos);
+    const std::string area = type.substr(0, dot);
+    CHECK(registry.module_of(type) == fs::weakly_canonical(kModules / (area + ".so")));
+    CHECK(fs::is_regular_file(nodes / area / "src" / (snake_case(type.substr(dot + 1)) + "_node.cpp")));
+    CHECK(fs::is_regular_file(nodes / area / "src" / ("register_" + area + "_nodes.cpp")));
+    CHECK(fs::is_regular_file(nodes / area / "include" / "visatec" / area / (area + "_nodes.hpp")));
+    for (const char* group : {"inputs", "outputs", "params"})
+      for (const auto& item : t[group]) {
+        INFO(group << " " << item["name"]);
+        CHECK(std::regex_match(item["name"].get<std::string>(), snake));
+      }
+  }
+}
+
 TEST_CASE("visatec nodes --json reads the manifests: the same contracts as in-process, loading no module") {
   Registry in_process;
   register_builtin_nodes(in_process);
@@ -140,11 +185,15 @@ TEST_CASE("graph loads no module; validate loads only those whose node types che
     LoadCounter counter(registry);
     registry.add_module_directory(kModules);
     LoadOptions structure_only;
-    structure_only.check_node_options = false;
+    structure_only.structure_only = true;
     LoadResult loaded = load_graph_file(pipeline, registry, structure_only);
     INFO(format_diagnostics(loaded.diagnostics));
     REQUIRE(loaded.ok());
-    CHECK(counter.loaded.empty());
+    CHECK(counter.loaded.empty());  // robot.Robot's rules and the robot module's "hold" seed parser not run
+    REQUIRE(loaded.graph->structure_only());
+    const RunReport refused = run_graph(*loaded.graph, {});
+    CHECK_FALSE(refused.ok);
+    CHECK(refused.error.find("structure only") != std::string::npos);
   }
   // robot.Robot, camera.Sim and servo.SearchAndCenter have rules written as
   // code; pose.Moments2D and servo.Log declare all their checks.

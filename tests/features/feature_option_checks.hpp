@@ -7,7 +7,7 @@
 
 #include "visatec/engine/graph_loader.hpp"
 #include "visatec/engine/registry.hpp"
-#include "visatec/features/feature_nodes.hpp"
+#include "visatec/features/features_nodes.hpp"
 
 namespace visatec::features::test_checks {
 
@@ -17,7 +17,7 @@ constexpr int kFirstParamLine = 6;
 // `params`: `name: value` lines of the node's params map.
 inline std::vector<Diagnostic> parameter_problems(const std::string& type, const std::vector<std::string>& params) {
   Registry registry;
-  register_feature_nodes(registry);
+  register_features_nodes(registry);
   std::string yaml = "graph: check\nnodes:\n  node:\n    type: " + type + "\n    params:\n";
   for (const auto& p : params) yaml += "      " + p + "\n";
   const LoadResult result = load_graph_text(yaml, "check.yaml", registry);

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "visatec/engine/registry.hpp"
-#include "visatec/features/feature_nodes.hpp"
+#include "visatec/features/features_nodes.hpp"
 
 using namespace visatec;
 
@@ -21,7 +21,7 @@ std::vector<const NodeSpec*> feature_nodes(const Registry& registry) {
 
 TEST_CASE("every feature node declares typed ports and an options struct with documented parameters") {
   Registry registry;
-  register_feature_nodes(registry);
+  register_features_nodes(registry);
   const auto nodes = feature_nodes(registry);
   CHECK(nodes.size() == 9);
   for (const NodeSpec* spec : nodes) {
@@ -38,7 +38,7 @@ TEST_CASE("every feature node declares typed ports and an options struct with do
 
 TEST_CASE("feature nodes name a shared meaning alike") {
   Registry registry;
-  register_feature_nodes(registry);
+  register_features_nodes(registry);
   const auto has = [&](const std::string& type, const std::string& param) {
     const NodeSpec* spec = registry.find_node(type);
     return spec && spec->find_param(param) != nullptr;

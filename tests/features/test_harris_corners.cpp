@@ -12,7 +12,7 @@
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
-#include "visatec/features/feature_nodes.hpp"
+#include "visatec/features/features_nodes.hpp"
 #include "visatec/features/harris.hpp"
 #include "visatec/features/response_peaks.hpp"
 
@@ -203,7 +203,7 @@ TEST_CASE("Harris keeps peaks above the relative threshold, apart by the NMS rad
 
 TEST_CASE("features.Harris node detects corners and rejects bad images clearly") {
   Registry registry;
-  register_feature_nodes(registry);
+  register_features_nodes(registry);
   testing::NodeHarness harris(registry, "features.Harris", {{"subpixel", true}, {"max_keypoints", std::int64_t(4)}});
   harris.set_input("image", test_images::rendered_rectangle({40, 40}, 10.2, 10.7, 30.2, 30.7));
   harris.process();

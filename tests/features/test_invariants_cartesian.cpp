@@ -10,7 +10,7 @@
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
 #include "visatec/features/cartesian_invariants.hpp"
-#include "visatec/features/feature_nodes.hpp"
+#include "visatec/features/features_nodes.hpp"
 
 using namespace visatec;
 using namespace visatec::features;
@@ -181,7 +181,7 @@ TEST_CASE("Cartesian invariants are unchanged by a 90 degree rotation and within
 
 TEST_CASE("features.CartesianInvariants node adds ir attributes per scale and rejects bad input") {
   Registry registry;
-  register_feature_nodes(registry);
+  register_features_nodes(registry);
   testing::NodeHarness node(registry, "features.CartesianInvariants", {{"sigmas", std::vector<double>{1.5, 3.0}}});
   cv::Mat image8;
   test_images::asymmetric_blobs(61).convertTo(image8, CV_8U, 255.0);

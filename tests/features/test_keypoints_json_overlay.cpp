@@ -1,4 +1,4 @@
-// keypoints.WriteJson and keypoints.Overlay: the plain functions and the nodes.
+// features.KeypointsWriteJson and features.KeypointsOverlay: the plain functions and the nodes.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
-#include "visatec/features/feature_nodes.hpp"
+#include "visatec/features/features_nodes.hpp"
 #include "visatec/features/keypoint_json.hpp"
 #include "visatec/features/keypoint_overlay.hpp"
 
@@ -41,11 +41,11 @@ TEST_CASE("keypoints JSON path pattern replaces every {tick}") {
   CHECK(keypoints_json_path("plain.json", 3).string() == "plain.json");
 }
 
-TEST_CASE("keypoints.WriteJson writes one parsable file per tick with every attribute") {
+TEST_CASE("features.KeypointsWriteJson writes one parsable file per tick with every attribute") {
   Registry registry;
-  register_feature_nodes(registry);
+  register_features_nodes(registry);
   const auto folder = fresh_folder("write_json");
-  testing::NodeHarness writer(registry, "keypoints.WriteJson", {{"path", std::string("nested/{tick}/keypoints.json")}},
+  testing::NodeHarness writer(registry, "features.KeypointsWriteJson", {{"path", std::string("nested/{tick}/keypoints.json")}},
                               folder);
   writer.set_input("keypoints", sample_keypoints());
   writer.process();
@@ -80,12 +80,12 @@ TEST_CASE("keypoints.WriteJson writes one parsable file per tick with every attr
 
 TEST_CASE("keypoints JSON errors name the file and the cause") {
   Registry registry;
-  register_feature_nodes(registry);
-  const auto problems = test_checks::parameter_problems("keypoints.WriteJson", {"path: fixed.json"});
+  register_features_nodes(registry);
+  const auto problems = test_checks::parameter_problems("features.KeypointsWriteJson", {"path: fixed.json"});
   REQUIRE(problems.size() == 1);
   CHECK(problems[0].where.line == test_checks::kFirstParamLine);
   CHECK_THAT(problems[0].message, Catch::Contains("'path': ") && Catch::Contains("has no {tick}"));
-  CHECK_THROWS_AS(testing::NodeHarness(registry, "keypoints.WriteJson"), ParamError);
+  CHECK_THROWS_AS(testing::NodeHarness(registry, "features.KeypointsWriteJson"), ParamError);
 
   const auto folder = fresh_folder("json_errors");
   std::filesystem::create_directories(folder);
@@ -102,10 +102,10 @@ TEST_CASE("keypoints JSON errors name the file and the cause") {
   CHECK_THROWS_WITH(read_keypoints_json(folder / "wrong.json"), Catch::Contains("not a number"));
 }
 
-TEST_CASE("keypoints.Overlay draws keypoints, segment rays and doublets in colour") {
+TEST_CASE("features.KeypointsOverlay draws keypoints, segment rays and doublets in colour") {
   Registry registry;
-  register_feature_nodes(registry);
-  testing::NodeHarness overlay(registry, "keypoints.Overlay", {{"radius", 4.0}, {"line_length", 12.0}});
+  register_features_nodes(registry);
+  testing::NodeHarness overlay(registry, "features.KeypointsOverlay", {{"radius", 4.0}, {"line_length", 12.0}});
   const cv::Mat grey(40, 60, CV_8U, cv::Scalar(0));
   Keypoint k;
   k.position = {20, 20};
@@ -131,7 +131,7 @@ TEST_CASE("keypoints.Overlay draws keypoints, segment rays and doublets in colou
   CHECK(out.at<cv::Vec3b>(35, 5) == cv::Vec3b(0, 0, 0));
   CHECK(grey.at<uchar>(20, 30) == 0);  // the input is untouched
 
-  testing::NodeHarness without(registry, "keypoints.Overlay");
+  testing::NodeHarness without(registry, "features.KeypointsOverlay");
   without.set_input("image", cv::Mat(10, 10, CV_32F, cv::Scalar(0.5)));
   without.set_input("keypoints", Keypoints{});
   without.process();

@@ -11,7 +11,7 @@
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
-#include "visatec/features/feature_nodes.hpp"
+#include "visatec/features/features_nodes.hpp"
 #include "visatec/features/log_polar_patch.hpp"
 
 using namespace visatec;
@@ -133,7 +133,7 @@ TEST_CASE("Log-polar grid parameters are checked") {
 
 TEST_CASE("features.LogPolarPatch node samples one patch per keypoint and rejects bad images") {
   Registry registry;
-  register_feature_nodes(registry);
+  register_features_nodes(registry);
   testing::NodeHarness node(registry, "features.LogPolarPatch",
                             {{"radial_samples", std::int64_t(16)}, {"angular_samples", std::int64_t(24)},
                              {"source", std::string("edge")}});

@@ -11,7 +11,7 @@
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
-#include "visatec/features/feature_nodes.hpp"
+#include "visatec/features/features_nodes.hpp"
 #include "visatec/features/structure_multivector.hpp"
 
 using namespace visatec;
@@ -123,7 +123,7 @@ TEST_CASE("Structure multivector finds the corners of a rendered square, stable 
 
 TEST_CASE("features.StructureMultivector node outputs corners and the five fields, rejects bad input") {
   Registry registry;
-  register_feature_nodes(registry);
+  register_features_nodes(registry);
   testing::NodeHarness node(registry, "features.StructureMultivector", {{"max_keypoints", std::int64_t(4)}});
   cv::Mat image8;
   test_images::rendered_rectangle({64, 60}, 15, 14, 45, 44).convertTo(image8, CV_8U, 255.0);

@@ -8,7 +8,7 @@
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
-#include "visatec/features/feature_nodes.hpp"
+#include "visatec/features/features_nodes.hpp"
 #include "visatec/features/scene_tensor.hpp"
 #include "visatec/features/tensor_doublets.hpp"
 
@@ -18,7 +18,7 @@ namespace scenes = visatec::features::test_scenes;
 
 TEST_CASE("features.OrientationTensor outputs the (a, b, c) field of the plain function") {
   Registry registry;
-  register_feature_nodes(registry);
+  register_features_nodes(registry);
   testing::NodeHarness node(registry, "features.OrientationTensor", {{"integration_sigma", 1.5}});
   const cv::Mat image = scenes::render({32, 32}, 0.1, {scenes::wedge({15.5, 16.2}, 0.3, 1.4, 0.9)}, 4);
   node.set_input("image", image);
@@ -32,7 +32,7 @@ TEST_CASE("features.OrientationTensor outputs the (a, b, c) field of the plain f
 
 TEST_CASE("features.SceneTensor2D and features.TensorDoublets find a square's corners and pair them") {
   Registry registry;
-  register_feature_nodes(registry);
+  register_features_nodes(registry);
   REQUIRE(registry.find_type("scene_tensor_features"));
   REQUIRE(registry.find_type("tensor_doublets"));
   const std::vector<cv::Point2d> square = {{14.3, 12.6}, {45.3, 14.1}, {43.8, 45.1}, {12.8, 43.6}};

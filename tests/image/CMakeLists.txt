@@ -1,1 +1,1 @@
-visatec_test(visatec_image_tests SOURCES test_capture_node.cpp LIBS visatec_nodes_image opencv_imgcodecs)
+visatec_test(visatec_image_tests SOURCES test_capture_node.cpp LIBS visatec_image_nodes opencv_imgcodecs)

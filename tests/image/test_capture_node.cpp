@@ -12,7 +12,7 @@
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
-#include "visatec/nodes/image_nodes.hpp"
+#include "visatec/image/image_nodes.hpp"
 
 using namespace visatec;
 

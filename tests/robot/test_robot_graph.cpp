@@ -7,8 +7,10 @@
 
 #include "robot_test_support.hpp"
 #include "visatec/engine/executor.hpp"
+#include "visatec/engine/formats/robot_state.hpp"
 #include "visatec/engine/graph_loader.hpp"
-#include "visatec/nodes/robot_nodes.hpp"
+#include "visatec/engine/literal.hpp"
+#include "visatec/robot/robot_nodes.hpp"
 
 using namespace visatec;
 using namespace visatec::robot::testing;
@@ -79,4 +81,28 @@ nodes:
     CHECK(g_states[t].wMt.translation.x() == Approx(expected_x[t]).margin(1e-12));
     CHECK(g_states[t].last_command_rejected == (t == 4));
   }
+}
+
+TEST_CASE("the robot area gives RobotCommand its YAML form: hold, move_to, move_by; the engine alone has none",
+          "[robot][node][graph]") {
+  Registry bare;
+  const TypeInfo* engine_only = bare.find_type("robot_command");
+  REQUIRE(engine_only);
+  CHECK_FALSE(engine_only->from_literal);
+
+  Registry registry;
+  register_robot_nodes(registry);
+  const TypeInfo* info = registry.find_type("robot_command");
+  REQUIRE(info);
+  REQUIRE(info->from_literal);
+  CHECK(info->from_literal(Literal::scalar("hold")).get<RobotCommand>().kind == RobotCommand::Kind::Hold);
+  const Literal move = Literal::map({{"move_by", Literal::list({Literal::scalar("0.1"), Literal::scalar("0"),
+                                                                Literal::scalar("0"), Literal::scalar("0"),
+                                                                Literal::scalar("0"), Literal::scalar("0.5")})}});
+  const RobotCommand by = info->from_literal(move).get<RobotCommand>();
+  CHECK(by.kind == RobotCommand::Kind::MoveRelative);
+  CHECK(by.target.to_array()[0] == Approx(0.1));
+  CHECK(by.target.to_array()[5] == Approx(0.5));
+  CHECK_THROWS_WITH(info->from_literal(Literal::scalar("stop")),
+                    Catch::Contains("a robot command is 'hold', {move_to: [6 numbers]} or {move_by: [6 numbers]}"));
 }

@@ -4,7 +4,7 @@
 #include "support/validate_graph.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
-#include "visatec/nodes/robot_nodes.hpp"
+#include "visatec/robot/robot_nodes.hpp"
 
 using namespace visatec;
 using namespace visatec::robot::testing;

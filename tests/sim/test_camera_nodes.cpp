@@ -14,7 +14,7 @@
 #include "visatec/engine/formats/robot_state.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/testing/node_harness.hpp"
-#include "visatec/nodes/camera_nodes.hpp"
+#include "visatec/camera/camera_nodes.hpp"
 #include "visatec/sim/temporary_directory.hpp"
 
 using namespace visatec;

@@ -34,11 +34,11 @@ void add_graph_arguments(CLI::App* command, GraphArguments& args) {
 }
 
 // Loads and checks; prints every diagnostic. Empty optional on failure.
-// `check_node_options` false: the structure only (GraphBuilder::check_node_options).
-std::optional<GraphDefinition> load(Registry& registry, const GraphArguments& args, bool check_node_options = true) {
+// `structure_only`: GraphBuilder::structure_only, for `graph`.
+std::optional<GraphDefinition> load(Registry& registry, const GraphArguments& args, bool structure_only = false) {
   if (!setup_registry(registry, {})) return std::nullopt;
   LoadOptions options;
-  options.check_node_options = check_node_options;
+  options.structure_only = structure_only;
   options.overrides = args.sets;
   for (const auto& p : args.plugins) options.plugins.emplace_back(p);
   LoadResult result = load_graph_file(args.file, registry, options);
@@ -132,12 +132,12 @@ void add_graph_commands(CLI::App& app, CommandResult& result) {
   // ---- graph -------------------------------------------------------------------
   auto graph_args = std::make_shared<GraphArguments>();
   auto format = std::make_shared<std::string>("dot");
-  CLI::App* graph_command = app.add_subcommand("graph", "print a graph as Graphviz dot or Mermaid (ports, types and edges checked; `validate` also runs the node types' own option checks)");
+  CLI::App* graph_command = app.add_subcommand("graph", "print a graph as Graphviz dot or Mermaid (its structure is checked; `validate` checks everything `run` would)");
   add_graph_arguments(graph_command, *graph_args);
   graph_command->add_option("--format", *format, "dot or mermaid")->check(CLI::IsMember({"dot", "mermaid"}));
   graph_command->callback([&result, graph_args, format] {
     Registry registry;
-    auto graph = load(registry, *graph_args, /*check_node_options=*/false);
+    auto graph = load(registry, *graph_args, /*structure_only=*/true);
     if (!graph) {
       result.exit_code = 2;
       return;

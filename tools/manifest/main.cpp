@@ -31,13 +31,19 @@ int main(int argc, char** argv) {
   if (output.empty()) output = visatec::manifest_path_for(module);
   try {
     visatec::Registry registry;
-    std::set<std::string> types_before;
-    for (const auto* t : registry.types()) types_before.insert(t->name);
+    // The module's value types: those it registers, and those registered
+    // before it to which it adds a literal form (a seed parser).
+    std::set<std::string> types_before, parsed_before;
+    for (const auto* t : registry.types()) {
+      types_before.insert(t->name);
+      if (t->from_literal) parsed_before.insert(t->name);
+    }
     registry.load_library(module);
     std::vector<std::string> node_types, value_types;
     for (const auto* spec : registry.nodes()) node_types.push_back(spec->type());
     for (const auto* t : registry.types())
-      if (!types_before.count(t->name)) value_types.push_back(t->name);
+      if (!types_before.count(t->name) || (t->from_literal && !parsed_before.count(t->name)))
+        value_types.push_back(t->name);
     const std::string text = visatec::manifest_json(registry, module, node_types, value_types);
     // Written whole, then renamed: a reader never sees half a manifest.
     const std::filesystem::path partial = output.string() + ".partial";

@@ -1,5 +1,5 @@
 #include "visatec/engine/registry.hpp"
-#include "visatec/nodes/calib_nodes.hpp"
+#include "visatec/calib/calib_nodes.hpp"
 
 #include "calib_nodes.hpp"
 

@@ -1,5 +1,5 @@
 #include "visatec/engine/registry.hpp"
-#include "visatec/nodes/camera_nodes.hpp"
+#include "visatec/camera/camera_nodes.hpp"
 
 #include "camera_nodes.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Registration of each node type of the features area, one per file; the
-// area's value types and all of these are added by register_feature_nodes().
+// area's value types and all of these are added by register_features_nodes().
 namespace visatec {
 class Registry;
 void add_harris_node(Registry& registry);

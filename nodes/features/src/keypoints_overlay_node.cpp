@@ -18,7 +18,7 @@ class OverlayNode : public Node {
   static constexpr Output<cv::Mat> kDrawing{"image", "BGR 8-bit drawing"};
 
   static NodeSpec spec() {
-    return NodeSpec("keypoints.Overlay", "Draws keypoints, their line segments and tensor doublets on the image")
+    return NodeSpec("features.KeypointsOverlay", "Draws keypoints, their line segments and tensor doublets on the image")
         .ports(kImage, kKeypoints, kDoublets, kDrawing)
         .options<features::KeypointOverlayOptions>()
         .concurrent();

@@ -31,7 +31,7 @@ class WriteJsonNode : public Node {
   static constexpr Input<Keypoints> kKeypoints{"keypoints", "keypoints to write"};
 
   static NodeSpec spec() {
-    return NodeSpec("keypoints.WriteJson",
+    return NodeSpec("features.KeypointsWriteJson",
                     "Writes keypoints to one JSON file per tick: {\"tick\": N, \"keypoints\": [{\"x\", \"y\", "
                     "\"response\", ...attributes}]}")
         .ports(kKeypoints)
@@ -41,7 +41,7 @@ class WriteJsonNode : public Node {
   void process(ProcessContext& c) override {
     const auto path = features::keypoints_json_path(pattern_, c.tick());
     features::write_keypoints_json(path, c.tick(), kKeypoints(c));
-    spdlog::debug("keypoints.WriteJson: wrote {}", path.string());
+    spdlog::debug("features.KeypointsWriteJson: wrote {}", path.string());
   }
 
  private:

@@ -1,13 +1,13 @@
 #include "features_nodes.hpp"
 #include "visatec/engine/registry.hpp"
-#include "visatec/features/feature_nodes.hpp"
+#include "visatec/features/features_nodes.hpp"
 #include "visatec/features/log_polar_patch.hpp"
 #include "visatec/features/scene_tensor.hpp"
 #include "visatec/features/tensor_doublets.hpp"
 
 namespace visatec {
 
-void register_feature_nodes(Registry& registry) {
+void register_features_nodes(Registry& registry) {
   registry.add_type<features::LogPolarPatches>(
       "log-polar patches: the grid, and per keypoint the samples, complex spectrum and magnitude descriptor");
   registry.add_type<features::SceneTensorFeatures>(

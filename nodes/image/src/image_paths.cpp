@@ -5,7 +5,7 @@
 #include <regex>
 #include <set>
 
-#include "visatec/nodes/image_nodes.hpp"
+#include "visatec/image/image_paths.hpp"
 
 namespace visatec {
 

@@ -1,5 +1,5 @@
 #include "image_nodes.hpp"
-#include "visatec/nodes/image_nodes.hpp"
+#include "visatec/image/image_nodes.hpp"
 
 namespace visatec {
 

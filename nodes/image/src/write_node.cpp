@@ -8,7 +8,7 @@
 #include "image_nodes.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/node.hpp"
-#include "visatec/nodes/image_nodes.hpp"
+#include "visatec/image/image_paths.hpp"
 
 namespace visatec::image {
 

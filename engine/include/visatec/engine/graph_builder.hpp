@@ -85,11 +85,12 @@ class GraphBuilder {
   GraphBuilder& graph_param(std::string name, ParamValue value);  // recorded, for tools
   GraphBuilder& plugin(std::filesystem::path library);             // recorded, for tools
   GraphBuilder& run_settings(GraphRunSettings settings);
-  // false: build() skips the node types' own checks of their options (the
-  // rules and static checks of NodeSpec::options), which for a module's node
-  // type means loading the module. For tools that only show a graph's
-  // structure (`visatec graph`); such a graph may still fail at open().
-  GraphBuilder& check_node_options(bool run);
+  // true: build() checks the graph's structure (node types, parameters,
+  // ports, edges, cycles) but runs no code of the node types' libraries: not
+  // their own option checks (rules, static checks) nor the parsing of feedback
+  // seeds, so no module is loaded. For tools that show a graph (`visatec
+  // graph`); run_graph() refuses the result (GraphDefinition::structure_only).
+  GraphBuilder& structure_only(bool only = true);
 
   // A node of a registered type, or of a contract given here (copied into the
   // graph; it needs a factory and is checked as Registry::add_spec would). The

@@ -76,6 +76,8 @@ class GraphDefinition {
   const std::map<std::string, ParamValue>& params() const { return params_; }  // graph parameters after --set
   const std::vector<std::filesystem::path>& plugins() const { return plugins_; }
   const GraphRunSettings& run() const { return run_; }
+  // Built with GraphBuilder::structure_only: fit to show, not to run.
+  bool structure_only() const { return structure_only_; }
 
   const std::vector<NodeDefinition>& nodes() const { return nodes_; }  // in the order they were added
   const std::vector<EdgeDefinition>& edges() const { return edges_; }
@@ -99,6 +101,7 @@ class GraphDefinition {
   std::map<std::string, ParamValue> params_;
   std::vector<std::filesystem::path> plugins_;
   GraphRunSettings run_;
+  bool structure_only_ = false;
   std::vector<NodeDefinition> nodes_;
   std::vector<EdgeDefinition> edges_;
   std::unordered_map<std::string, int> index_;  // node id -> index

@@ -21,9 +21,9 @@ struct LoadOptions {
   std::vector<std::string> overrides;
   // Extra plugin libraries (--plugin), loaded before the graph's own.
   std::vector<std::filesystem::path> plugins;
-  // GraphBuilder::check_node_options: false skips the node types' own option
-  // checks, and with them the loading of modules (`visatec graph`).
-  bool check_node_options = true;
+  // GraphBuilder::structure_only: no option checks or seed parsing, so no
+  // module loads (`visatec graph`); the graph cannot be run.
+  bool structure_only = false;
 };
 
 // The graph when there are no diagnostics.

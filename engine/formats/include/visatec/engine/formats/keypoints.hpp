@@ -1,6 +1,6 @@
 #pragma once
 // Keypoints: image features with a position, a response and any number of named
-// attributes (orientation, scale, line parameters...), which keypoints.WriteJson
+// attributes (orientation, scale, line parameters...), which features.KeypointsWriteJson
 // writes out and the overlay draws. Algorithms with richer outputs define their
 // own types beside this one.
 #include <string>

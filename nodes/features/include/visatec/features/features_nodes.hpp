@@ -2,5 +2,5 @@
 // Feature extractor nodes (features.*, keypoints.*).
 namespace visatec {
 class Registry;
-void register_feature_nodes(Registry& registry);
+void register_features_nodes(Registry& registry);
 }  // namespace visatec

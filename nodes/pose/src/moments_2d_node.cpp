@@ -1,5 +1,5 @@
-#include "visatec/pose/pose_nodes.hpp"
-
+// pose.Moments2D: the largest bright blob, over pose::estimate_object_moments.
+#include "pose_nodes.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/pose/moments_2d.hpp"
@@ -31,9 +31,6 @@ class Moments2DNode : public Node {
 
 }  // namespace
 
-void register_pose_nodes(Registry& registry) {
-  registry.add_type<pose::ObjectEstimate2D>("an object's image position, in-plane angle and confidence");
-  registry.add<Moments2DNode>();
-}
+void add_moments_2d_node(Registry& registry) { registry.add<Moments2DNode>(); }
 
 }  // namespace visatec

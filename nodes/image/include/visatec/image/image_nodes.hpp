@@ -8,17 +8,8 @@
 //   image.Mask          image, mask -> image where mask != 0
 //   image.Convert       image -> grey, float32 or 8-bit
 //   image.Capture       camera device, video file, image pattern or URL -> frames
-#include <filesystem>
-#include <string>
-#include <vector>
-
 namespace visatec {
 class Registry;
 void register_image_nodes(Registry& registry);
 
-// The files `pattern` names: a file, every image in a directory, or a glob
-// (*, ?, [...]); sorted by name. Empty when nothing matches.
-std::vector<std::filesystem::path> expand_image_paths(const std::string& pattern);
-// "{tick}" -> 17, "{tick:04}" -> 0017.
-std::string format_tick_path(const std::string& pattern, long long tick);
 }  // namespace visatec

@@ -1,0 +1,7 @@
+#pragma once
+// The pose area's node registrations, one a node file; register_pose_nodes()
+// calls them all.
+namespace visatec {
+class Registry;
+void add_moments_2d_node(Registry& registry);
+}  // namespace visatec
