@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
+#include <string>
 
 #include "visatec/engine/graph_loader.hpp"
 #include "visatec/engine/node.hpp"
@@ -33,6 +35,7 @@ TEST_CASE("every pipeline and every valid test graph opens once validate accepts
   const auto valid = graphs_in(source / "tests/graphs/valid");
   files.insert(files.end(), valid.begin(), valid.end());
   REQUIRE(files.size() >= 3);
+  std::set<std::string> opened_types;
   for (const auto& file : files) {
     INFO(file.string());
     Registry registry;
@@ -47,6 +50,14 @@ TEST_CASE("every pipeline and every valid test graph opens once validate accepts
       REQUIRE(instance);
       CHECK_NOTHROW(instance->open(OpenContext(*node.spec, node.id, node.params, graph.directory())));
       CHECK_NOTHROW(instance->close());
+      opened_types.insert(node.spec->type());
     }
+  }
+  // Together they open every built-in node type.
+  Registry builtin;
+  register_builtin_nodes(builtin);
+  for (const NodeSpec* spec : builtin.nodes()) {
+    INFO("no pipeline or valid test graph uses " << spec->type());
+    CHECK(opened_types.count(spec->type()) == 1);
   }
 }
