@@ -23,6 +23,14 @@ NodeHarness::NodeHarness(const Registry& registry, const std::string& type, std:
     }
   }
   if (!params.empty()) throw ParamError("node type '" + type + "' has no parameter '" + params.begin()->first + "'");
+  // What `visatec validate` would refuse never reaches open().
+  std::string refused;
+  for (const auto& problem : spec_->check_options(resolved, graph_dir)) {
+    if (!refused.empty()) refused += "; ";
+    if (!problem.param.empty()) refused += "parameter '" + problem.param + "': ";
+    refused += problem.message;
+  }
+  if (!refused.empty()) throw ParamError("node type '" + type + "': " + refused);
   inputs_.resize(spec_->inputs().size());
   outputs_.resize(spec_->outputs().size());
   node_ = spec_->make()();

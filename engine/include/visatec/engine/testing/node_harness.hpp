@@ -18,8 +18,9 @@ namespace visatec::testing {
 
 class NodeHarness {
  public:
-  // Fills defaults and checks every parameter against the contract (throws
-  // ParamError with the reason).
+  // Fills defaults, checks every parameter against the contract and runs the
+  // node type's own option checks, as the graph loader does (throws
+  // ParamError with every reason), then opens the node.
   NodeHarness(const Registry& registry, const std::string& type,
               std::map<std::string, ParamValue> params = {},
               std::filesystem::path graph_dir = std::filesystem::current_path());
