@@ -1,4 +1,4 @@
-// Review regressions for the graph loader: inputs that crashed it (uncaught
+// The graph loader on inputs that crashed it (uncaught
 // yaml-cpp conversions, a regex stack overflow, filesystem errors), inputs it
 // accepted although they are wrong (octal ints, repeated keys, absurd run
 // settings) and misleading LINE:COL positions (empty values, UTF-8 text).

@@ -1,4 +1,4 @@
-// Review regressions around the engine core: plugin loading that fails
+// Edge cases around the engine core: plugin loading that fails
 // half-way, traces with free-text graph names, the HTML viewer's template,
 // and the CLI's dot output and option bounds.
 #include <catch2/catch.hpp>

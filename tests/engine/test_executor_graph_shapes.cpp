@@ -1,4 +1,4 @@
-// Review regressions for the executor: graph shapes that stress the tick joins
+// The executor on graph shapes that stress the tick joins
 // and the completion count (several terminals, unconnected outputs, a diamond,
 // a lone source, feedback loops with several ticks in flight, concurrent nodes
 // feeding serial joins), stops and failures while later ticks are in flight,
