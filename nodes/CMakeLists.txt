@@ -3,6 +3,7 @@
 add_subdirectory(plot)
 add_subdirectory(image)
 add_subdirectory(features)
+add_subdirectory(cluster)
 add_subdirectory(camera)
 add_subdirectory(calib)
 add_subdirectory(robot)

@@ -1,0 +1,3 @@
+file(GLOB CLUSTER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+visatec_test(visatec_cluster_tests SOURCES ${CLUSTER_TEST_SOURCES}
+  LIBS visatec_cluster)
