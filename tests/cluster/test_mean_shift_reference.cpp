@@ -96,10 +96,12 @@ TEST_CASE("Mean shift on the grid gives the brute-force reference's modes in 6-D
   Random random(8);
   Eigen::VectorXd weights(votes.rows());
   for (Eigen::Index i = 0; i < weights.size(); ++i) weights[i] = random.uniform(0.2, 1.0);
-  for (Kernel kernel : {Kernel::flat, Kernel::epanechnikov, Kernel::gaussian}) {
-    INFO(kernel_name(kernel));
+  for (auto [kernel, capture] : {std::pair{Kernel::flat, 0.25}, std::pair{Kernel::flat, 0.0}, std::pair{Kernel::epanechnikov, 0.25},
+                                  std::pair{Kernel::gaussian, 0.25}, std::pair{Kernel::gaussian, 0.0}}) {
+    INFO(kernel_name(kernel) << ", capture radius " << capture);
     MeanShiftOptions options;
     options.kernel = kernel;
+    options.capture_radius = capture;
     options.tolerance = 1e-6;
     options.max_iterations = 1000;
     MeanShiftOptions brute = options;

@@ -99,7 +99,10 @@ std::int64_t GridIndex::find(const std::int64_t* cell, std::uint64_t hash) const
     const std::uint32_t entry = table_[slot];
     if (entry == 0) return -1;
     const std::size_t c = entry - 1;
-    if (std::equal(cell, cell + m, cell_coords_.data() + c * m)) return std::int64_t(c);
+    const std::int64_t* stored = cell_coords_.data() + c * m;
+    std::size_t a = 0;
+    while (a < m && cell[a] == stored[a]) ++a;  // not std::equal: that calls memcmp, slower for 6 numbers
+    if (a == m) return std::int64_t(c);
   }
 }
 

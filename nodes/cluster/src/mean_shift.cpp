@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <unordered_map>
 #include <stdexcept>
 
 #include "visatec/cluster/grid_index.hpp"
@@ -82,6 +83,15 @@ inline double wrapped_difference(double a, double b, double period, double half)
   return d;
 }
 
+double squared_distance(const double* a, const double* b, const Scaled& space) {
+  double r2 = 0.0;
+  for (int j = 0; j < space.dims; ++j) {
+    const double d = wrapped_difference(a[j], b[j], space.periods[j], space.halves[j]);
+    r2 += d * d;
+  }
+  return r2;
+}
+
 template <Kernel K>
 inline double window(double r2) {
   if constexpr (K == Kernel::flat) return 1.0;
@@ -89,28 +99,102 @@ inline double window(double r2) {
   else return std::exp(-0.5 * r2);
 }
 
-// Adds the window-weighted differences (x_k - y) of storage columns [begin, end)
-// within the support to `sum`, and their window weights to `total`.
-template <Kernel K>
-inline void accumulate(const double* storage, const double* weights, std::size_t begin, std::size_t end,
-                       const double* y, const Scaled& space, double support2, double* sum, double& total) {
-  const int dims = space.dims;
-  double d[kMaxAxes];
-  for (std::size_t k = begin; k < end; ++k) {
-    const double* x = storage + k * std::size_t(dims);
-    double r2 = 0.0;
-    int j = 0;
-    for (; j < dims; ++j) {
-      d[j] = wrapped_difference(x[j], y[j], space.periods[j], space.halves[j]);
-      r2 += d[j] * d[j];
-      if (r2 >= support2) break;
+// Adds the window-weighted differences (x_k - y) of the votes [begin, end)
+// within the support to `sum`, and their window weights to `total`. The votes
+// are stored by coordinate (`coords + j * stride + k`), so that for a fixed
+// axis count (Axes > 0) the loop runs branch-free on SIMD lanes; Axes = 0:
+// space.dims at run time.
+template <Kernel K, int Axes>
+inline void accumulate(const double* coords, std::size_t stride, const double* weights, std::size_t begin,
+                       std::size_t end, const double* y, const Scaled& space, double support2, double* sum,
+                       double& total) {
+  if constexpr (Axes > 0) {
+    double s[Axes] = {};
+    double t = 0.0;
+    double yy[Axes], period[Axes], half[Axes];
+    for (int j = 0; j < Axes; ++j) yy[j] = y[j], period[j] = space.periods[j], half[j] = space.halves[j];
+#pragma omp simd reduction(+ : t, s[:Axes])
+    for (std::size_t k = begin; k < end; ++k) {
+      double d[Axes];
+      double r2 = 0.0;
+      for (int j = 0; j < Axes; ++j) {
+        double diff = coords[std::size_t(j) * stride + k] - yy[j];
+        diff = diff > half[j] ? diff - period[j] : diff;
+        diff = diff < -half[j] ? diff + period[j] : diff;
+        d[j] = diff;
+        r2 += diff * diff;
+      }
+      const double g = r2 < support2 ? weights[k] * window<K>(r2) : 0.0;
+      t += g;
+      for (int j = 0; j < Axes; ++j) s[j] += g * d[j];
     }
-    if (j < dims) continue;
-    const double g = weights[k] * window<K>(r2);
-    total += g;
-    for (j = 0; j < dims; ++j) sum[j] += g * d[j];
+    total += t;
+    for (int j = 0; j < Axes; ++j) sum[j] += s[j];
+  } else {
+    const int dims = space.dims;
+    double d[kMaxAxes];
+    for (std::size_t k = begin; k < end; ++k) {
+      double r2 = 0.0;
+      for (int j = 0; j < dims; ++j) {
+        d[j] = wrapped_difference(coords[std::size_t(j) * stride + k], y[j], space.periods[j], space.halves[j]);
+        r2 += d[j] * d[j];
+      }
+      if (!(r2 < support2)) continue;
+      const double g = weights[k] * window<K>(r2);
+      total += g;
+      for (int j = 0; j < dims; ++j) sum[j] += g * d[j];
+    }
   }
 }
+
+// Ends of earlier climbs, hashed by the cell (of width capture_radius) they lie
+// in; a climb that comes within capture_radius of one stops there. Only the
+// climb's own cell is looked at: a capture missed at a cell border costs steps,
+// not correctness.
+class Ends {
+ public:
+  Ends(const Scaled& space, double radius) : space_(space), radius_(radius) {}
+  bool enabled() const { return radius_ > 0.0; }
+  // The end within the radius of y, or -1.
+  std::ptrdiff_t near(const double* y) const {
+    const auto found = cells_.find(key(y));
+    if (found == cells_.end()) return -1;
+    for (std::size_t e : found->second)
+      if (squared_distance(ends_.data() + e * std::size_t(space_.dims), y) < radius_ * radius_) return std::ptrdiff_t(e);
+    return -1;
+  }
+  const double* end(std::size_t e) const { return ends_.data() + e * std::size_t(space_.dims); }
+  void add(const double* y) {
+    cells_[key(y)].push_back(ends_.size() / std::size_t(space_.dims));
+    ends_.insert(ends_.end(), y, y + space_.dims);
+  }
+
+ private:
+  std::uint64_t key(const double* y) const {
+    std::uint64_t hash = 0x9E3779B97F4A7C15ull;
+    for (int j = 0; j < space_.dims; ++j) {
+      auto cell = std::int64_t(std::floor(y[j] / radius_));
+      if (space_.periods[j] > 0.0) {
+        const auto count = std::max<std::int64_t>(1, std::int64_t(std::floor(space_.periods[j] / radius_)));
+        cell = std::clamp<std::int64_t>(cell, 0, count - 1);
+      }
+      hash ^= std::uint64_t(cell) + 0x9E3779B97F4A7C15ull + (hash << 6) + (hash >> 2);
+    }
+    return hash;
+  }
+  double squared_distance(const double* a, const double* b) const {
+    double r2 = 0.0;
+    for (int j = 0; j < space_.dims; ++j) {
+      const double d = wrapped_difference(a[j], b[j], space_.periods[j], space_.halves[j]);
+      r2 += d * d;
+    }
+    return r2;
+  }
+  const Scaled& space_;
+  double radius_;
+  std::vector<double> ends_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+};
 
 struct Climbed {
   Eigen::MatrixXd ends;     // one column per vote, in input order, scaled units
@@ -119,7 +203,7 @@ struct Climbed {
 
 // Every vote climbs from where it is. `ranges(y, visit)` lists the storage
 // column ranges that hold y's neighbours; storage column k is vote order[k].
-template <Kernel K, class Ranges>
+template <Kernel K, int Axes, class Ranges>
 Climbed climb_all(const Scaled& space, const Eigen::MatrixXd& storage, const Eigen::VectorXd& storage_weights,
                   const std::vector<std::size_t>& order, const MeanShiftOptions& options, double support,
                   Ranges&& ranges) {
@@ -129,16 +213,34 @@ Climbed climb_all(const Scaled& space, const Eigen::MatrixXd& storage, const Eig
   const double support2 = support * support;
   const double tolerance2 = options.tolerance * options.tolerance;
   const double* data = storage.data();
+  const Eigen::MatrixXd by_coordinate = storage.transpose();  // one column per axis, for accumulate
+  const double* coords = by_coordinate.data();
   const double* weights = storage_weights.data();
+  Ends ends(space, options.capture_radius);
+  std::vector<double> end_windows;
+  // Climbs in the lexicographic order of the votes, not in storage order: which
+  // climb captures which then depends neither on the order of the input nor on
+  // the search, so the grid and the brute force, and permuted inputs, agree.
+  std::vector<std::size_t> sequence(n);
+  std::iota(sequence.begin(), sequence.end(), std::size_t(0));
+  if (ends.enabled())
+    std::sort(sequence.begin(), sequence.end(), [&](std::size_t a, std::size_t b) {
+      const double* pa = data + a * std::size_t(dims);
+      const double* pb = data + b * std::size_t(dims);
+      if (std::lexicographical_compare(pa, pa + dims, pb, pb + dims)) return true;
+      if (std::lexicographical_compare(pb, pb + dims, pa, pa + dims)) return false;
+      return order[a] < order[b];
+    });
   double y[kMaxAxes], sum[kMaxAxes];
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k : sequence) {
     std::copy_n(data + k * std::size_t(dims), dims, y);
     double total = 0.0;
-    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
+    std::ptrdiff_t captured = ends.enabled() ? ends.near(y) : -1;
+    for (int iteration = 0; iteration < options.max_iterations && captured < 0; ++iteration) {
       std::fill_n(sum, dims, 0.0);
       total = 0.0;
       ranges(y, [&](std::size_t begin, std::size_t end) {
-        accumulate<K>(data, weights, begin, end, y, space, support2, sum, total);
+        accumulate<K, Axes>(coords, n, weights, begin, end, y, space, support2, sum, total);
       });
       if (!(total > 0.0)) break;  // no weight around: the point stays
       double moved2 = 0.0;
@@ -148,6 +250,14 @@ Climbed climb_all(const Scaled& space, const Eigen::MatrixXd& storage, const Eig
         y[j] = wrap(y[j] + step, space.periods[j]);
       }
       if (moved2 < tolerance2) break;
+      if (ends.enabled()) captured = ends.near(y);
+    }
+    if (captured >= 0) {
+      std::copy_n(ends.end(std::size_t(captured)), dims, y);
+      total = end_windows[std::size_t(captured)];
+    } else if (ends.enabled()) {
+      ends.add(y);
+      end_windows.push_back(total);
     }
     const auto column = Eigen::Index(order[k]);
     for (int j = 0; j < dims; ++j) out.ends(j, column) = y[j];
@@ -156,19 +266,32 @@ Climbed climb_all(const Scaled& space, const Eigen::MatrixXd& storage, const Eig
   return out;
 }
 
+template <Kernel K, class Ranges>
+Climbed climb_axes(const Scaled& space, const Eigen::MatrixXd& storage, const Eigen::VectorXd& weights,
+                   const std::vector<std::size_t>& order, const MeanShiftOptions& options, double support,
+                   Ranges&& ranges) {
+  switch (space.dims) {  // the common spaces unrolled: 2-D image, 3-D, 4-D, the estimators' 6-D
+    case 2: return climb_all<K, 2>(space, storage, weights, order, options, support, ranges);
+    case 3: return climb_all<K, 3>(space, storage, weights, order, options, support, ranges);
+    case 4: return climb_all<K, 4>(space, storage, weights, order, options, support, ranges);
+    case 6: return climb_all<K, 6>(space, storage, weights, order, options, support, ranges);
+    default: return climb_all<K, 0>(space, storage, weights, order, options, support, ranges);
+  }
+}
+
 template <Kernel K>
 Climbed climb(const Scaled& space, const MeanShiftOptions& options, double support) {
   const std::size_t n = std::size_t(space.points.cols());
   if (options.search == Search::brute_force) {
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t(0));
-    return climb_all<K>(space, space.points, space.weights, order, options, support,
+    return climb_axes<K>(space, space.points, space.weights, order, options, support,
                         [n](const double*, auto&& visit) { visit(std::size_t(0), n); });
   }
   const GridIndex grid(space.points, std::vector<double>(space.periods, space.periods + space.dims), support);
   Eigen::VectorXd weights(static_cast<Eigen::Index>(n));
   for (std::size_t k = 0; k < n; ++k) weights[Eigen::Index(k)] = space.weights[Eigen::Index(grid.original_index(k))];
-  return climb_all<K>(space, grid.sorted_points(), weights, grid.order(), options, support,
+  return climb_axes<K>(space, grid.sorted_points(), weights, grid.order(), options, support,
                       [&grid](const double* y, auto&& visit) { grid.for_each_range(y, visit); });
 }
 
@@ -180,15 +303,6 @@ Climbed climb(const Scaled& space, const MeanShiftOptions& options) {
     case Kernel::gaussian: return climb<Kernel::gaussian>(space, options, support);
   }
   fail("unknown kernel");
-}
-
-double squared_distance(const double* a, const double* b, const Scaled& space) {
-  double r2 = 0.0;
-  for (int j = 0; j < space.dims; ++j) {
-    const double d = wrapped_difference(a[j], b[j], space.periods[j], space.halves[j]);
-    r2 += d * d;
-  }
-  return r2;
 }
 
 // Groups the ends: in order of decreasing window weight (ties by position), an
@@ -260,6 +374,9 @@ MeanShift::MeanShift(std::vector<Dimension> dimensions, MeanShiftOptions options
   if (!(options_.merge_radius > 0.0) || !(options_.merge_radius <= support))
     fail("merge_radius must be in (0, " + number(support) + "] bandwidths (the kernel's support), got " +
          number(options_.merge_radius));
+  if (!(options_.capture_radius >= 0.0) || !(options_.capture_radius <= options_.merge_radius))
+    fail("capture_radius must be in [0, merge_radius = " + number(options_.merge_radius) + "] bandwidths, got " +
+         number(options_.capture_radius));
   for (std::size_t d = 0; d < dimensions_.size(); ++d) {
     const Dimension& dim = dimensions_[d];
     if (!(dim.bandwidth > 0.0) || !std::isfinite(dim.bandwidth))

@@ -58,6 +58,11 @@ struct MeanShiftOptions {
   double tolerance = 1e-3;       // a climb stops when a step moves less than this, in bandwidths
   int max_iterations = 100;      // and in any case after this many steps
   double merge_radius = 0.5;     // end points closer than this (bandwidths) form one mode
+  // A climb that comes within this (bandwidths) of an earlier climb's end stops
+  // and ends there (0: every vote climbs to its own end). It saves most steps in
+  // dense clusters; ends closer than merge_radius are one mode anyway, so it moves
+  // modes by at most about `tolerance`. At most merge_radius.
+  double capture_radius = 0.25;
   std::size_t min_votes = 1;     // modes with fewer votes are dropped
   std::size_t max_modes = 0;     // keep the best this many; 0: all
   Search search = Search::grid;
