@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "support/scratch_files.hpp"
 #include "visatec/engine/process.hpp"
@@ -82,6 +83,23 @@ TEST_CASE("a program that runs past the timeout is killed within the timeout + 1
   CHECK_THROWS_AS(shell("sleep 30", {.timeout = 200ms, .check_exit_status = false}), ProcessError);
   // One that finishes in time is not disturbed.
   CHECK(shell("sleep 0.1; echo done", {.timeout = 5s}).output == "done\n");
+}
+
+TEST_CASE("a cancelled program is killed with what it started, within 0.5 s", "[process]") {
+  std::atomic<bool> cancel{false};
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(200ms);
+    cancel = true;
+  });
+  const auto start = Clock::now();
+  CHECK_THROWS_WITH(shell("sleep 30; echo never", {.cancel = &cancel}), Catch::Contains("'/bin/sh' was cancelled"));
+  CHECK(Clock::now() - start < 700ms);
+  canceller.join();
+  // Already cancelled: killed at once, even with no timeout and quiet output.
+  CHECK_THROWS_WITH(run_process({.argv = {"sleep", "30"}, .cancel = &cancel}), Catch::Contains("cancelled"));
+  // A flag that stays false changes nothing.
+  std::atomic<bool> never{false};
+  CHECK(shell("echo done", {.cancel = &never}).output == "done\n");
 }
 
 TEST_CASE("a program that cannot start is an error naming it and the cause", "[process]") {

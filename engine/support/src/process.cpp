@@ -180,12 +180,20 @@ ProcessResult run_process(const ProcessOptions& options) {
   };
   const bool limited = options.timeout.count() > 0;
   const Clock::time_point deadline = limited ? start + options.timeout : Clock::time_point::max();
-  const auto kill_for_timeout = [&] {
+  const auto kill_group = [&] {
     ::kill(-pid, SIGKILL);
     ::kill(pid, SIGKILL);
     if (!reaped) reap(0);
+  };
+  const auto kill_for_timeout = [&] {
+    kill_group();
     throw ProcessError(name + " did not finish within " + seconds_text(options.timeout) + " and was killed" +
                        what_it_wrote(result.error_output, result.output));
+  };
+  const auto cancelled = [&] { return options.cancel && options.cancel->load(std::memory_order_relaxed); };
+  const auto kill_for_cancel = [&] {
+    kill_group();
+    throw ProcessError(name + " was cancelled and killed");
   };
 
   std::array<pollfd, 2> fds{};
@@ -207,6 +215,7 @@ ProcessResult run_process(const ProcessOptions& options) {
   };
 
   while (open > 0) {
+    if (cancelled()) kill_for_cancel();
     int wait_ms = 100;
     if (limited) {
       const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now()).count();
@@ -235,12 +244,13 @@ ProcessResult run_process(const ProcessOptions& options) {
     }
   }
   if (!reaped) {
-    if (!limited) {
+    if (!limited && !options.cancel) {
       reap(0);
     } else {
       auto pause = std::chrono::milliseconds(1);
       while (!reap(WNOHANG)) {
         if (Clock::now() >= deadline) kill_for_timeout();
+        if (cancelled()) kill_for_cancel();
         std::this_thread::sleep_for(pause);
         pause = std::min(pause * 2, std::chrono::milliseconds(20));
       }

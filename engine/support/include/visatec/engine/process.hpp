@@ -2,6 +2,7 @@
 // Runs a program to completion: by argv (posix_spawn, never a shell), in a
 // chosen folder, with environment additions, a timeout that kills it, and its
 // stdout and stderr captured. For POV-Ray, gnuplot and tests that run the CLI.
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
@@ -25,6 +26,10 @@ struct ProcessOptions {
   bool merge_stderr = false;
   // A non-zero exit or death by a signal throws ProcessError; false returns it.
   bool check_exit_status = true;
+  // Set by another thread to stop the program early (a render pool whose
+  // other view failed): within about 0.1 s of it turning true the program and
+  // its process group are killed and ProcessError says "cancelled". Null: never.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct ProcessResult {
@@ -42,7 +47,7 @@ class ProcessError : public std::runtime_error {
 
 // Throws ProcessError naming the program and the cause when it cannot start
 // (not found, not executable, no such working directory), runs past the
-// timeout, or (with check_exit_status) fails; the last lines it wrote follow.
+// timeout, is cancelled, or (with check_exit_status) fails; the last lines it wrote follow.
 // stdin is /dev/null.
 ProcessResult run_process(const ProcessOptions& options);
 
