@@ -1,1 +1,1 @@
-visatec_test(visatec_process_tests SOURCES test_process.cpp LIBS visatec_support)
+visatec_test(visatec_process_tests SOURCES test_process.cpp test_progress_bar.cpp LIBS visatec_support)
