@@ -12,6 +12,7 @@
 
 #include "visatec/engine/process.hpp"
 #include "visatec/sim/ppm_image.hpp"
+#include "povray_batch.hpp"
 #include "visatec/sim/scene_coordinates.hpp"
 #include "visatec/sim/sim_error.hpp"
 #include "visatec/sim/temporary_directory.hpp"
@@ -156,12 +157,14 @@ CameraModel ideal_camera_for(const CameraModel& camera) {
   return ideal;
 }
 
+namespace detail {
+
 std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const CameraModel& camera,
-                                  const std::vector<Pose>& wMc, const RenderOptions& options) {
+                                  const std::vector<Pose>& wMc, const RenderOptions& options, BatchControl& control) {
   check_camera(camera);
   if (has_distortion(camera)) {
     const CameraModel ideal = ideal_camera_for(camera);
-    auto images = render_batch(scene, ideal, wMc, options);
+    auto images = render_batch(scene, ideal, wMc, options, control);
     for (auto& image : images) image = apply_distortion(image, ideal, camera);
     return images;
   }
@@ -219,6 +222,13 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
   }
   spdlog::debug("sim: {} views of {} in {}", wMc.size(), scene_file.string(), dir.string());
 
+  const auto written_frames = [&] {
+    std::vector<std::filesystem::path> frames;
+    std::error_code ignored;
+    for (const auto& entry : std::filesystem::directory_iterator(dir / "frames", ignored))
+      if (entry.path().extension() == ".ppm") frames.push_back(entry.path());
+    return frames;
+  };
   ProcessResult result;
   try {
     // HOME: the povray.conf written above.
@@ -227,18 +237,21 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
                           .environment = {{"HOME", dir.string()}},
                           .timeout = options.timeout,
                           .merge_stderr = true,
-                          .check_exit_status = false});
+                          .check_exit_status = false,
+                          .cancel = control.cancel});
   } catch (const ProcessError& e) {
+    control.frames_written = written_frames().size();
     throw SimError(e.what());
   }
   if (options.keep_temporary_files) write_text(dir / "povray.log", result.output);
-  if (result.exit_code != 0)
+  if (result.exit_code != 0) {
+    control.frames_written = written_frames().size();
     throw SimError("povray (" + options.povray.string() + ") failed on " + scene_file.string() + " with exit status " +
                    std::to_string(result.exit_code) + ":\n" + output_tail(result.output));
+  }
 
-  std::vector<std::filesystem::path> frames;
-  for (const auto& entry : std::filesystem::directory_iterator(dir / "frames"))
-    if (entry.path().extension() == ".ppm") frames.push_back(entry.path());
+  std::vector<std::filesystem::path> frames = written_frames();
+  control.frames_written = frames.size();
   // POV-Ray pads frame numbers to a common width, so name order is frame order.
   std::sort(frames.begin(), frames.end());
   if (frames.size() != wMc.size())
@@ -253,6 +266,14 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
     images.push_back(image);
   }
   return images;
+}
+
+}  // namespace detail
+
+std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const CameraModel& camera,
+                                  const std::vector<Pose>& wMc, const RenderOptions& options) {
+  detail::BatchControl control;
+  return detail::render_batch(scene, camera, wMc, options, control);
 }
 
 cv::Mat render(const std::filesystem::path& scene, const CameraModel& camera, const Pose& wMc,
