@@ -2,11 +2,31 @@
 // frames over a pose table) against one povray process per view. Wall-clock
 // time (UseRealTime): the work happens in child processes. Compare
 // BM_SimRenderBatch/N/W against BM_SimRenderPerView/N/W of the same arguments.
+//
+// The render pool (issue 9): 24 training views of the power socket at 320x240,
+// one povray process per view one after another (BM_SimRenderPoolBaseline)
+// against sim::render_views (BM_SimRenderPool), at antialias depths 0 and 3.
+// Counters: views_per_s; cpu_s_per_view, the POV-Ray CPU time (user + system
+// of the children, getrusage(RUSAGE_CHILDREN) deltas) per view; and for the
+// pool wall_per_cpu_share = wall / (POV-Ray CPU / cores), goal <= 1.2 (1.0:
+// every core busy with POV-Ray all the time). On a machine shared with other
+// work that ratio also counts the cores others took, so two more counters
+// say how much was there: core_share, the CPU a busy thread per core got
+// just before and after the run (1: the cores were ours), and machine_idle,
+// the cores' idle fraction during the run (/proc/stat); and
+// wall_per_available_cpu = wall_per_cpu_share x core_share.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <time.h>
 
+#include <atomic>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <thread>
 
 #include "visatec/sim/render.hpp"
+#include "visatec/sim/render_pool.hpp"
 
 namespace {
 
@@ -58,3 +78,159 @@ void BM_SimRenderBatch(benchmark::State& state) {
 
 BENCHMARK(BM_SimRenderPerView)->Args({16, 160})->Args({16, 320})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK(BM_SimRenderBatch)->Args({16, 160})->Args({16, 320})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+
+namespace {
+
+// Training views of 6.1.2: the upper half-sphere around the power socket at
+// 0.35 m, theta 10-40 deg, phi every 45 deg (4 x 6 = 24 views).
+std::vector<visatec::Pose> socket_training_views() {
+  std::vector<visatec::Pose> poses;
+  for (int t = 1; t <= 4; ++t)
+    for (int p = 0; p < 6; ++p) {
+      const double theta = 10.0 * t * M_PI / 180.0, phi = 60.0 * p * M_PI / 180.0;
+      const Eigen::Vector3d target(0, 0, 0.017);
+      const Eigen::Vector3d eye =
+          target + 0.35 * Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      // Camera z towards the target, x along the phi circle (no roll).
+      const Eigen::Vector3d z = (target - eye).normalized();
+      const Eigen::Vector3d x = Eigen::Vector3d(-std::sin(phi), std::cos(phi), 0).normalized();
+      Eigen::Isometry3d wMc = Eigen::Isometry3d::Identity();
+      wMc.linear().col(0) = x;
+      wMc.linear().col(1) = z.cross(x);
+      wMc.linear().col(2) = z;
+      wMc.translation() = eye;
+      poses.push_back(visatec::Pose::from_isometry(wMc));
+    }
+  return poses;
+}
+
+visatec::sim::RenderOptions socket_options(int antialias_depth) {
+  visatec::sim::RenderOptions o;
+  o.antialias_depth = antialias_depth;
+  o.declarations = {{"Background", 1}, {"Object", 1}};
+  return o;
+}
+
+const visatec::CameraModel kTrainingCamera = visatec::CameraModel::from_fov(320, 240, 40.0 * M_PI / 180.0);
+
+double children_cpu_seconds() {
+  struct rusage usage {};
+  ::getrusage(RUSAGE_CHILDREN, &usage);
+  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+double cores() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+// The CPU a busy thread per core gets over `seconds`, as a fraction of all cores.
+double core_share(double seconds) {
+  std::vector<std::thread> threads;
+  std::vector<double> cpu(std::size_t(cores()), 0.0);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  for (std::size_t i = 0; i < cpu.size(); ++i)
+    threads.emplace_back([&, i] {
+      volatile double x = 1.0;
+      while (std::chrono::steady_clock::now() < end)
+        for (int k = 0; k < 10000; ++k) x = x * 1.0000001 + 1e-9;
+      timespec t{};
+      ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+      cpu[i] = double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+    });
+  for (auto& t : threads) t.join();
+  double sum = 0;
+  for (const double c : cpu) sum += c;
+  return sum / (seconds * cores());
+}
+
+// Idle and total jiffies of all cores (/proc/stat's first line).
+std::pair<double, double> machine_jiffies() {
+  std::ifstream stat("/proc/stat");
+  std::string line, cpu;
+  std::getline(stat, line);
+  std::istringstream fields(line);
+  fields >> cpu;
+  double value = 0, total = 0, idle = 0;
+  for (int i = 0; fields >> value; ++i) {
+    total += value;
+    if (i == 3 || i == 4) idle += value;  // idle, iowait
+  }
+  return {idle, total};
+}
+
+// Measures around the timed loop: children's CPU, wall, machine idle.
+class RunMeter {
+ public:
+  explicit RunMeter(bool with_share) : share_before_(with_share ? core_share(1.0) : 0.0), with_share_(with_share) {
+    jiffies_ = machine_jiffies();
+    cpu_ = children_cpu_seconds();
+    start_ = std::chrono::steady_clock::now();
+  }
+  void report(benchmark::State& state, std::size_t views) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double cpu = children_cpu_seconds() - cpu_;
+    const auto [idle, total] = machine_jiffies();
+    state.counters["views_per_s"] = benchmark::Counter(double(views), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["cpu_s_per_view"] = cpu / double(state.iterations()) / double(views);
+    state.counters["wall_per_cpu_share"] = wall / (cpu / cores());
+    state.counters["machine_idle"] = (idle - jiffies_.first) / std::max(1.0, total - jiffies_.second);
+    if (with_share_) {
+      const double share = 0.5 * (share_before_ + core_share(1.0));
+      state.counters["core_share"] = share;
+      state.counters["wall_per_available_cpu"] = wall / (cpu / cores()) * share;
+    }
+  }
+
+ private:
+  double share_before_;
+  bool with_share_;
+  std::pair<double, double> jiffies_;
+  double cpu_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Baseline: one povray process per view, one after another, povray's own
+// thread count (one per core).
+void BM_SimRenderPoolBaseline(benchmark::State& state) {
+  const auto poses = socket_training_views();
+  const auto options = socket_options(int(state.range(0)));
+  const auto scene = workplace_scene();
+  RunMeter meter(false);
+  for (auto _ : state)
+    for (const auto& pose : poses) benchmark::DoNotOptimize(visatec::sim::render(scene, kTrainingCamera, pose, options));
+  meter.report(state, poses.size());
+}
+
+// The pool: processes (0: its default) and views per povray run (0: automatic
+// shrinking batches).
+void BM_SimRenderPool(benchmark::State& state) {
+  const auto poses = socket_training_views();
+  visatec::sim::RenderPoolOptions options;
+  options.render = socket_options(int(state.range(0)));
+  options.processes = int(state.range(1));
+  options.views_per_process = std::size_t(state.range(2));
+  const auto scene = workplace_scene();
+  RunMeter meter(true);
+  for (auto _ : state) benchmark::DoNotOptimize(visatec::sim::render_views(scene, kTrainingCamera, poses, options));
+  meter.report(state, poses.size());
+}
+
+}  // namespace
+
+BENCHMARK(BM_SimRenderPoolBaseline)->ArgName("aa")->Arg(0)->Arg(3)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+// {antialias depth, processes, views per run}: the default (0, 0) and the
+// choices it was picked from.
+BENCHMARK(BM_SimRenderPool)
+    ->ArgNames({"aa", "processes", "batch"})
+    ->Args({0, 0, 0})
+    ->Args({0, 2, 1})
+    ->Args({0, 4, 1})
+    ->Args({0, 8, 1})
+    ->Args({0, 2, 0})
+    ->Args({0, 8, 0})
+    ->Args({0, 4, 6})
+    ->Args({3, 0, 0})
+    ->Args({3, 8, 0})
+    ->Args({3, 4, 1})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
