@@ -25,8 +25,9 @@
 namespace visatec::sim {
 
 struct RenderPoolOptions {
-  // POV-Ray processes in flight. 0: two per hardware thread (measured in
-  // sim/README.md: on 2 cores, 4 processes keep both busy; more gain nothing).
+  // POV-Ray processes in flight. 0: two per hardware thread (sim/README.md,
+  // "Render pool": on 2 cores 4 processes rendered 3x the views per second of
+  // one process after another; 8 were within the noise).
   int processes = 0;
   // render.threads 0: each process gets hardware threads / processes (at
   // least 1), so that processes x threads does not oversubscribe the cores.
