@@ -9,6 +9,7 @@ add_subdirectory(robot)
 add_subdirectory(pose)
 add_subdirectory(servo)
 add_subdirectory(classify)
+add_subdirectory(knowledge)
 add_subdirectory(sample_plugin)
 
 visatec_library(visatec_builtin_nodes SOURCES builtin_nodes.cpp

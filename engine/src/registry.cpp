@@ -12,6 +12,7 @@
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/formats/camera_model.hpp"
 #include "visatec/engine/formats/keypoints.hpp"
+#include "visatec/engine/formats/object_hypotheses.hpp"
 #include "visatec/engine/formats/pose.hpp"
 #include "visatec/engine/formats/robot_state.hpp"
 #include "visatec/engine/module_manifest.hpp"
@@ -50,6 +51,7 @@ Registry::Registry() {
   add_type<RobotCommand>("a robot motion: hold, move_to wMt or move_by tMt'", command_from_literal);
   add_type<CameraModel>("pin-hole intrinsics, distortion and camera pose wMc");
   add_type<Keypoints>("image keypoints with a response and named attributes");
+  add_type<ObjectHypotheses>("ranked 6-DOF object hypotheses (cMo, theta, phi, alpha, scale, u, v, confidence)");
 }
 
 // A library that registers node and value types: a plugin loaded at once, or
