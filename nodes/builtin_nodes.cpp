@@ -3,6 +3,7 @@
 #include "visatec/classify/classify_nodes.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/features/feature_nodes.hpp"
+#include "visatec/knowledge/knowledge_nodes.hpp"
 #include "visatec/nodes/calib_nodes.hpp"
 #include "visatec/nodes/camera_nodes.hpp"
 #include "visatec/nodes/image_nodes.hpp"
@@ -21,6 +22,7 @@ void register_builtin_nodes(Registry& registry) {
   register_pose_nodes(registry);
   register_servo_nodes(registry);
   register_classify_nodes(registry);
+  register_knowledge_nodes(registry);
 }
 
 }  // namespace visatec

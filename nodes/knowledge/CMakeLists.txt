@@ -12,3 +12,7 @@ visatec_library(visatec_knowledge SOURCES ${KNOWLEDGE_SOURCES}
   PUBLIC_DEPS visatec_formats visatec_sim opencv_core opencv_imgproc
   PRIVATE_DEPS opencv_imgcodecs yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+visatec_library(visatec_knowledge_nodes
+  SOURCES src/register_knowledge_nodes.cpp src/train_node.cpp src/estimate_node.cpp
+  PUBLIC_DEPS visatec_engine visatec_knowledge)

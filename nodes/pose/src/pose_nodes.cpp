@@ -1,5 +1,6 @@
 #include "visatec/pose/pose_nodes.hpp"
 
+#include "pose_node_types.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/pose/moments_2d.hpp"
@@ -34,6 +35,8 @@ class Moments2DNode : public Node {
 void register_pose_nodes(Registry& registry) {
   registry.add_type<pose::ObjectEstimate2D>("an object's image position, in-plane angle and confidence");
   registry.add<Moments2DNode>();
+  add_hypotheses_write_json_node(registry);
+  add_hypotheses_overlay_node(registry);
 }
 
 }  // namespace visatec
