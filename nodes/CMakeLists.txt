@@ -14,7 +14,7 @@ add_subdirectory(sample_plugin)
 
 visatec_library(visatec_builtin_nodes SOURCES builtin_nodes.cpp
   PUBLIC_DEPS visatec_engine
-  PRIVATE_DEPS visatec_nodes_image visatec_features visatec_nodes_camera visatec_nodes_calib visatec_nodes_robot visatec_pose visatec_servo visatec_classify visatec_knowledge_nodes)
+  PRIVATE_DEPS visatec_nodes_image visatec_features visatec_nodes_camera visatec_nodes_calib visatec_nodes_robot visatec_pose_nodes visatec_servo visatec_classify visatec_knowledge_nodes)
 target_include_directories(visatec_builtin_nodes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(FILES include/visatec/nodes/builtin_nodes.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/visatec/nodes)
@@ -27,7 +27,7 @@ visatec_add_module(features LIBRARY visatec_features REGISTER register_feature_n
 visatec_add_module(camera LIBRARY visatec_nodes_camera)
 visatec_add_module(calib LIBRARY visatec_nodes_calib)
 visatec_add_module(robot LIBRARY visatec_nodes_robot)
-visatec_add_module(pose LIBRARY visatec_pose)
+visatec_add_module(pose LIBRARY visatec_pose_nodes)
 visatec_add_module(servo LIBRARY visatec_servo)
 visatec_add_module(classify LIBRARY visatec_classify)
 visatec_add_module(knowledge LIBRARY visatec_knowledge_nodes REGISTER register_knowledge_nodes)

@@ -22,6 +22,8 @@ struct EstimateOptions {
     s.field("estimator", &EstimateOptions::estimator, "the trained estimator to run");
     s.field("hypotheses", &EstimateOptions::hypotheses, "hypotheses per image (seed 4.5.1: five)").range(1, 100);
     s.check([](const EstimateOptions& o, OptionsCheck& c) {
+      std::error_code missing;
+      if (!std::filesystem::exists(o.knowledge, missing)) return;  // said by existing_path()
       try {
         const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(o.knowledge);
         if (!base.find_estimator(o.estimator))
