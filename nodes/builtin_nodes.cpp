@@ -6,6 +6,7 @@
 #include "visatec/calib/calib_nodes.hpp"
 #include "visatec/camera/camera_nodes.hpp"
 #include "visatec/image/image_nodes.hpp"
+#include "visatec/knowledge/knowledge_nodes.hpp"
 #include "visatec/robot/robot_nodes.hpp"
 #include "visatec/pose/pose_nodes.hpp"
 #include "visatec/servo/servo_nodes.hpp"
@@ -21,6 +22,7 @@ void register_builtin_nodes(Registry& registry) {
   register_pose_nodes(registry);
   register_servo_nodes(registry);
   register_classify_nodes(registry);
+  register_knowledge_nodes(registry);
 }
 
 }  // namespace visatec

@@ -4,4 +4,6 @@
 namespace visatec {
 class Registry;
 void add_moments_2d_node(Registry& registry);
+void add_hypotheses_write_json_node(Registry& registry);
+void add_hypotheses_overlay_node(Registry& registry);
 }  // namespace visatec

@@ -9,6 +9,8 @@ namespace visatec {
 void register_pose_nodes(Registry& registry) {
   registry.add_type<pose::ObjectEstimate2D>("an object's image position, in-plane angle and confidence");
   add_moments_2d_node(registry);
+  add_hypotheses_write_json_node(registry);
+  add_hypotheses_overlay_node(registry);
 }
 
 }  // namespace visatec
