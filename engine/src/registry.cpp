@@ -12,6 +12,7 @@
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/formats/camera_model.hpp"
 #include "visatec/engine/formats/keypoints.hpp"
+#include "visatec/engine/formats/object_estimate_2d.hpp"
 #include "visatec/engine/formats/object_hypotheses.hpp"
 #include "visatec/engine/formats/pose.hpp"
 #include "visatec/engine/formats/robot_state.hpp"
@@ -45,6 +46,7 @@ Registry::Registry() {
   add_type<RobotCommand>("a robot motion: hold, move_to wMt or move_by tMt'");
   add_type<CameraModel>("pin-hole intrinsics, distortion and camera pose wMc");
   add_type<Keypoints>("image keypoints with a response and named attributes");
+  add_type<ObjectEstimate2D>("an object's image position, in-plane angle and confidence");
   add_type<ObjectHypotheses>("ranked 6-DOF object hypotheses (cMo, theta, phi, alpha, scale, u, v, confidence)");
 }
 

@@ -1,5 +1,5 @@
 # visatec_pose: the pose algorithms (2D moments, the seed's 6.4 error measures,
-# hypotheses as JSON), which servo links; visatec_pose_nodes: the pose nodes
+# hypotheses as JSON, the pose estimators); visatec_pose_nodes: the pose nodes
 # (module pose.so). pose.Overlay draws with the knowledge base's training views
 # (knowledge::draw_hypotheses), so the knowledge library and the image codecs
 # come with the nodes only.

@@ -1,6 +1,6 @@
 visatec_area_sources(ALGORITHMS NODES)
 visatec_library(visatec_servo SOURCES ${ALGORITHMS}
-  PUBLIC_DEPS visatec_formats visatec_pose opencv_core
+  PUBLIC_DEPS visatec_formats opencv_core
   PRIVATE_DEPS spdlog::spdlog)
 visatec_library(visatec_servo_nodes SOURCES ${NODES}
   PUBLIC_DEPS visatec_engine visatec_servo

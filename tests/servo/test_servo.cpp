@@ -35,12 +35,12 @@ cv::Mat ellipse_image(cv::Size size, cv::Point2d centre, cv::Size2d axes, double
 class ViewsNode : public Node {
  public:
   static constexpr Output<RobotState> kState{"state", "the robot"};
-  static constexpr Output<pose::ObjectEstimate2D> kEstimate{"estimate", "nothing found"};
+  static constexpr Output<ObjectEstimate2D> kEstimate{"estimate", "nothing found"};
   static constexpr Output<CameraModel> kCamera{"camera", "a camera"};
   static NodeSpec spec() { return NodeSpec("test.Views", "fixed views").ports(kState, kEstimate, kCamera); }
   void process(ProcessContext& c) override {
     kState.send(c, RobotState{});
-    kEstimate.send(c, pose::ObjectEstimate2D{});
+    kEstimate.send(c, ObjectEstimate2D{});
     kCamera.send(c, CameraModel::from_fov(320, 240, 1.0));
   }
 };
@@ -136,7 +136,7 @@ TEST_CASE("search and centre: reaches the plane, searches, centres in one move, 
     camera.wMc = robot.wMt * tMc;
     const Eigen::Vector3d in_camera = camera.wMc->inverse().transform(object);
     const cv::Point2d pixel = camera.project(in_camera);
-    pose::ObjectEstimate2D estimate;
+    ObjectEstimate2D estimate;
     // The object is "seen" only well inside the image.
     if (pixel.x > 20 && pixel.x < 300 && pixel.y > 20 && pixel.y < 220) {
       estimate.found = true;
@@ -168,7 +168,7 @@ TEST_CASE("servo nodes adapt the functions") {
   testing::NodeHarness moments(registry, "pose.Moments2D");
   moments.set_input("image", ellipse_image({100, 80}, {40, 30}, {20, 10}, 0));
   moments.process();
-  CHECK(moments.output<pose::ObjectEstimate2D>("estimate").position.x == Approx(40).margin(0.05));
+  CHECK(moments.output<ObjectEstimate2D>("estimate").position.x == Approx(40).margin(0.05));
   CHECK_THROWS_AS(testing::NodeHarness(registry, "servo.SearchAndCenter", {{"cells", ParamValue(std::int64_t(0))}}),
                   ParamError);
 }
@@ -181,7 +181,7 @@ TEST_CASE("search: a weak estimate is followed, not answered with a random jump"
   CameraModel camera = CameraModel::from_fov(320, 240, 60.0 * M_PI / 180.0);
   camera.wMc = robot.wMt;
   const Eigen::Vector3d object(0.2, 0.0, 0.0);  // cut by the right border
-  pose::ObjectEstimate2D weak;
+  ObjectEstimate2D weak;
   weak.found = true;
   weak.confidence = 0.3;
   weak.position = camera.project(camera.wMc->inverse().transform(object));

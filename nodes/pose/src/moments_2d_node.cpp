@@ -11,7 +11,7 @@ namespace {
 class Moments2DNode : public Node {
  public:
   static constexpr Input<cv::Mat> kImage{"image", "grey or colour image"};
-  static constexpr Output<pose::ObjectEstimate2D> kEstimate{"estimate",
+  static constexpr Output<ObjectEstimate2D> kEstimate{"estimate",
                                                             "the object estimate (found = false when none)"};
 
   static NodeSpec spec() {

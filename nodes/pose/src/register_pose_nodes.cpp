@@ -1,13 +1,11 @@
 #include "pose_nodes.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
-#include "visatec/pose/object_estimate.hpp"
 #include "visatec/pose/pose_nodes.hpp"
 
 namespace visatec {
 
 void register_pose_nodes(Registry& registry) {
-  registry.add_type<pose::ObjectEstimate2D>("an object's image position, in-plane angle and confidence");
   add_moments_2d_node(registry);
   add_hypotheses_write_json_node(registry);
   add_hypotheses_overlay_node(registry);

@@ -31,7 +31,7 @@ RobotCommand SearchAndCenter::search_move(const RobotState& robot) {
   return RobotCommand::move_to(target);
 }
 
-ServoDecision SearchAndCenter::step(const RobotState& robot, const pose::ObjectEstimate2D& estimate,
+ServoDecision SearchAndCenter::step(const RobotState& robot, const ObjectEstimate2D& estimate,
                                     const CameraModel& camera) {
   ServoDecision decision;
   ServoStatus& status = decision.status;

@@ -72,7 +72,7 @@ void describe_search_and_center(OptionsSchema<SearchAndCenterNodeOptions>& s) {
 class SearchAndCenterNode : public Node {
  public:
   static constexpr Input<RobotState> kState{"state", "the robot after its last move"};
-  static constexpr Input<pose::ObjectEstimate2D> kEstimate{"estimate", "the object in the image taken there"};
+  static constexpr Input<ObjectEstimate2D> kEstimate{"estimate", "the object in the image taken there"};
   static constexpr Input<CameraModel> kCamera{"camera", "intrinsics and camera pose wMc of that image"};
   static constexpr Output<RobotCommand> kCommand{"command", "the next move (feed it back to robot.Robot)"};
   static constexpr Output<servo::ServoStatus> kStatus{"status", "iteration, state, tool pose, estimate and image error"};

@@ -4,7 +4,7 @@
 // moments. It stands in for the feature-based estimators in the first servo loop.
 #include <opencv2/core.hpp>
 
-#include "visatec/pose/object_estimate.hpp"
+#include "visatec/engine/formats/object_estimate_2d.hpp"
 
 namespace visatec::pose {
 

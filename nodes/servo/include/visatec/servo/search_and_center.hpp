@@ -15,7 +15,7 @@
 
 #include "visatec/engine/formats/camera_model.hpp"
 #include "visatec/engine/formats/robot_state.hpp"
-#include "visatec/pose/object_estimate.hpp"
+#include "visatec/engine/formats/object_estimate_2d.hpp"
 #include "visatec/servo/semi_random_search.hpp"
 
 namespace visatec::servo {
@@ -26,7 +26,7 @@ struct ServoStatus {
   std::int64_t iteration = 0;
   ServoState state = ServoState::Search;
   Pose wMt;  // where the image was taken from
-  pose::ObjectEstimate2D estimate;
+  ObjectEstimate2D estimate;
   double image_error = -1;  // pixels from the principal point; -1 without an object
   bool converged = false;
 };
@@ -56,7 +56,7 @@ struct ServoDecision {
 class SearchAndCenter {
  public:
   explicit SearchAndCenter(SearchAndCenterOptions options);
-  ServoDecision step(const RobotState& robot, const pose::ObjectEstimate2D& estimate, const CameraModel& camera);
+  ServoDecision step(const RobotState& robot, const ObjectEstimate2D& estimate, const CameraModel& camera);
   ServoState state() const { return state_; }
 
  private:

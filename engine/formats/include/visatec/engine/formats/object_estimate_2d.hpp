@@ -5,7 +5,7 @@
 
 #include "visatec/engine/value.hpp"
 
-namespace visatec::pose {
+namespace visatec {
 
 struct ObjectEstimate2D {
   bool found = false;
@@ -15,6 +15,6 @@ struct ObjectEstimate2D {
   double confidence = 0.0;
 };
 
-}  // namespace visatec::pose
+}  // namespace visatec
 
-VISATEC_VALUE_TYPE(visatec::pose::ObjectEstimate2D, "object_estimate_2d")
+VISATEC_VALUE_TYPE(visatec::ObjectEstimate2D, "object_estimate_2d")
