@@ -354,6 +354,7 @@ TEST_CASE("a malformed manifest, or one naming a missing module, is one clear er
   auto expect_error = [&](const fs::path& manifest, const std::string& why) {
     Registry registry;
     const std::size_t before = registry.nodes().size();
+    const std::size_t types_before = registry.types().size();
     try {
       registry.add_manifest(manifest);
       FAIL("no error for " << manifest);
@@ -364,7 +365,7 @@ TEST_CASE("a malformed manifest, or one naming a missing module, is one clear er
       CHECK(message.find(why) != std::string::npos);
     }
     CHECK(registry.nodes().size() == before);  // nothing of it registered
-    CHECK(registry.find_type("object_estimate_2d") == nullptr);
+    CHECK(registry.types().size() == types_before);
   };
   expect_error(write_file(dir / "truncated.json", good.substr(0, good.size() / 2)), "is not valid JSON");
   json j = json::parse(good);
