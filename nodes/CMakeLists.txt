@@ -10,10 +10,10 @@ add_subdirectory(cluster)
 add_subdirectory(camera)
 add_subdirectory(calib)
 add_subdirectory(robot)
+add_subdirectory(knowledge)
 add_subdirectory(pose)
 add_subdirectory(servo)
 add_subdirectory(classify)
-add_subdirectory(knowledge)
 add_subdirectory(sample_plugin)
 
 visatec_library(visatec_builtin_nodes SOURCES builtin_nodes.cpp

@@ -146,7 +146,9 @@ TEST_CASE("a saved estimator loads and estimates the same; a broken database nam
   std::ofstream(dir / "cut.db", std::ios::binary) << bytes.substr(0, bytes.size() / 3);
   CHECK_THROWS_WITH(loaded.load(dir / "cut.db"), Catch::Contains("cut.db") && Catch::Contains("truncated"));
   CHECK(loaded.trained_views() == 12);  // a failed load keeps what it had
-  CHECK_THROWS_WITH(make_trainable_estimator("magic", "x"), Catch::Contains("unknown trainable estimator 'magic'"));
+  CHECK_THROWS_WITH(reference_estimators().make("magic", "x"),
+                    Catch::Contains("unknown trainable estimator 'magic'") && Catch::Contains("ncc_nearest_view"));
+  CHECK_THROWS_WITH(reference_estimators().add(NearestViewEstimator::kName, {}), Catch::Contains("added twice"));
 }
 
 TEST_CASE("an image without the object gives no hypotheses") {

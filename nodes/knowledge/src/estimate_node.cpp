@@ -5,6 +5,7 @@
 #include "visatec/engine/registry.hpp"
 #include "visatec/knowledge/knowledge_base.hpp"
 #include "visatec/knowledge/training.hpp"
+#include "visatec/pose/pose_estimators.hpp"
 
 namespace visatec {
 namespace {
@@ -50,7 +51,7 @@ class EstimateNode : public Node {
   }
   void open(const OpenContext& c) override {
     const auto& o = c.options<EstimateOptions>();
-    estimator_ = knowledge::load_estimator(o.knowledge, o.estimator);
+    estimator_ = knowledge::load_estimator(o.knowledge, o.estimator, pose::pose_estimators());
     count_ = std::size_t(o.hypotheses);
   }
   void process(ProcessContext& c) override { kHypotheses.send(c, estimator_->estimate(kImage(c), kCamera(c), count_)); }

@@ -294,13 +294,4 @@ ObjectHypotheses NearestViewEstimator::estimate(const cv::Mat& image, const Came
   return out;
 }
 
-std::vector<std::string> trainable_estimator_names() { return {NearestViewEstimator::kName}; }
-
-std::unique_ptr<TrainableEstimator> make_trainable_estimator(const std::string& name, const std::string& object) {
-  if (name == NearestViewEstimator::kName) return std::make_unique<NearestViewEstimator>(object);
-  std::string known;
-  for (const auto& n : trainable_estimator_names()) known += (known.empty() ? "" : ", ") + n;
-  throw KnowledgeError("unknown trainable estimator '" + name + "' (known: " + known + ")");
-}
-
 }  // namespace visatec::knowledge

@@ -9,6 +9,7 @@
 #include "visatec/engine/progress_bar.hpp"
 #include "visatec/knowledge/trainable_estimator.hpp"
 #include "visatec/knowledge/training.hpp"
+#include "visatec/pose/pose_estimators.hpp"
 
 namespace visatec {
 namespace {
@@ -67,6 +68,7 @@ struct TrainOptions {
     s.render.light_b.on = light_b;
     s.render.antialias_depth = antialias;
     s.render.povray = povray;
+    s.catalog = pose::pose_estimators();
     s.estimators = estimator_names();
     s.contact_sheet = contact_sheet;
     return s;

@@ -36,7 +36,7 @@ bool same_camera(const CameraModel& a, const CameraModel& b) {
 }
 
 std::vector<std::string> wanted_estimators(const TrainingSettings& s) {
-  return s.estimators.empty() ? trainable_estimator_names() : s.estimators;
+  return s.estimators.empty() ? s.catalog.names() : s.estimators;
 }
 
 void write_png(const std::filesystem::path& file, const cv::Mat& image) {
@@ -82,19 +82,22 @@ std::string check_training_settings(const TrainingSettings& s, std::string* whic
   }
   if (s.knowledge.empty()) return fail("knowledge", "names no folder");
   for (const auto& name : wanted_estimators(s)) {
-    const auto names = trainable_estimator_names();
-    if (std::find(names.begin(), names.end(), name) == names.end())
-      return fail("estimators", "'" + name + "' is no trainable estimator");
+    if (!s.catalog.contains(name)) {
+      std::string known;
+      for (const auto& n : s.catalog.names()) known += (known.empty() ? "" : ", ") + n;
+      return fail("estimators", "'" + name + "' is no trainable estimator (known: " + known + ")");
+    }
   }
   return "";
 }
 
-std::unique_ptr<TrainableEstimator> load_estimator(const std::filesystem::path& folder, const std::string& name) {
+std::unique_ptr<TrainableEstimator> load_estimator(const std::filesystem::path& folder, const std::string& name,
+                                                   const EstimatorCatalog& catalog) {
   const KnowledgeBase base = read_knowledge_base(folder);
   const TrainedEstimator* trained = base.find_estimator(name);
   if (!trained)
     throw KnowledgeError("knowledge base '" + folder.string() + "' has no database of estimator '" + name + "'");
-  auto estimator = make_trainable_estimator(name, base.object);
+  auto estimator = catalog.make(name, base.object);
   estimator->load(folder / trained->database);
   return estimator;
 }
@@ -190,13 +193,13 @@ TrainingReport train_object(const TrainingSettings& s) {
     if (!new_estimators.empty())
       for (const auto& v : base.views) old.push_back(labelled(base, v, read_png(view_image_file(folder, v.id))));
     for (const auto& trained : base.estimators) {
-      auto estimator = make_trainable_estimator(trained.name, base.object);
+      auto estimator = s.catalog.make(trained.name, base.object);
       estimator->load(folder / trained.database);
       estimator->train(fresh);
       estimator->save(temporary / trained.database);
     }
     for (const auto& name : new_estimators) {
-      auto estimator = make_trainable_estimator(name, base.object);
+      auto estimator = s.catalog.make(name, base.object);
       estimator->train(old);
       estimator->train(fresh);
       estimator->save(temporary / estimator->database_file());

@@ -51,9 +51,4 @@ class TrainableEstimator {
   virtual ObjectHypotheses estimate(const cv::Mat& image, const CameraModel& camera, std::size_t count = 5) const = 0;
 };
 
-// The estimators that train from a knowledge base, by name.
-std::vector<std::string> trainable_estimator_names();
-// Throws KnowledgeError for an unknown name (listing the known ones).
-std::unique_ptr<TrainableEstimator> make_trainable_estimator(const std::string& name, const std::string& object);
-
 }  // namespace visatec::knowledge

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "visatec/engine/formats/camera_model.hpp"
+#include "visatec/knowledge/estimator_catalog.hpp"
 #include "visatec/knowledge/knowledge_base.hpp"
 #include "visatec/knowledge/render_views.hpp"
 #include "visatec/knowledge/trainable_estimator.hpp"
@@ -33,7 +34,8 @@ struct TrainingSettings {
     r.antialias_depth = 0;
     return r;
   }();
-  std::vector<std::string> estimators;  // empty: every trainable estimator
+  EstimatorCatalog catalog = reference_estimators();  // the estimators it can train
+  std::vector<std::string> estimators;  // empty: every estimator of the catalog
   bool contact_sheet = true;            // contact_sheet.png in the base
   RenderProgress progress;              // rendering progress
 };
@@ -52,7 +54,9 @@ std::string check_training_settings(const TrainingSettings& settings, std::strin
 // sim::SimError (rendering); the existing base is then unchanged.
 TrainingReport train_object(const TrainingSettings& settings);
 
-// The estimator of `name`, loaded from the knowledge base in `folder`.
-std::unique_ptr<TrainableEstimator> load_estimator(const std::filesystem::path& folder, const std::string& name);
+// The estimator of `name`, made by `catalog` and loaded from the knowledge
+// base in `folder`.
+std::unique_ptr<TrainableEstimator> load_estimator(const std::filesystem::path& folder, const std::string& name,
+                                                   const EstimatorCatalog& catalog = reference_estimators());
 
 }  // namespace visatec::knowledge
