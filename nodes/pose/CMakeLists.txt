@@ -5,7 +5,7 @@
 # (knowledge::draw_hypotheses); the image codecs come with the nodes only.
 visatec_area_sources(ALGORITHMS NODES)
 visatec_library(visatec_pose SOURCES ${ALGORITHMS}
-  PUBLIC_DEPS visatec_formats visatec_knowledge opencv_core opencv_imgproc
+  PUBLIC_DEPS visatec_formats visatec_knowledge visatec_features visatec_cluster opencv_core opencv_imgproc
   PRIVATE_DEPS nlohmann_json::nlohmann_json spdlog::spdlog)
 visatec_library(visatec_pose_nodes SOURCES ${NODES}
   PUBLIC_DEPS visatec_engine visatec_pose visatec_knowledge

@@ -1,9 +1,12 @@
 #include "visatec/pose/pose_estimators.hpp"
 
+#include "visatec/pose/tensor_estimator.hpp"
+
 namespace visatec::pose {
 
 knowledge::EstimatorCatalog pose_estimators() {
   knowledge::EstimatorCatalog catalog = knowledge::reference_estimators();
+  catalog.add(TensorEstimator::kName, [](const std::string& o) { return std::make_unique<TensorEstimator>(o); });
   return catalog;
 }
 

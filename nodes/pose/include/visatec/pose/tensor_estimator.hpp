@@ -1,0 +1,150 @@
+#pragma once
+// The tensor-doublet pose estimator of seed 4.2 ("tensor").
+//
+// Training (4.2.2): scene-tensor features (2.1.4, sigma 1 and 2, x0 = 1,
+// l0 = 50) of every training view are joined into tensor doublets (2.1.6: each
+// feature with its 3 nearest within 3..50 px); each doublet is a prototype with
+// its four invariants, the view's labels (theta, phi) and its two point
+// positions. Query: every doublet of the image finds its k nearest prototypes in
+// doublet space (an exact k-d tree, kd_tree.hpp); each match gives the
+// similarity t, s, R of eq. 4.10 (pq = t + s R pp) from its two points, and
+// votes in the six-dimensional space (theta, phi, alpha, x, y, log scale), where
+// (x, y) is the prototype view's reference point moved by the similarity.
+// Mean-shift (visatec_cluster, flat kernel, alpha periodic, phi periodic when
+// the training views go round the circle) finds the modes; the best `count`
+// become hypotheses.
+//
+// Readings and additions:
+//  - Doublet space: (alpha1, alpha2) as they are and each beta as the point
+//    (cos beta, sin beta), so that the Euclidean distance is the angle
+//    difference for small differences and betas near +-pi are near each other.
+//    The doublets' first/second order comes from the features' ranking, which
+//    differs between images, so each prototype is stored both ways round.
+//  - theta and phi between the training views: the mode of the flat kernel is
+//    the mean of the votes around it, so neighbouring training views that both
+//    vote for the query interpolate its labels by their votes; `interpolate`
+//    then re-centres theta and phi on the vote-weighted mean of the training
+//    views' labels within the mode's window (on the training views' own
+//    labels, not on a grid assumption).
+//  - Confidence: the mode's effective number of votes E (cluster::Mode::confidence,
+//    the seed's "estimated probability of the cluster mean times the number of
+//    votes") mapped to [0, 1] as E / (E + half_confidence_votes): it does not
+//    depend on how many other votes the image had.
+//  - Near theta = 0 the views of different phi differ by an in-plane rotation
+//    only, so there phi trades against alpha; the cMo stays right.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "visatec/features/scene_tensor.hpp"
+#include "visatec/features/tensor_doublets.hpp"
+#include "visatec/knowledge/trainable_estimator.hpp"
+#include "visatec/pose/kd_tree.hpp"
+
+namespace visatec::pose {
+
+struct TensorEstimatorOptions {
+  features::SceneTensorOptions features;   // seed 4.2.1 defaults
+  features::TensorDoubletOptions doublets;  // 3 neighbours within 3..50 px (seed 4.2.1)
+  int max_features = 200;                   // strongest features used per image (0: all)
+  int matches = 8;                          // k of the KNN: prototypes per query doublet
+  double max_match_distance = 0.25;         // in doublet space (about radians)
+  double min_scale = 0.5, max_scale = 2.0;  // votes outside are dropped
+  // Mean-shift bandwidths (flat kernel: the window's radius).
+  double theta_bandwidth = 12.0 * 3.14159265358979323846 / 180.0;
+  double phi_bandwidth = 15.0 * 3.14159265358979323846 / 180.0;
+  double alpha_bandwidth = 15.0 * 3.14159265358979323846 / 180.0;
+  double position_bandwidth = 8.0;   // pixels
+  double log_scale_bandwidth = 0.15;
+  std::size_t min_votes = 3;          // smaller modes are no hypotheses
+  double half_confidence_votes = 20;  // effective votes that give confidence 0.5
+  bool interpolate = true;            // theta, phi: vote-weighted mean of the views' labels in the mode
+};
+
+// Why the options cannot work ("" when they can).
+std::string check_tensor_options(const TensorEstimatorOptions& options);
+
+// The doublet's place in doublet space (see the header comment); swapped round
+// it is doublet_descriptor(alpha2, alpha1, beta2, beta1).
+using DoubletDescriptor = std::array<float, 6>;
+DoubletDescriptor doublet_descriptor(double alpha1, double alpha2, double beta1, double beta2);
+inline DoubletDescriptor doublet_descriptor(const features::TensorDoublet& d) {
+  return doublet_descriptor(d.alpha1, d.alpha2, d.beta1, d.beta2);
+}
+
+// One vote of a matched doublet.
+struct TensorVote {
+  double theta = 0.0, phi = 0.0;  // the prototype view's labels, radians
+  double alpha = 0.0;             // radians, the similarity's rotation
+  double x = 0.0, y = 0.0;        // pixels, the reference point moved by the similarity
+  double log_scale = 0.0;         // natural logarithm of the similarity's scale
+  std::uint32_t view = 0;         // the prototype's training view (index)
+  double weight = 1.0;
+};
+
+// A cluster of votes: the mode, its votes and its confidence.
+struct TensorVoteMode {
+  double theta = 0.0, phi = 0.0, alpha = 0.0, x = 0.0, y = 0.0, scale = 1.0;
+  double votes = 0.0;              // sum of the member votes' weights
+  double effective_votes = 0.0;    // cluster::Mode::confidence
+  double confidence = 0.0;         // in [0, 1], see half_confidence_votes
+  std::uint32_t view = 0;          // the training view with the most weight in the mode
+};
+
+// Mean-shift of the votes in (theta, phi, alpha, x, y, log scale), modes best
+// first. `phi_period` 0 for a phi axis that does not go round, else 2 pi.
+std::vector<TensorVoteMode> cluster_tensor_votes(const std::vector<TensorVote>& votes,
+                                                 const TensorEstimatorOptions& options, double phi_period = 0.0);
+
+class TensorEstimator : public knowledge::TrainableEstimator {
+ public:
+  static constexpr const char* kName = "tensor";
+  static constexpr std::uint32_t kVersion = 1;
+
+  explicit TensorEstimator(std::string object, TensorEstimatorOptions options = {});
+
+  std::string name() const override { return kName; }
+  std::uint32_t database_version() const override { return kVersion; }
+  void train(const std::vector<knowledge::LabelledView>& views) override;
+  std::size_t trained_views() const override { return views_.size(); }
+  void save(const std::filesystem::path& file) const override;
+  void load(const std::filesystem::path& file) override;
+  ObjectHypotheses estimate(const cv::Mat& image, const CameraModel& camera, std::size_t count = 5) const override;
+
+  const TensorEstimatorOptions& options() const { return options_; }
+  // Query-side options (matching, clustering); the feature and doublet options
+  // of a trained database must stay as they were. Throws KnowledgeError.
+  void set_options(const TensorEstimatorOptions& options);
+  std::size_t prototype_count() const { return prototypes_.size(); }
+
+  // The votes of an image (before clustering), for experiments and tests.
+  std::vector<TensorVote> votes(const cv::Mat& image) const;
+
+ private:
+  struct View {
+    std::size_t id = 0;
+    knowledge::ViewLabel label;
+    Pose cMo;
+    double focal = 1.0;       // fx of the training camera
+    cv::Point2d reference;    // the reference point's pixel
+  };
+  // A doublet of a training view, in float as it is saved (a loaded database
+  // then matches exactly like the trained one).
+  struct Prototype {
+    std::uint32_t view = 0;
+    float alpha1 = 0, alpha2 = 0, beta1 = 0, beta2 = 0;
+    float x1 = 0, y1 = 0, x2 = 0, y2 = 0;  // first and second position, pixels
+  };
+  void build_index();
+  double phi_period() const;
+
+  std::string object_;
+  TensorEstimatorOptions options_;
+  std::vector<View> views_;
+  std::vector<Prototype> prototypes_;
+  KdTree index_;  // rows 2i (as trained) and 2i + 1 (swapped) for prototype i
+};
+
+}  // namespace visatec::pose

@@ -1,0 +1,28 @@
+#include "visatec/pose/similarity_2d.hpp"
+
+#include <cmath>
+
+namespace visatec::pose {
+
+cv::Point2d Similarity2D::apply(cv::Point2d p) const {
+  const double c = scale * std::cos(angle), s = scale * std::sin(angle);
+  return {translation.x + c * p.x - s * p.y, translation.y + s * p.x + c * p.y};
+}
+
+Similarity2D similarity_from_pairs(cv::Point2d p1, cv::Point2d p2, cv::Point2d q1, cv::Point2d q2) {
+  Similarity2D out;
+  const cv::Point2d dp = p2 - p1, dq = q2 - q1;
+  const double lp = std::hypot(dp.x, dp.y);
+  if (lp <= 0.0) {
+    out.scale = 0.0;
+    out.translation = q1;
+    return out;
+  }
+  out.scale = std::hypot(dq.x, dq.y) / lp;
+  out.angle = std::atan2(dp.x * dq.y - dp.y * dq.x, dp.x * dq.x + dp.y * dq.y);
+  const cv::Point2d turned = Similarity2D{out.scale, out.angle, {0, 0}}.apply(p1);
+  out.translation = q1 - turned;
+  return out;
+}
+
+}  // namespace visatec::pose
