@@ -1,5 +1,6 @@
 #include "visatec/pose/pose_estimators.hpp"
 
+#include "visatec/pose/log_polar_estimator.hpp"
 #include "visatec/pose/tensor_estimator.hpp"
 
 namespace visatec::pose {
@@ -7,6 +8,7 @@ namespace visatec::pose {
 knowledge::EstimatorCatalog pose_estimators() {
   knowledge::EstimatorCatalog catalog = knowledge::reference_estimators();
   catalog.add(TensorEstimator::kName, [](const std::string& o) { return std::make_unique<TensorEstimator>(o); });
+  catalog.add(LogPolarEstimator::kName, [](const std::string& o) { return std::make_unique<LogPolarEstimator>(o); });
   return catalog;
 }
 

@@ -1,0 +1,107 @@
+#pragma once
+// The log-polar pose estimator (seed 4.3, feature of 2.3). Training stores,
+// for every Harris point of every training view, its log-polar patch (the
+// grey image resampled on a log-polar grid with cubic interpolation), a
+// descriptor from the patch's Fourier magnitude, the view's pose labels and
+// the point's position. A query samples the same patches; the descriptor is
+// invariant to rotation (a circular shift along the patch's angle axis) and
+// roughly to scale (a shift along log-radius), so its k nearest prototypes by
+// correlation are found among all views at once (one matrix product over the
+// database: the index). The modified circular correlation of the query patch
+// with each neighbour's patch (features::LogPolarSampler::rotation_scale)
+// gives the in-plane rotation and the scale; with the prototype's position
+// relative to its view's reference point these give a vote in the
+// six-dimensional space (theta, phi, alpha, u, v, log scale), whose mean-shift
+// modes are the hypotheses (pose_votes.hpp).
+//
+// Descriptor: the square roots of the magnitudes at the lowest
+// radial_frequencies x (2 angular_frequencies - 1) frequencies (the magnitude
+// of a real patch is point-symmetric, so half of the spectrum says all), the DC
+// term left out, zero mean and unit norm: the dot product of two is their
+// correlation coefficient. The square root evens out the low frequencies'
+// dominance.
+//
+// Confidence in [0, 1]: the fraction of the query's Harris points that voted
+// for the mode, times 1 - exp(-support / 5) with support the mode's effective
+// number of votes (mean-shift confidence), so that a few chance agreements in
+// an image with few points stay low.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "visatec/features/harris.hpp"
+#include "visatec/features/log_polar_patch.hpp"
+#include "visatec/knowledge/trainable_estimator.hpp"
+#include "visatec/pose/pose_votes.hpp"
+
+namespace visatec::pose {
+
+struct LogPolarEstimatorOptions {
+  features::HarrisOptions harris = [] {
+    features::HarrisOptions h;
+    h.threshold = 0.01;
+    h.nms_radius = 4;
+    h.max_keypoints = 80;
+    return h;
+  }();
+  features::LogPolarGrid grid{16, 32, 1.5, 12.0};
+  int radial_frequencies = 6;   // descriptor rows 0..radial_frequencies-1
+  int angular_frequencies = 9;  // descriptor columns -(n-1)..(n-1)
+  int neighbours = 5;           // k of the k nearest prototypes
+  double min_correlation = 0.6; // neighbours below this cast no vote
+  PoseVoteBandwidths bandwidths;
+  int min_votes = 3;            // a hypothesis needs this many votes
+};
+
+// The log-polar descriptor of a patch's magnitude (see above), `options`' size.
+Eigen::VectorXf log_polar_descriptor(const cv::Mat& magnitude, const LogPolarEstimatorOptions& options);
+
+// A patch (spectrum, no magnitude) from stored samples (CV_32F or CV_64F,
+// radial x angular): the prototypes keep only their samples.
+features::LogPolarPatch log_polar_patch_from_samples(const cv::Mat& samples);
+
+class LogPolarEstimator : public knowledge::TrainableEstimator {
+ public:
+  static constexpr const char* kName = "log_polar";
+  static constexpr std::uint32_t kVersion = 1;
+
+  explicit LogPolarEstimator(std::string object, LogPolarEstimatorOptions options = {});
+  ~LogPolarEstimator() override;
+
+  std::string name() const override { return kName; }
+  std::uint32_t database_version() const override { return kVersion; }
+  void train(const std::vector<knowledge::LabelledView>& views) override;
+  std::size_t trained_views() const override { return views_.size(); }
+  void save(const std::filesystem::path& file) const override;
+  void load(const std::filesystem::path& file) override;
+  ObjectHypotheses estimate(const cv::Mat& image, const CameraModel& camera, std::size_t count = 5) const override;
+
+  const LogPolarEstimatorOptions& options() const { return options_; }
+  std::size_t prototypes() const { return positions_.size(); }
+
+  // The features alone (Harris points and their patches), for benchmarks.
+  features::LogPolarPatches query_features(const cv::Mat& image) const;
+
+ private:
+  struct View {
+    std::size_t id = 0;
+    VoteView vote;
+    cv::Point2d reference;  // the reference point's pixel in the training view
+  };
+  using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+  std::string object_;
+  LogPolarEstimatorOptions options_;
+  std::unique_ptr<features::LogPolarSampler> sampler_;
+  std::vector<View> views_;
+  // One row per prototype.
+  RowMatrix descriptors_;
+  RowMatrix samples_;                    // the log-polar patch, row-major radial x angular
+  std::vector<cv::Point2d> positions_;   // the Harris point
+  std::vector<std::uint32_t> view_of_;   // index into views_
+};
+
+}  // namespace visatec::pose
