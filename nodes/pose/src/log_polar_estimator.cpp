@@ -30,6 +30,7 @@ void check_options(const LogPolarEstimatorOptions& o) {
   if (o.radial_frequencies * (2 * o.angular_frequencies - 1) < 3) fail("the descriptor needs at least 3 frequencies");
   if (o.neighbours < 1 || o.neighbours > 100) fail("neighbours must be within 1..100");
   if (o.min_votes < 1) fail("min_votes must be at least 1");
+  if (!(o.view_power >= 0 && o.view_power <= 10)) fail("view_power must be within 0..10");
 }
 
 cv::Mat to_grey(const cv::Mat& image) {
@@ -92,6 +93,17 @@ void LogPolarEstimator::train(const std::vector<knowledge::LabelledView>& views)
   std::vector<cv::Point2d> positions;
   std::vector<std::uint32_t> view_of;
   for (const knowledge::LabelledView& v : views) {
+    // The views at the pole differ only by an in-plane rotation, which the
+    // votes' coordinates absorb (pose_votes.hpp): one of them stands for all,
+    // rather than weighing that direction as many times as there are phi.
+    const auto at_pole = [&v](const View& w) {
+      return w.vote.label.theta < 1e-9 && std::abs(w.vote.label.roll - v.label.roll) < 1e-9 &&
+             std::abs(w.vote.label.distance - v.label.distance) < 1e-9;
+    };
+    if (v.label.theta < 1e-9 && std::any_of(views_.begin(), views_.end(), at_pole)) {
+      ++pole_duplicates_;
+      continue;
+    }
     const features::LogPolarPatches patches = query_features(v.image);
     View view;
     view.id = v.id;
@@ -134,9 +146,11 @@ void LogPolarEstimator::save(const std::filesystem::path& file) const {
   w.f64(o.grid.max_radius);
   for (int x : {o.radial_frequencies, o.angular_frequencies, o.neighbours, o.min_votes}) w.u32(std::uint32_t(x));
   w.f64(o.min_correlation);
-  for (double x : {o.bandwidths.theta, o.bandwidths.phi, o.bandwidths.alpha, o.bandwidths.position,
+  w.f64(o.view_power);
+  for (double x : {o.bandwidths.direction, o.bandwidths.alpha, o.bandwidths.position,
                    o.bandwidths.log_scale})
     w.f64(x);
+  w.u64(pole_duplicates_);
   w.u64(views_.size());
   for (const View& v : views_) {
     w.u64(v.id);
@@ -180,8 +194,8 @@ void LogPolarEstimator::load(const std::filesystem::path& file) {
   o.neighbours = int(r.u32());
   o.min_votes = int(r.u32());
   o.min_correlation = r.f64();
-  o.bandwidths.theta = r.f64();
-  o.bandwidths.phi = r.f64();
+  o.view_power = r.f64();
+  o.bandwidths.direction = r.f64();
   o.bandwidths.alpha = r.f64();
   o.bandwidths.position = r.f64();
   o.bandwidths.log_scale = r.f64();
@@ -190,6 +204,7 @@ void LogPolarEstimator::load(const std::filesystem::path& file) {
   } catch (const KnowledgeError& e) {
     r.fail(std::string("holds impossible options (") + e.what() + ")");
   }
+  const std::uint64_t pole_duplicates = r.u64();
   const std::uint64_t view_count = r.u64();
   if (view_count > (std::uint64_t(1) << 32)) r.fail("holds an impossible view count (corrupt)");
   std::vector<View> views;
@@ -227,6 +242,7 @@ void LogPolarEstimator::load(const std::filesystem::path& file) {
   options_ = o;
   sampler_ = std::make_unique<features::LogPolarSampler>(options_.grid);
   views_ = std::move(views);
+  pole_duplicates_ = std::size_t(pole_duplicates);
   descriptors_ = Eigen::Map<const RowMatrix>(descriptors.ptr<float>(), descriptors.rows, count ? dimension : 0);
   samples_ = Eigen::Map<const RowMatrix>(samples.ptr<float>(), samples.rows, count ? samples.cols : 0);
   positions_ = std::move(positions);
@@ -283,7 +299,7 @@ ObjectHypotheses LogPolarEstimator::estimate(const cv::Mat& image, const CameraM
   vote_views.reserve(views_.size());
   for (const View& v : views_) vote_views.push_back(v.vote);
   for (const PoseVoteMode& mode :
-       cluster_pose_votes(votes, options_.bandwidths, count, std::size_t(options_.min_votes))) {
+       cluster_pose_votes(votes, options_.bandwidths, count, std::size_t(options_.min_votes), options_.view_power)) {
     const double confidence = double(mode.features) / double(n) * (1.0 - std::exp(-mode.support / 5.0));
     out.ranked.push_back(mode_hypothesis(mode, vote_views, camera, object_, kName, confidence));
   }

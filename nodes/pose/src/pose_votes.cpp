@@ -16,7 +16,7 @@ constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 }
 
 std::vector<PoseVoteMode> cluster_pose_votes(const std::vector<PoseVote>& votes, const PoseVoteBandwidths& b,
-                                             std::size_t max_modes, std::size_t min_votes) {
+                                             std::size_t max_modes, std::size_t min_votes, double view_power) {
   std::vector<PoseVoteMode> out;
   if (votes.empty()) return out;
   Eigen::MatrixXd points(Eigen::Index(votes.size()), 6);
@@ -24,9 +24,11 @@ std::vector<PoseVoteMode> cluster_pose_votes(const std::vector<PoseVote>& votes,
   for (std::size_t i = 0; i < votes.size(); ++i) {
     const PoseVote& v = votes[i];
     const Eigen::Index r = Eigen::Index(i);
-    points(r, 0) = v.theta;
-    points(r, 1) = cluster::wrap(v.phi, kTwoPi);
-    points(r, 2) = cluster::wrap(v.alpha, kTwoPi);
+    // (theta, phi) as a point of the half-sphere's polar map, alpha against the
+    // frame carried along phi (see the header).
+    points(r, 0) = v.theta * std::cos(v.phi);
+    points(r, 1) = v.theta * std::sin(v.phi);
+    points(r, 2) = cluster::wrap(v.alpha + v.phi * std::cos(v.theta), kTwoPi);
     points(r, 3) = v.u;
     points(r, 4) = v.v;
     points(r, 5) = v.log_scale;
@@ -35,18 +37,18 @@ std::vector<PoseVoteMode> cluster_pose_votes(const std::vector<PoseVote>& votes,
   cluster::MeanShiftOptions options;
   options.min_votes = std::max<std::size_t>(min_votes, 1);
   options.max_modes = max_modes;
-  const cluster::MeanShift shift({{"theta", b.theta},
-                                  {"phi", b.phi, kTwoPi},
-                                  {"alpha", b.alpha, kTwoPi},
+  const cluster::MeanShift shift({{"theta cos phi", b.direction},
+                                  {"theta sin phi", b.direction},
+                                  {"alpha + phi cos theta", b.alpha, kTwoPi},
                                   {"u", b.position},
                                   {"v", b.position},
                                   {"log_scale", b.log_scale}},
                                  options);
   for (const cluster::Mode& m : shift.cluster(points, weights)) {
     PoseVoteMode mode;
-    mode.theta = m.position(0);
-    mode.phi = std::remainder(m.position(1), kTwoPi);
-    mode.alpha = std::remainder(m.position(2), kTwoPi);
+    mode.theta = std::hypot(m.position(0), m.position(1));
+    mode.phi = mode.theta > 1e-12 ? std::atan2(m.position(1), m.position(0)) : 0.0;
+    mode.alpha = std::remainder(m.position(2) - mode.phi * std::cos(mode.theta), kTwoPi);
     mode.u = m.position(3);
     mode.v = m.position(4);
     mode.scale = std::exp(m.position(5));
@@ -59,6 +61,26 @@ std::vector<PoseVoteMode> cluster_pose_votes(const std::vector<PoseVote>& votes,
       per_view[votes[i].view] += votes[i].weight;
     }
     mode.features = features.size();
+    if (view_power > 0) {
+      // The view direction refined between the training views that voted for
+      // the mode: their centroid on the polar map, each weighted by its votes'
+      // weight to the power view_power (the mean-shift position weighs every
+      // vote alike, so the many views at the edge of the window pull it
+      // toward the centre of the grid cell).
+      std::map<std::size_t, std::pair<double, double>> where;
+      for (std::size_t i : m.votes)
+        where[votes[i].view] = {votes[i].theta * std::cos(votes[i].phi), votes[i].theta * std::sin(votes[i].phi)};
+      double sx = 0, sy = 0, sw = 0;
+      for (const auto& [view, w] : per_view) {
+        const double ww = std::pow(w, view_power);
+        sx += ww * where[view].first, sy += ww * where[view].second, sw += ww;
+      }
+      sx /= sw, sy /= sw;
+      const double consistent = m.position(2);
+      mode.theta = std::hypot(sx, sy);
+      mode.phi = mode.theta > 1e-12 ? std::atan2(sy, sx) : 0.0;
+      mode.alpha = std::remainder(consistent - mode.phi * std::cos(mode.theta), kTwoPi);
+    }
     mode.dominant_view = std::max_element(per_view.begin(), per_view.end(), [](const auto& a, const auto& c) {
                            return a.second < c.second;
                          })->first;

@@ -52,7 +52,12 @@ struct LogPolarEstimatorOptions {
   int angular_frequencies = 9;  // descriptor columns -(n-1)..(n-1)
   int neighbours = 5;           // k of the k nearest prototypes
   double min_correlation = 0.6; // neighbours below this cast no vote
-  PoseVoteBandwidths bandwidths;
+  PoseVoteBandwidths bandwidths = [] {
+    PoseVoteBandwidths b;
+    b.direction = 16.0 * 3.14159265358979323846 / 180.0;
+    return b;
+  }();
+  double view_power = 3;        // theta and phi between the voting views (cluster_pose_votes)
   int min_votes = 3;            // a hypothesis needs this many votes
 };
 
@@ -74,7 +79,8 @@ class LogPolarEstimator : public knowledge::TrainableEstimator {
   std::string name() const override { return kName; }
   std::uint32_t database_version() const override { return kVersion; }
   void train(const std::vector<knowledge::LabelledView>& views) override;
-  std::size_t trained_views() const override { return views_.size(); }
+  // Every view trained, those at the pole beyond the first included.
+  std::size_t trained_views() const override { return views_.size() + pole_duplicates_; }
   void save(const std::filesystem::path& file) const override;
   void load(const std::filesystem::path& file) override;
   ObjectHypotheses estimate(const cv::Mat& image, const CameraModel& camera, std::size_t count = 5) const override;
@@ -97,6 +103,7 @@ class LogPolarEstimator : public knowledge::TrainableEstimator {
   LogPolarEstimatorOptions options_;
   std::unique_ptr<features::LogPolarSampler> sampler_;
   std::vector<View> views_;
+  std::size_t pole_duplicates_ = 0;  // views at theta = 0 beyond the first, not stored
   // One row per prototype.
   RowMatrix descriptors_;
   RowMatrix samples_;                    // the log-polar patch, row-major radial x angular

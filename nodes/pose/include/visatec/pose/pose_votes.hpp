@@ -6,6 +6,17 @@
 // against the training view. Mean-shift (visatec_cluster) finds the modes; each
 // becomes an ObjectHypothesis whose cMo is composed from the labels, the vote
 // and the camera like the reference estimator's (knowledge::NearestViewEstimator).
+//
+// The space mean-shift runs in is the seed's six dimensions in other
+// coordinates, chosen so that views near the pole do not split a cluster:
+// (theta cos phi, theta sin phi) is the view direction on the polar map of the
+// half-sphere (all views at theta = 0 are one point there, as they are one
+// direction), and alpha + phi cos(theta) is the in-plane rotation against the
+// camera frame carried along phi: the training view at phi + d looks like the
+// view at phi turned by d cos(theta) (exactly d at the pole, where views of
+// different phi differ only by that rotation), so votes of neighbouring views
+// for one pose agree in it. Without this, phi and alpha trade against each
+// other near theta = 0 and the votes of the pole's views scatter along a line.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -28,8 +39,7 @@ struct PoseVote {
 
 // Mean-shift bandwidths (flat kernel: the window's radius in each axis).
 struct PoseVoteBandwidths {
-  double theta = 12.0 * 3.14159265358979323846 / 180.0;
-  double phi = 12.0 * 3.14159265358979323846 / 180.0;
+  double direction = 12.0 * 3.14159265358979323846 / 180.0;  // radians, of theta cos phi and theta sin phi
   double alpha = 12.0 * 3.14159265358979323846 / 180.0;
   double position = 12.0;  // pixels
   double log_scale = 0.25;
@@ -51,9 +61,12 @@ struct PoseVoteMode {
 };
 
 // The modes of `votes`, best (highest support) first, at most max_modes, each
-// with at least min_votes votes. phi and alpha are periodic in 2 pi.
+// with at least min_votes votes; phi in (-pi, pi], 0 for theta = 0. With
+// view_power > 0 a mode's theta and phi are the centroid (on the polar map) of
+// the training views whose votes ended in it, each weighted by the sum of its
+// votes' weights to that power; 0: the mean-shift position.
 std::vector<PoseVoteMode> cluster_pose_votes(const std::vector<PoseVote>& votes, const PoseVoteBandwidths& bandwidths,
-                                             std::size_t max_modes, std::size_t min_votes = 3);
+                                             std::size_t max_modes, std::size_t min_votes = 3, double view_power = 0);
 
 // cMo of an object seen like `view` (its label: theta, phi, roll), turned by
 // alpha about the optical axis, its reference point at pixel (u, v), `scale`
