@@ -1,4 +1,5 @@
 #include "visatec/knowledge/nearest_view_estimator.hpp"
+#include "visatec/knowledge/view_coordinates.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,11 +37,6 @@ double parabola_peak(double x0, double y0, double x1, double y1, double x2, doub
   if (std::abs(denominator) < 1e-15) return x1;
   const double vertex = x1 - 0.5 * ((x1 - x0) * a - (x1 - x2) * b) / denominator;
   return std::clamp(vertex, x1 - 0.5 * (x1 - x0), x1 + 0.5 * (x2 - x1));
-}
-
-// The rotation taking the optical axis to `direction`, the shortest way.
-Eigen::Matrix3d rotation_onto(const Eigen::Vector3d& direction) {
-  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), direction.normalized()).toRotationMatrix();
 }
 
 }  // namespace
@@ -277,18 +273,18 @@ ObjectHypotheses NearestViewEstimator::estimate(const cv::Mat& image, const Came
     h.v = region.centroid.y + h.scale * (s * offset.x + c * offset.y);
     h.confidence = std::clamp(best[i], 0.0, 1.0);
 
-    // cMo: the (interpolated) training view's rotation, turned by alpha about
-    // the optical axis and onto the ray through (u, v), at the training depth
-    // scaled by the focal lengths and the scale.
-    const Eigen::Matrix3d trained = half_sphere_view(label).inverse().rotation_matrix();
-    const Eigen::Vector3d ray((h.u - camera.cx()) / camera.fx(), (h.v - camera.cy()) / camera.fy(), 1.0);
-    const Eigen::Matrix3d rotation =
-        rotation_onto(ray) * Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitZ()).toRotationMatrix() * trained;
-    const double depth = v.cMo.translation.z() * (camera.fx() / v.focal) / h.scale;
-    Eigen::Isometry3d cMo = Eigen::Isometry3d::Identity();
-    cMo.linear() = rotation;
-    cMo.translation() = depth * ray;
-    h.cMo = Pose::from_isometry(cMo);
+    // cMo: the (interpolated) training view turned by alpha about the optical
+    // axis (alpha is against the training view, which may be rolled), onto the
+    // ray through (u, v), at the training depth scaled by the focal lengths and
+    // the scale.
+    ViewCoordinates view;
+    view.theta = label.theta;
+    view.phi = label.phi;
+    view.alpha = alpha - label.roll;
+    view.u = h.u;
+    view.v = h.v;
+    view.depth = v.cMo.translation.z() * (camera.fx() / v.focal) / h.scale;
+    h.cMo = cMo_from_view(view, camera);
     out.ranked.push_back(std::move(h));
   }
   return out;
