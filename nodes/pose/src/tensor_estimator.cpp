@@ -54,10 +54,12 @@ void write_options(knowledge::DatabaseWriter& w, const TensorEstimatorOptions& o
     w.u32(std::uint32_t(x));
   for (double x : {o.doublets.min_distance, o.doublets.max_distance, o.max_match_distance, o.min_scale, o.max_scale,
                    o.theta_bandwidth, o.phi_bandwidth, o.alpha_bandwidth, o.position_bandwidth, o.log_scale_bandwidth,
-                   o.half_confidence_votes})
+                   o.half_confidence_votes, o.max_alpha})
     w.f64(x);
   w.u64(o.min_votes);
   w.u32(o.interpolate ? 1 : 0);
+  w.u32(std::uint32_t(o.kernel));
+  w.u32(o.weigh_matches ? 1 : 0);
 }
 
 TensorEstimatorOptions read_options(knowledge::DatabaseReader& r) {
@@ -70,10 +72,14 @@ TensorEstimatorOptions read_options(knowledge::DatabaseReader& r) {
     *x = int(r.u32());
   for (double* x : {&o.doublets.min_distance, &o.doublets.max_distance, &o.max_match_distance, &o.min_scale,
                     &o.max_scale, &o.theta_bandwidth, &o.phi_bandwidth, &o.alpha_bandwidth, &o.position_bandwidth,
-                    &o.log_scale_bandwidth, &o.half_confidence_votes})
+                    &o.log_scale_bandwidth, &o.half_confidence_votes, &o.max_alpha})
     *x = r.f64();
   o.min_votes = std::size_t(r.u64());
   o.interpolate = r.u32() != 0;
+  const std::uint32_t kernel = r.u32();
+  if (kernel > std::uint32_t(cluster::Kernel::gaussian)) r.fail("names an unknown mean-shift kernel (corrupt)");
+  o.kernel = cluster::Kernel(kernel);
+  o.weigh_matches = r.u32() != 0;
   return o;
 }
 
@@ -90,6 +96,7 @@ std::string check_tensor_options(const TensorEstimatorOptions& o) {
     if (!positive(b)) return "every bandwidth must be positive";
   if (o.alpha_bandwidth > kPi / 2 || o.phi_bandwidth > kPi / 2) return "angle bandwidths must be at most 90 deg";
   if (!positive(o.half_confidence_votes)) return "half_confidence_votes must be positive";
+  if (!(o.max_alpha > 0 && o.max_alpha <= kPi)) return "max_alpha must be within (0, pi]";
   if (o.doublets.neighbours < 1 || !(o.doublets.min_distance >= 0 && o.doublets.max_distance > o.doublets.min_distance))
     return "doublets need neighbours >= 1 and 0 <= min_distance < max_distance";
   return "";
@@ -101,7 +108,8 @@ DoubletDescriptor doublet_descriptor(double alpha1, double alpha2, double beta1,
 }
 
 std::vector<TensorVoteMode> cluster_tensor_votes(const std::vector<TensorVote>& votes,
-                                                 const TensorEstimatorOptions& o, double phi_period) {
+                                                 const TensorEstimatorOptions& o, double phi_period,
+                                                 std::size_t max_modes) {
   std::vector<TensorVoteMode> out;
   if (votes.empty()) return out;
   std::vector<cluster::Dimension> dimensions = {
@@ -110,6 +118,8 @@ std::vector<TensorVoteMode> cluster_tensor_votes(const std::vector<TensorVote>& 
       {"y", o.position_bandwidth, 0.0},          {"log_scale", o.log_scale_bandwidth, 0.0}};
   cluster::MeanShiftOptions ms;
   ms.min_votes = std::max<std::size_t>(1, o.min_votes);
+  ms.kernel = o.kernel;
+  ms.max_modes = max_modes;
   const cluster::MeanShift shift(std::move(dimensions), ms);
   Eigen::MatrixXd points(Eigen::Index(votes.size()), 6);
   Eigen::VectorXd weights(Eigen::Index(votes.size()));
@@ -139,16 +149,27 @@ std::vector<TensorVoteMode> cluster_tensor_votes(const std::vector<TensorVote>& 
     m.votes = mode.weight;
     m.effective_votes = mode.confidence;
     m.confidence = mode.confidence / (mode.confidence + o.half_confidence_votes);
-    // The training view with the most weight among the votes within the window.
-    std::map<std::uint32_t, double> by_view;
+    // The mode's training view (its depth and, without interpolation, its
+    // labels): the one with the most weight among the votes that agree with
+    // the mode on the image similarity (alpha, x, y, scale within one
+    // bandwidth), weighed by 1 - r^2 of their labels' distance from the mode's.
+    std::vector<std::size_t> agreeing;
     for (std::size_t i = 0; i < votes.size(); ++i) {
       double r2 = 0;
-      for (int d = 0; d < 6; ++d) {
+      for (int d = 2; d < 6; ++d) {
         const double diff = cluster::difference(points(Eigen::Index(i), d), mode.position(d), periods[std::size_t(d)]);
         r2 += (diff / bandwidth(d)) * (diff / bandwidth(d));
       }
-      if (r2 < 1.0) by_view[votes[i].view] += votes[i].weight;
+      if (r2 < 1.0) agreeing.push_back(i);
     }
+    // The label kernel: 1 - r^2 within the (theta, phi) bandwidth ellipse.
+    auto label_weight = [&](std::size_t i, double theta, double phi) {
+      const double dt = (points(Eigen::Index(i), 0) - theta) / o.theta_bandwidth;
+      const double dp = cluster::difference(points(Eigen::Index(i), 1), phi, phi_period) / o.phi_bandwidth;
+      return std::max(0.0, 1.0 - dt * dt - dp * dp);
+    };
+    std::map<std::uint32_t, double> by_view;
+    for (std::size_t i : agreeing) by_view[votes[i].view] += votes[i].weight * label_weight(i, m.theta, m.phi);
     double most = -1;
     for (const auto& [view, weight] : by_view)
       if (weight > most) most = weight, m.view = view;
@@ -304,6 +325,7 @@ std::vector<TensorVote> TensorEstimator::votes(const cv::Mat& image) const {
   const features::TensorDoublets doublets = image_doublets(grey, options_);
   const double min_log = std::log(options_.min_scale), max_log = std::log(options_.max_scale);
   std::vector<std::pair<std::size_t, float>> matches;
+  const double max_distance2 = options_.max_match_distance * options_.max_match_distance;
   for (const features::TensorDoublet& d : doublets) {
     const DoubletDescriptor descriptor = doublet_descriptor(d);
     index_.nearest(descriptor.data(), std::size_t(options_.matches), float(options_.max_match_distance), matches);
@@ -316,6 +338,7 @@ std::vector<TensorVote> TensorEstimator::votes(const cv::Mat& image) const {
       if (!(similarity.scale > 0)) continue;
       const double log_scale = std::log(similarity.scale);
       if (log_scale < min_log || log_scale > max_log) continue;
+      if (std::abs(similarity.angle) > options_.max_alpha) continue;
       const View& view = views_[p.view];
       const cv::Point2d reference = similarity.apply(view.reference);
       // The reference point may lie a little outside the image (an object at
@@ -331,7 +354,8 @@ std::vector<TensorVote> TensorEstimator::votes(const cv::Mat& image) const {
       vote.y = reference.y;
       vote.log_scale = log_scale;
       vote.view = p.view;
-      vote.weight = 1.0;
+      vote.weight = options_.weigh_matches ? 1.0 - double(distance2) / max_distance2 : 1.0;
+      if (!(vote.weight > 0)) continue;
       out.push_back(vote);
     }
   }
@@ -341,7 +365,7 @@ std::vector<TensorVote> TensorEstimator::votes(const cv::Mat& image) const {
 ObjectHypotheses TensorEstimator::estimate(const cv::Mat& image, const CameraModel& camera, std::size_t count) const {
   ObjectHypotheses out;
   if (views_.empty() || count == 0) return out;
-  const std::vector<TensorVoteMode> modes = cluster_tensor_votes(votes(image), options_, phi_period());
+  const std::vector<TensorVoteMode> modes = cluster_tensor_votes(votes(image), options_, phi_period(), count);
   for (const TensorVoteMode& m : modes) {
     if (out.ranked.size() >= count) break;
     const View& view = views_[m.view];

@@ -21,11 +21,9 @@
 //    The doublets' first/second order comes from the features' ranking, which
 //    differs between images, so each prototype is stored both ways round.
 //  - theta and phi between the training views: the mode of the flat kernel is
-//    the mean of the votes around it, so neighbouring training views that both
-//    vote for the query interpolate its labels by their votes; `interpolate`
-//    then re-centres theta and phi on the vote-weighted mean of the training
-//    views' labels within the mode's window (on the training views' own
-//    labels, not on a grid assumption).
+//    the mean of the votes within a bandwidth of it, so neighbouring training
+//    views that both vote for the query interpolate its labels by their votes
+//    (`interpolate`; without it, the labels of the mode's strongest view).
 //  - Confidence: the mode's effective number of votes E (cluster::Mode::confidence,
 //    the seed's "estimated probability of the cluster mean times the number of
 //    votes") mapped to [0, 1] as E / (E + half_confidence_votes): it does not
@@ -38,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "visatec/cluster/kernel.hpp"
 #include "visatec/features/scene_tensor.hpp"
 #include "visatec/features/tensor_doublets.hpp"
 #include "visatec/knowledge/trainable_estimator.hpp"
@@ -47,20 +46,37 @@ namespace visatec::pose {
 
 struct TensorEstimatorOptions {
   features::SceneTensorOptions features;   // seed 4.2.1 defaults
-  features::TensorDoubletOptions doublets;  // 3 neighbours within 3..50 px (seed 4.2.1)
+  // Each feature joined with its 10 nearest within 3..150 px, not the seed's 3
+  // within 50 (4.2.1): the rounded socket gives only about 40 scene-tensor
+  // features at 320x240, and with the seed's numbers the half-sphere views get
+  // 90 doublets each, too few votes to interpolate between training views
+  // (validation views: theta MAE 2.1 deg against 1.2 with these, see the README).
+  features::TensorDoubletOptions doublets = {10, 3.0, 150.0};
   int max_features = 200;                   // strongest features used per image (0: all)
   int matches = 8;                          // k of the KNN: prototypes per query doublet
   double max_match_distance = 0.25;         // in doublet space (about radians)
   double min_scale = 0.5, max_scale = 2.0;  // votes outside are dropped
+  // In-plane rotations beyond +-max_alpha are dropped (radians; pi: any). For a
+  // camera whose roll against the object is known within a range (an upright
+  // object), as the seed's test views are.
+  double max_alpha = 3.14159265358979323846;
   // Mean-shift bandwidths (flat kernel: the window's radius).
-  double theta_bandwidth = 12.0 * 3.14159265358979323846 / 180.0;
-  double phi_bandwidth = 15.0 * 3.14159265358979323846 / 180.0;
-  double alpha_bandwidth = 15.0 * 3.14159265358979323846 / 180.0;
-  double position_bandwidth = 8.0;   // pixels
+  // Wide enough in theta and phi that the votes of the training views around
+  // a query (10 deg apart in the seed's grid) fall into one mode.
+  double theta_bandwidth = 15.0 * 3.14159265358979323846 / 180.0;
+  double phi_bandwidth = 20.0 * 3.14159265358979323846 / 180.0;
+  double alpha_bandwidth = 20.0 * 3.14159265358979323846 / 180.0;
+  double position_bandwidth = 16.0;  // pixels
   double log_scale_bandwidth = 0.15;
+  // Mean-shift kernel (cluster/kernel.hpp): flat by default, the window of the
+  // bandwidths; gaussian weights the votes smoothly up to 3 bandwidths.
+  cluster::Kernel kernel = cluster::Kernel::flat;
+  // A match's vote weighs 1 - (d / max_match_distance)^2 for its distance d in
+  // doublet space (false: every vote 1).
+  bool weigh_matches = true;
   std::size_t min_votes = 3;          // smaller modes are no hypotheses
   double half_confidence_votes = 20;  // effective votes that give confidence 0.5
-  bool interpolate = true;            // theta, phi: vote-weighted mean of the views' labels in the mode
+  bool interpolate = true;            // theta, phi: the mode's (false: its strongest training view's)
 };
 
 // Why the options cannot work ("" when they can).
@@ -93,10 +109,12 @@ struct TensorVoteMode {
   std::uint32_t view = 0;          // the training view with the most weight in the mode
 };
 
-// Mean-shift of the votes in (theta, phi, alpha, x, y, log scale), modes best
-// first. `phi_period` 0 for a phi axis that does not go round, else 2 pi.
+// Mean-shift of the votes in (theta, phi, alpha, x, y, log scale), the best
+// `max_modes` modes (0: all), best first. `phi_period` 0 for a phi axis that
+// does not go round, else 2 pi.
 std::vector<TensorVoteMode> cluster_tensor_votes(const std::vector<TensorVote>& votes,
-                                                 const TensorEstimatorOptions& options, double phi_period = 0.0);
+                                                 const TensorEstimatorOptions& options, double phi_period = 0.0,
+                                                 std::size_t max_modes = 0);
 
 class TensorEstimator : public knowledge::TrainableEstimator {
  public:
