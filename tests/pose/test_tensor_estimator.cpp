@@ -115,63 +115,65 @@ TEST_CASE("votes with known modes: two objects, one across alpha's wrap, among s
   std::mt19937 random(3);
   std::normal_distribution<double> noise(0, 1);
   std::uniform_real_distribution<double> uniform(0, 1);
-  std::vector<TensorVote> votes;
+  std::vector<PoseVote> votes;
   // Object A: theta 20, phi 60, alpha 179 deg (votes on both sides of +-180), at (100, 80), scale 1.2: 60 votes.
   for (int i = 0; i < 60; ++i) {
-    TensorVote v;
+    PoseVote v;
     v.theta = (20 + noise(random)) * kDegree;
     v.phi = (60 + noise(random)) * kDegree;
     v.alpha = (179 + 2 * noise(random)) * kDegree;
-    v.x = 100 + noise(random), v.y = 80 + noise(random);
+    v.u = 100 + noise(random), v.v = 80 + noise(random);
     v.log_scale = std::log(1.2) + 0.02 * noise(random);
     v.view = 1;
+    v.feature = votes.size();
     votes.push_back(v);
   }
   // Object B: theta 30, phi 120, alpha -30 deg at (250, 160), scale 0.8: 30 votes.
   for (int i = 0; i < 30; ++i) {
-    TensorVote v;
+    PoseVote v;
     v.theta = (30 + noise(random)) * kDegree;
     v.phi = (120 + noise(random)) * kDegree;
     v.alpha = (-30 + 2 * noise(random)) * kDegree;
-    v.x = 250 + noise(random), v.y = 160 + noise(random);
+    v.u = 250 + noise(random), v.v = 160 + noise(random);
     v.log_scale = std::log(0.8) + 0.02 * noise(random);
     v.view = 2;
+    v.feature = votes.size();
     votes.push_back(v);
   }
   // 300 scattered votes over the whole space.
   for (int i = 0; i < 300; ++i) {
-    TensorVote v;
+    PoseVote v;
     v.theta = uniform(random) * 40 * kDegree;
     v.phi = uniform(random) * M_PI;
     v.alpha = (uniform(random) * 2 - 1) * M_PI;
-    v.x = uniform(random) * 320, v.y = uniform(random) * 240;
+    v.u = uniform(random) * 320, v.v = uniform(random) * 240;
     v.log_scale = (uniform(random) * 2 - 1) * std::log(2.0);
     v.view = 3;
+    v.feature = votes.size();
     votes.push_back(v);
   }
   const auto modes = cluster_tensor_votes(votes, options);
   REQUIRE(modes.size() >= 2);
-  const TensorVoteMode& a = modes[0];
+  const PoseVoteMode& a = modes[0];
   CHECK(a.theta / kDegree == Approx(20).margin(1));
   CHECK(a.phi / kDegree == Approx(60).margin(1));
   CHECK(std::abs(std::remainder(a.alpha - 179 * kDegree, 2 * M_PI)) < 1.5 * kDegree);
-  CHECK(a.x == Approx(100).margin(1));
-  CHECK(a.y == Approx(80).margin(1));
+  CHECK(a.u == Approx(100).margin(1));
+  CHECK(a.v == Approx(80).margin(1));
   CHECK(a.scale == Approx(1.2).epsilon(0.02));
-  CHECK(a.view == 1);
-  CHECK(a.votes >= 58);
-  const TensorVoteMode& b = modes[1];
+  CHECK(a.dominant_view == 1);
+  CHECK(a.votes.size() >= 58);
+  CHECK(a.features == a.votes.size());  // every vote its own feature here
+  const PoseVoteMode& b = modes[1];
   CHECK(b.theta / kDegree == Approx(30).margin(1));
   CHECK(b.alpha / kDegree == Approx(-30).margin(1.5));
-  CHECK(b.x == Approx(250).margin(1));
-  CHECK(b.view == 2);
-  for (const TensorVoteMode& m : modes) {
-    CHECK(m.confidence >= 0);
-    CHECK(m.confidence < 1);
-  }
-  CHECK(a.confidence > b.confidence);
-  // Scattered votes give no mode near the objects' confidence.
-  if (modes.size() > 2) CHECK(modes[2].confidence < 0.5 * b.confidence);
+  CHECK(b.u == Approx(250).margin(1));
+  CHECK(b.dominant_view == 2);
+  CHECK(a.support > b.support);
+  CHECK(b.support > 20);
+  // Scattered votes give no mode near the objects' support.
+  if (modes.size() > 2) CHECK(modes[2].support < 0.25 * b.support);
+  CHECK(cluster_tensor_votes(votes, options, 1).size() == 1);
   CHECK(cluster_tensor_votes({}, options).empty());
 }
 

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+
+#include <Eigen/Geometry>
 #include <map>
 #include <set>
 
-#include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
 #include "visatec/cluster/mean_shift.hpp"
@@ -33,11 +34,6 @@ cv::Mat to_grey(const cv::Mat& image) {
   return grey;
 }
 
-// The rotation taking the optical axis to `direction`, the shortest way.
-Eigen::Matrix3d rotation_onto(const Eigen::Vector3d& direction) {
-  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), direction.normalized()).toRotationMatrix();
-}
-
 features::TensorDoublets image_doublets(const cv::Mat& grey, const TensorEstimatorOptions& options) {
   features::SceneTensorOptions feature_options = options.features;
   if (options.max_features > 0) feature_options.max_keypoints = options.max_features;
@@ -53,12 +49,10 @@ void write_options(knowledge::DatabaseWriter& w, const TensorEstimatorOptions& o
   for (int x : {f.max_keypoints, f.refine_iterations, f.grid_step, o.doublets.neighbours, o.max_features, o.matches})
     w.u32(std::uint32_t(x));
   for (double x : {o.doublets.min_distance, o.doublets.max_distance, o.max_match_distance, o.min_scale, o.max_scale,
-                   o.theta_bandwidth, o.phi_bandwidth, o.alpha_bandwidth, o.position_bandwidth, o.log_scale_bandwidth,
-                   o.half_confidence_votes, o.max_alpha})
+                   o.max_alpha, o.bandwidths.direction, o.bandwidths.alpha, o.bandwidths.position,
+                   o.bandwidths.log_scale, o.phi_bandwidth, o.half_confidence_votes})
     w.f64(x);
   w.u64(o.min_votes);
-  w.u32(o.interpolate ? 1 : 0);
-  w.u32(std::uint32_t(o.kernel));
   w.u32(o.weigh_matches ? 1 : 0);
 }
 
@@ -71,14 +65,10 @@ TensorEstimatorOptions read_options(knowledge::DatabaseReader& r) {
   for (int* x : {&f.max_keypoints, &f.refine_iterations, &f.grid_step, &o.doublets.neighbours, &o.max_features, &o.matches})
     *x = int(r.u32());
   for (double* x : {&o.doublets.min_distance, &o.doublets.max_distance, &o.max_match_distance, &o.min_scale,
-                    &o.max_scale, &o.theta_bandwidth, &o.phi_bandwidth, &o.alpha_bandwidth, &o.position_bandwidth,
-                    &o.log_scale_bandwidth, &o.half_confidence_votes, &o.max_alpha})
+                    &o.max_scale, &o.max_alpha, &o.bandwidths.direction, &o.bandwidths.alpha, &o.bandwidths.position,
+                    &o.bandwidths.log_scale, &o.phi_bandwidth, &o.half_confidence_votes})
     *x = r.f64();
   o.min_votes = std::size_t(r.u64());
-  o.interpolate = r.u32() != 0;
-  const std::uint32_t kernel = r.u32();
-  if (kernel > std::uint32_t(cluster::Kernel::gaussian)) r.fail("names an unknown mean-shift kernel (corrupt)");
-  o.kernel = cluster::Kernel(kernel);
   o.weigh_matches = r.u32() != 0;
   return o;
 }
@@ -92,9 +82,11 @@ std::string check_tensor_options(const TensorEstimatorOptions& o) {
   if (!positive(o.max_match_distance)) return "max_match_distance must be positive";
   if (!(positive(o.min_scale) && o.max_scale > o.min_scale && std::isfinite(o.max_scale)))
     return "need 0 < min_scale < max_scale";
-  for (double b : {o.theta_bandwidth, o.phi_bandwidth, o.alpha_bandwidth, o.position_bandwidth, o.log_scale_bandwidth})
-    if (!positive(b)) return "every bandwidth must be positive";
-  if (o.alpha_bandwidth > kPi / 2 || o.phi_bandwidth > kPi / 2) return "angle bandwidths must be at most 90 deg";
+  const PoseVoteBandwidths& b = o.bandwidths;
+  if (!positive(o.phi_bandwidth) || o.phi_bandwidth > kPi / 2) return "phi_bandwidth must be within (0, 90 deg]";
+  for (double x : {b.direction, b.alpha, b.position, b.log_scale})
+    if (!positive(x)) return "every bandwidth must be positive";
+  if (b.alpha > kPi / 2 || b.direction > kPi / 2) return "angle bandwidths must be at most 90 deg";
   if (!positive(o.half_confidence_votes)) return "half_confidence_votes must be positive";
   if (!(o.max_alpha > 0 && o.max_alpha <= kPi)) return "max_alpha must be within (0, pi]";
   if (o.doublets.neighbours < 1 || !(o.doublets.min_distance >= 0 && o.doublets.max_distance > o.doublets.min_distance))
@@ -107,76 +99,56 @@ DoubletDescriptor doublet_descriptor(double alpha1, double alpha2, double beta1,
           float(std::sin(beta2))};
 }
 
-std::vector<TensorVoteMode> cluster_tensor_votes(const std::vector<TensorVote>& votes,
-                                                 const TensorEstimatorOptions& o, double phi_period,
-                                                 std::size_t max_modes) {
-  std::vector<TensorVoteMode> out;
+std::vector<PoseVoteMode> cluster_tensor_votes(const std::vector<PoseVote>& votes, const TensorEstimatorOptions& o,
+                                               std::size_t max_modes) {
+  std::vector<PoseVoteMode> out;
   if (votes.empty()) return out;
-  std::vector<cluster::Dimension> dimensions = {
-      {"theta", o.theta_bandwidth, 0.0},         {"phi", o.phi_bandwidth, phi_period},
-      {"alpha", o.alpha_bandwidth, 2 * kPi},     {"x", o.position_bandwidth, 0.0},
-      {"y", o.position_bandwidth, 0.0},          {"log_scale", o.log_scale_bandwidth, 0.0}};
+  const PoseVoteBandwidths& b = o.bandwidths;
   cluster::MeanShiftOptions ms;
   ms.min_votes = std::max<std::size_t>(1, o.min_votes);
-  ms.kernel = o.kernel;
   ms.max_modes = max_modes;
-  const cluster::MeanShift shift(std::move(dimensions), ms);
+  const cluster::MeanShift shift({{"theta", b.direction},
+                                  {"phi", o.phi_bandwidth},
+                                  {"alpha + phi cos theta", b.alpha, 2 * kPi},
+                                  {"u", b.position},
+                                  {"v", b.position},
+                                  {"log_scale", b.log_scale}},
+                                 ms);
   Eigen::MatrixXd points(Eigen::Index(votes.size()), 6);
   Eigen::VectorXd weights(Eigen::Index(votes.size()));
   for (std::size_t i = 0; i < votes.size(); ++i) {
-    const TensorVote& v = votes[i];
+    const PoseVote& v = votes[i];
     const Eigen::Index row = Eigen::Index(i);
     points(row, 0) = v.theta;
-    points(row, 1) = cluster::wrap(v.phi, phi_period);
-    points(row, 2) = cluster::wrap(v.alpha, 2 * kPi);
-    points(row, 3) = v.x;
-    points(row, 4) = v.y;
+    points(row, 1) = v.phi;
+    points(row, 2) = cluster::wrap(v.alpha + v.phi * std::cos(v.theta), 2 * kPi);
+    points(row, 3) = v.u;
+    points(row, 4) = v.v;
     points(row, 5) = v.log_scale;
     weights(row) = v.weight;
   }
-  const std::vector<cluster::Mode> modes = shift.cluster(points, weights);
-  const Eigen::Vector<double, 6> bandwidth(o.theta_bandwidth, o.phi_bandwidth, o.alpha_bandwidth, o.position_bandwidth,
-                                           o.position_bandwidth, o.log_scale_bandwidth);
-  const std::array<double, 6> periods = {0.0, phi_period, 2 * kPi, 0.0, 0.0, 0.0};
-  for (const cluster::Mode& mode : modes) {
-    TensorVoteMode m;
-    m.theta = mode.position(0);
-    m.phi = mode.position(1);
-    m.alpha = std::remainder(mode.position(2), 2 * kPi);
-    m.x = mode.position(3);
-    m.y = mode.position(4);
-    m.scale = std::exp(mode.position(5));
-    m.votes = mode.weight;
-    m.effective_votes = mode.confidence;
-    m.confidence = mode.confidence / (mode.confidence + o.half_confidence_votes);
-    // The mode's training view (its depth and, without interpolation, its
-    // labels): the one with the most weight among the votes that agree with
-    // the mode on the image similarity (alpha, x, y, scale within one
-    // bandwidth), weighed by 1 - r^2 of their labels' distance from the mode's.
-    std::vector<std::size_t> agreeing;
-    for (std::size_t i = 0; i < votes.size(); ++i) {
-      double r2 = 0;
-      for (int d = 2; d < 6; ++d) {
-        const double diff = cluster::difference(points(Eigen::Index(i), d), mode.position(d), periods[std::size_t(d)]);
-        r2 += (diff / bandwidth(d)) * (diff / bandwidth(d));
-      }
-      if (r2 < 1.0) agreeing.push_back(i);
+  for (const cluster::Mode& m : shift.cluster(points, weights)) {
+    PoseVoteMode mode;
+    mode.theta = m.position(0);
+    mode.phi = m.position(1);
+    mode.alpha = std::remainder(m.position(2) - mode.phi * std::cos(mode.theta), 2 * kPi);
+    mode.u = m.position(3);
+    mode.v = m.position(4);
+    mode.scale = std::exp(m.position(5));
+    mode.support = m.confidence;
+    mode.votes = m.votes;
+    std::set<std::size_t> features;
+    std::map<std::size_t, double> per_view;
+    for (std::size_t i : m.votes) {
+      features.insert(votes[i].feature);
+      per_view[votes[i].view] += votes[i].weight;
     }
-    // The label kernel: 1 - r^2 within the (theta, phi) bandwidth ellipse.
-    auto label_weight = [&](std::size_t i, double theta, double phi) {
-      const double dt = (points(Eigen::Index(i), 0) - theta) / o.theta_bandwidth;
-      const double dp = cluster::difference(points(Eigen::Index(i), 1), phi, phi_period) / o.phi_bandwidth;
-      return std::max(0.0, 1.0 - dt * dt - dp * dp);
-    };
-    std::map<std::uint32_t, double> by_view;
-    for (std::size_t i : agreeing) by_view[votes[i].view] += votes[i].weight * label_weight(i, m.theta, m.phi);
-    double most = -1;
-    for (const auto& [view, weight] : by_view)
-      if (weight > most) most = weight, m.view = view;
-    out.push_back(m);
+    mode.features = features.size();
+    mode.dominant_view = std::max_element(per_view.begin(), per_view.end(), [](const auto& x, const auto& y) {
+                           return x.second < y.second;
+                         })->first;
+    out.push_back(std::move(mode));
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const TensorVoteMode& a, const TensorVoteMode& b) { return a.confidence > b.confidence; });
   return out;
 }
 
@@ -204,9 +176,8 @@ void TensorEstimator::train(const std::vector<knowledge::LabelledView>& views) {
   for (const knowledge::LabelledView& v : views) {
     View view;
     view.id = v.id;
-    view.label = v.label;
     view.cMo = v.cMo;
-    view.focal = v.camera.fx();
+    view.vote = {v.label, v.cMo.translation.z(), v.camera.fx()};
     view.reference = v.camera.project(v.cMo.translation);
     const features::TensorDoublets doublets = image_doublets(to_grey(v.image), options_);
     if (doublets.empty())
@@ -230,22 +201,8 @@ void TensorEstimator::build_index() {
       points.insert(points.end(), d.begin(), d.end());
   }
   index_ = KdTree(std::move(points), 6);
-}
-
-double TensorEstimator::phi_period() const {
-  // phi goes round when the trained azimuths (off the pole) leave no gap
-  // wider than their own step: then 0 and 350 deg are neighbours.
-  std::set<double> phis;
-  for (const View& v : views_)
-    if (v.label.theta > 1e-9) phis.insert(cluster::wrap(v.label.phi, 2 * kPi));
-  if (phis.size() < 3) return 0.0;
-  double smallest = 2 * kPi, widest = 0.0;
-  for (auto it = std::next(phis.begin()); it != phis.end(); ++it) {
-    const double gap = *it - *std::prev(it);
-    smallest = std::min(smallest, gap), widest = std::max(widest, gap);
-  }
-  const double around = *phis.begin() + 2 * kPi - *phis.rbegin();
-  return around <= std::max(smallest, widest) + 1e-9 ? 2 * kPi : 0.0;
+  vote_views_.clear();
+  for (const View& v : views_) vote_views_.push_back(v.vote);
 }
 
 void TensorEstimator::save(const std::filesystem::path& file) const {
@@ -255,9 +212,10 @@ void TensorEstimator::save(const std::filesystem::path& file) const {
   w.u64(views_.size());
   for (const View& v : views_) {
     w.u64(v.id);
-    for (double x : {v.label.theta, v.label.phi, v.label.roll, v.label.distance}) w.f64(x);
+    const knowledge::ViewLabel& l = v.vote.label;
+    for (double x : {l.theta, l.phi, l.roll, l.distance}) w.f64(x);
     for (double x : v.cMo.to_array()) w.f64(x);
-    for (double x : {v.focal, v.reference.x, v.reference.y}) w.f64(x);
+    for (double x : {v.vote.depth, v.vote.focal, v.reference.x, v.reference.y}) w.f64(x);
   }
   cv::Mat table(int(prototypes_.size()), 9, CV_32F);
   for (std::size_t i = 0; i < prototypes_.size(); ++i) {
@@ -283,14 +241,16 @@ void TensorEstimator::load(const std::filesystem::path& file) {
   for (std::uint64_t i = 0; i < view_count; ++i) {
     View v;
     v.id = r.u64();
-    v.label.theta = r.f64();
-    v.label.phi = r.f64();
-    v.label.roll = r.f64();
-    v.label.distance = r.f64();
+    v.vote.label.theta = r.f64();
+    v.vote.label.phi = r.f64();
+    v.vote.label.roll = r.f64();
+    v.vote.label.distance = r.f64();
     std::array<double, 6> pose;
     for (double& x : pose) x = r.f64();
     v.cMo = Pose::from_array(pose);
-    v.focal = r.f64();
+    v.vote.depth = r.f64();
+    v.vote.focal = r.f64();
+    if (!(v.vote.depth > 0 && v.vote.focal > 0)) r.fail("view " + std::to_string(v.id) + " has no depth or focal length (corrupt)");
     v.reference.x = r.f64();
     v.reference.y = r.f64();
     views.push_back(v);
@@ -318,15 +278,16 @@ void TensorEstimator::load(const std::filesystem::path& file) {
   build_index();
 }
 
-std::vector<TensorVote> TensorEstimator::votes(const cv::Mat& image) const {
-  std::vector<TensorVote> out;
+std::vector<PoseVote> TensorEstimator::votes(const cv::Mat& image) const {
+  std::vector<PoseVote> out;
   if (prototypes_.empty()) return out;
   const cv::Mat grey = to_grey(image);
   const features::TensorDoublets doublets = image_doublets(grey, options_);
   const double min_log = std::log(options_.min_scale), max_log = std::log(options_.max_scale);
   std::vector<std::pair<std::size_t, float>> matches;
   const double max_distance2 = options_.max_match_distance * options_.max_match_distance;
-  for (const features::TensorDoublet& d : doublets) {
+  for (std::size_t k = 0; k < doublets.size(); ++k) {
+    const features::TensorDoublet& d = doublets[k];
     const DoubletDescriptor descriptor = doublet_descriptor(d);
     index_.nearest(descriptor.data(), std::size_t(options_.matches), float(options_.max_match_distance), matches);
     for (const auto& [row, distance2] : matches) {
@@ -346,14 +307,15 @@ std::vector<TensorVote> TensorEstimator::votes(const cv::Mat& image) const {
       if (reference.x < -0.25 * grey.cols || reference.x > 1.25 * grey.cols || reference.y < -0.25 * grey.rows ||
           reference.y > 1.25 * grey.rows)
         continue;
-      TensorVote vote;
-      vote.theta = view.label.theta;
-      vote.phi = view.label.phi;
+      PoseVote vote;
+      vote.theta = view.vote.label.theta;
+      vote.phi = view.vote.label.phi;
       vote.alpha = similarity.angle;
-      vote.x = reference.x;
-      vote.y = reference.y;
+      vote.u = reference.x;
+      vote.v = reference.y;
       vote.log_scale = log_scale;
       vote.view = p.view;
+      vote.feature = k;
       vote.weight = options_.weigh_matches ? 1.0 - double(distance2) / max_distance2 : 1.0;
       if (!(vote.weight > 0)) continue;
       out.push_back(vote);
@@ -365,35 +327,10 @@ std::vector<TensorVote> TensorEstimator::votes(const cv::Mat& image) const {
 ObjectHypotheses TensorEstimator::estimate(const cv::Mat& image, const CameraModel& camera, std::size_t count) const {
   ObjectHypotheses out;
   if (views_.empty() || count == 0) return out;
-  const std::vector<TensorVoteMode> modes = cluster_tensor_votes(votes(image), options_, phi_period(), count);
-  for (const TensorVoteMode& m : modes) {
-    if (out.ranked.size() >= count) break;
-    const View& view = views_[m.view];
-    knowledge::ViewLabel label = view.label;
-    if (options_.interpolate) label.theta = m.theta, label.phi = m.phi;
-    ObjectHypothesis h;
-    h.object = object_;
-    h.algorithm = kName;
-    h.theta = label.theta;
-    h.phi = label.phi;
-    h.alpha = m.alpha;
-    h.scale = m.scale;
-    h.u = m.x;
-    h.v = m.y;
-    h.confidence = std::clamp(m.confidence, 0.0, 1.0);
-    // cMo as knowledge::NearestViewEstimator builds it: the (interpolated)
-    // view's rotation, turned by alpha about the optical axis and onto the ray
-    // through (u, v), at the training depth scaled by focal lengths and scale.
-    const Eigen::Matrix3d trained = knowledge::half_sphere_view(label).inverse().rotation_matrix();
-    const Eigen::Vector3d ray((h.u - camera.cx()) / camera.fx(), (h.v - camera.cy()) / camera.fy(), 1.0);
-    const Eigen::Matrix3d rotation =
-        rotation_onto(ray) * Eigen::AngleAxisd(h.alpha, Eigen::Vector3d::UnitZ()).toRotationMatrix() * trained;
-    const double depth = view.cMo.translation.z() * (camera.fx() / view.focal) / h.scale;
-    Eigen::Isometry3d cMo = Eigen::Isometry3d::Identity();
-    cMo.linear() = rotation;
-    cMo.translation() = depth * ray;
-    h.cMo = Pose::from_isometry(cMo);
-    out.ranked.push_back(std::move(h));
+  for (const PoseVoteMode& mode :
+       cluster_tensor_votes(votes(image), options_, count)) {
+    const double confidence = mode.support / (mode.support + options_.half_confidence_votes);
+    out.ranked.push_back(mode_hypothesis(mode, vote_views_, camera, object_, kName, confidence));
   }
   return out;
 }

@@ -8,11 +8,11 @@
 // positions. Query: every doublet of the image finds its k nearest prototypes in
 // doublet space (an exact k-d tree, kd_tree.hpp); each match gives the
 // similarity t, s, R of eq. 4.10 (pq = t + s R pp) from its two points, and
-// votes in the six-dimensional space (theta, phi, alpha, x, y, log scale), where
-// (x, y) is the prototype view's reference point moved by the similarity.
-// Mean-shift (visatec_cluster, flat kernel, alpha periodic, phi periodic when
-// the training views go round the circle) finds the modes; the best `count`
-// become hypotheses.
+// votes in the six-dimensional space (theta, phi, alpha, u, v, log scale), where
+// (u, v) is the prototype view's reference point moved by the similarity.
+// Mean-shift (cluster_tensor_votes, with alpha carried along phi so that phi
+// trades less against alpha near the pole) finds the modes; the best `count`
+// become hypotheses with cMo from labels, vote and camera (pose_votes.hpp).
 //
 // Readings and additions:
 //  - Doublet space: (alpha1, alpha2) as they are and each beta as the point
@@ -22,25 +22,22 @@
 //    differs between images, so each prototype is stored both ways round.
 //  - theta and phi between the training views: the mode of the flat kernel is
 //    the mean of the votes within a bandwidth of it, so neighbouring training
-//    views that both vote for the query interpolate its labels by their votes
-//    (`interpolate`; without it, the labels of the mode's strongest view).
+//    views that both vote for the query interpolate its labels by their votes.
 //  - Confidence: the mode's effective number of votes E (cluster::Mode::confidence,
 //    the seed's "estimated probability of the cluster mean times the number of
 //    votes") mapped to [0, 1] as E / (E + half_confidence_votes): it does not
 //    depend on how many other votes the image had.
-//  - Near theta = 0 the views of different phi differ by an in-plane rotation
-//    only, so there phi trades against alpha; the cMo stays right.
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "visatec/cluster/kernel.hpp"
 #include "visatec/features/scene_tensor.hpp"
 #include "visatec/features/tensor_doublets.hpp"
 #include "visatec/knowledge/trainable_estimator.hpp"
 #include "visatec/pose/kd_tree.hpp"
+#include "visatec/pose/pose_votes.hpp"
 
 namespace visatec::pose {
 
@@ -61,22 +58,17 @@ struct TensorEstimatorOptions {
   // object), as the seed's test views are.
   double max_alpha = 3.14159265358979323846;
   // Mean-shift bandwidths (flat kernel: the window's radius).
-  // Wide enough in theta and phi that the votes of the training views around
-  // a query (10 deg apart in the seed's grid) fall into one mode.
-  double theta_bandwidth = 15.0 * 3.14159265358979323846 / 180.0;
+  // Mean-shift bandwidths (flat kernel), wide enough that the votes of the
+  // training views around a query (10 deg apart in the seed's grid) fall into
+  // one mode: `direction` is theta's, then alpha's, position's, log scale's.
+  PoseVoteBandwidths bandwidths = {15.0 * 3.14159265358979323846 / 180.0, 20.0 * 3.14159265358979323846 / 180.0,
+                                   16.0, 0.15};
   double phi_bandwidth = 20.0 * 3.14159265358979323846 / 180.0;
-  double alpha_bandwidth = 20.0 * 3.14159265358979323846 / 180.0;
-  double position_bandwidth = 16.0;  // pixels
-  double log_scale_bandwidth = 0.15;
-  // Mean-shift kernel (cluster/kernel.hpp): flat by default, the window of the
-  // bandwidths; gaussian weights the votes smoothly up to 3 bandwidths.
-  cluster::Kernel kernel = cluster::Kernel::flat;
   // A match's vote weighs 1 - (d / max_match_distance)^2 for its distance d in
   // doublet space (false: every vote 1).
   bool weigh_matches = true;
   std::size_t min_votes = 3;          // smaller modes are no hypotheses
   double half_confidence_votes = 20;  // effective votes that give confidence 0.5
-  bool interpolate = true;            // theta, phi: the mode's (false: its strongest training view's)
 };
 
 // Why the options cannot work ("" when they can).
@@ -90,31 +82,15 @@ inline DoubletDescriptor doublet_descriptor(const features::TensorDoublet& d) {
   return doublet_descriptor(d.alpha1, d.alpha2, d.beta1, d.beta2);
 }
 
-// One vote of a matched doublet.
-struct TensorVote {
-  double theta = 0.0, phi = 0.0;  // the prototype view's labels, radians
-  double alpha = 0.0;             // radians, the similarity's rotation
-  double x = 0.0, y = 0.0;        // pixels, the reference point moved by the similarity
-  double log_scale = 0.0;         // natural logarithm of the similarity's scale
-  std::uint32_t view = 0;         // the prototype's training view (index)
-  double weight = 1.0;
-};
-
-// A cluster of votes: the mode, its votes and its confidence.
-struct TensorVoteMode {
-  double theta = 0.0, phi = 0.0, alpha = 0.0, x = 0.0, y = 0.0, scale = 1.0;
-  double votes = 0.0;              // sum of the member votes' weights
-  double effective_votes = 0.0;    // cluster::Mode::confidence
-  double confidence = 0.0;         // in [0, 1], see half_confidence_votes
-  std::uint32_t view = 0;          // the training view with the most weight in the mode
-};
-
-// Mean-shift of the votes in (theta, phi, alpha, x, y, log scale), the best
-// `max_modes` modes (0: all), best first. `phi_period` 0 for a phi axis that
-// does not go round, else 2 pi.
-std::vector<TensorVoteMode> cluster_tensor_votes(const std::vector<TensorVote>& votes,
-                                                 const TensorEstimatorOptions& options, double phi_period = 0.0,
-                                                 std::size_t max_modes = 0);
+// Mean-shift of the votes in (theta, phi, alpha + phi cos theta, u, v, log
+// scale): the seed's axes, with alpha carried along phi as in pose_votes.hpp
+// (the view at phi + d looks like the view at phi turned by d cos theta, so
+// neighbouring views' votes for one pose agree), but theta and phi as they are
+// rather than on the polar map, whose mean of votes spread along phi lies
+// inside the arc (theta biased low by about a degree). The best `max_modes`
+// modes (0: all), best first.
+std::vector<PoseVoteMode> cluster_tensor_votes(const std::vector<PoseVote>& votes,
+                                               const TensorEstimatorOptions& options, std::size_t max_modes = 0);
 
 class TensorEstimator : public knowledge::TrainableEstimator {
  public:
@@ -138,14 +114,13 @@ class TensorEstimator : public knowledge::TrainableEstimator {
   std::size_t prototype_count() const { return prototypes_.size(); }
 
   // The votes of an image (before clustering), for experiments and tests.
-  std::vector<TensorVote> votes(const cv::Mat& image) const;
+  std::vector<PoseVote> votes(const cv::Mat& image) const;
 
  private:
   struct View {
     std::size_t id = 0;
-    knowledge::ViewLabel label;
     Pose cMo;
-    double focal = 1.0;       // fx of the training camera
+    VoteView vote;            // label, depth and focal length for cMo
     cv::Point2d reference;    // the reference point's pixel
   };
   // A doublet of a training view, in float as it is saved (a loaded database
@@ -156,11 +131,11 @@ class TensorEstimator : public knowledge::TrainableEstimator {
     float x1 = 0, y1 = 0, x2 = 0, y2 = 0;  // first and second position, pixels
   };
   void build_index();
-  double phi_period() const;
 
   std::string object_;
   TensorEstimatorOptions options_;
   std::vector<View> views_;
+  std::vector<VoteView> vote_views_;  // views_[i].vote, as mode_hypothesis takes them
   std::vector<Prototype> prototypes_;
   KdTree index_;  // rows 2i (as trained) and 2i + 1 (swapped) for prototype i
 };
