@@ -14,6 +14,7 @@
 #include "visatec/knowledge/knowledge_base.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
 #include "visatec/pose/kd_tree.hpp"
+#include "visatec/pose/optimal_view.hpp"
 #include "visatec/pose/pose_estimators.hpp"
 #include "visatec/pose/similarity_2d.hpp"
 #include "visatec/pose/tensor_estimator.hpp"
@@ -273,4 +274,21 @@ TEST_CASE("a saved tensor database loads and estimates identically; a broken one
 TEST_CASE("an image without the object gives no tensor hypothesis") {
   const auto estimator = knowledge::load_estimator(socket_base(), TensorEstimator::kName, pose_estimators());
   CHECK(estimator->estimate(cv::Mat(96, 128, CV_8UC3, cv::Scalar::all(3)), CameraModel::from_fov(128, 96, 0.7)).empty());
+}
+
+TEST_CASE("view trials: the tensor estimator on training images, with their true poses") {
+  const auto estimator = knowledge::load_estimator(socket_base(), TensorEstimator::kName, pose_estimators());
+  const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(socket_base());
+  std::vector<TestView> tests;
+  for (std::size_t id : {std::size_t(4), std::size_t(9)}) tests.push_back({id, view_image(id), base.views[id].cMo});
+  tests.push_back({0, cv::Mat(96, 128, CV_8UC3, cv::Scalar::all(0)), base.views[0].cMo});  // nothing to see
+  const auto trials = run_view_trials({estimator.get()}, tests, base.camera);
+  REQUIRE(trials.size() == 3);
+  CHECK(trials[0].estimator == "tensor");
+  CHECK(trials[0].view == 4);
+  CHECK(trials[0].error < 1 * kDegree);
+  CHECK(trials[0].confidence > 0.5);
+  CHECK(trials[2].error == Approx(M_PI));  // no hypothesis: the worst error
+  CHECK(trials[2].confidence == 0);
+  CHECK(choose_optimal_views(trials).overall.view != 0);
 }

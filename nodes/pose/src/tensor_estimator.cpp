@@ -179,9 +179,8 @@ void TensorEstimator::train(const std::vector<knowledge::LabelledView>& views) {
     view.cMo = v.cMo;
     view.vote = {v.label, v.cMo.translation.z(), v.camera.fx()};
     view.reference = v.camera.project(v.cMo.translation);
+    // A view without doublets (too small, edge-on) is kept: it votes for nothing.
     const features::TensorDoublets doublets = image_doublets(to_grey(v.image), options_);
-    if (doublets.empty())
-      throw KnowledgeError("tensor: training view " + std::to_string(v.id) + " gives no tensor doublets");
     const std::uint32_t index = std::uint32_t(views_.size());
     views_.push_back(view);
     for (const features::TensorDoublet& d : doublets)

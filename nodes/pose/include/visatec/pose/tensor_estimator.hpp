@@ -95,7 +95,7 @@ std::vector<PoseVoteMode> cluster_tensor_votes(const std::vector<PoseVote>& vote
 class TensorEstimator : public knowledge::TrainableEstimator {
  public:
   static constexpr const char* kName = "tensor";
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;
 
   explicit TensorEstimator(std::string object, TensorEstimatorOptions options = {});
 

@@ -1,0 +1,65 @@
+#include "visatec/pose/optimal_view.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+
+#include "visatec/knowledge/knowledge_base.hpp"
+#include "visatec/knowledge/knowledge_error.hpp"
+#include "visatec/pose/pose_errors.hpp"
+
+namespace visatec::pose {
+
+std::vector<ViewTrial> run_view_trials(const std::vector<const knowledge::TrainableEstimator*>& estimators,
+                                       const std::vector<TestView>& tests, const CameraModel& camera) {
+  std::vector<ViewTrial> out;
+  for (const knowledge::TrainableEstimator* estimator : estimators)
+    for (const TestView& test : tests) {
+      const ObjectHypotheses h = estimator->estimate(test.image, camera, 1);
+      ViewTrial trial{estimator->name(), test.view, 0.0, M_PI};
+      if (!h.empty()) {
+        trial.confidence = h.ranked.front().confidence;
+        trial.error = angular_error(h.ranked.front().cMo, test.cMo);
+      }
+      out.push_back(trial);
+    }
+  return out;
+}
+
+OptimalViews choose_optimal_views(const std::vector<ViewTrial>& trials, OptimalViewCriterion criterion) {
+  if (trials.empty()) throw std::invalid_argument("choose_optimal_views: no trials");
+  // Means per (estimator, view).
+  std::map<std::pair<std::string, std::size_t>, std::tuple<double, double, int>> sums;
+  for (const ViewTrial& t : trials) {
+    auto& [confidence, error, count] = sums[{t.estimator, t.view}];
+    confidence += t.confidence, error += t.error, ++count;
+  }
+  auto better = [criterion](const OptimalViewChoice& a, const OptimalViewChoice& b) {
+    if (criterion == OptimalViewCriterion::error)
+      return a.error < b.error || (a.error == b.error && a.confidence > b.confidence);
+    return a.confidence > b.confidence || (a.confidence == b.confidence && a.error < b.error);
+  };
+  OptimalViews out;
+  for (const auto& [key, sum] : sums) {
+    const auto& [confidence, error, count] = sum;
+    const OptimalViewChoice c{key.second, key.first, confidence / count, error / count};
+    auto found = out.per_estimator.find(key.first);
+    // Views in ascending order: a tie keeps the lower view.
+    if (found == out.per_estimator.end() || better(c, found->second)) out.per_estimator[key.first] = c;
+  }
+  bool first = true;
+  for (const auto& [name, c] : out.per_estimator)
+    if (first || better(c, out.overall)) out.overall = c, first = false;
+  return out;
+}
+
+void record_optimal_view(const std::filesystem::path& folder, std::size_t view) {
+  knowledge::KnowledgeBase base = knowledge::read_knowledge_base(folder);
+  if (view >= base.views.size())
+    throw knowledge::KnowledgeError("knowledge base '" + folder.string() + "' has no view " + std::to_string(view) +
+                                    " (it holds " + std::to_string(base.views.size()) + ")");
+  base.optimal_view = view;
+  knowledge::write_knowledge_files(folder, base);
+}
+
+}  // namespace visatec::pose
