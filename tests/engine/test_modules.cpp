@@ -374,7 +374,8 @@ TEST_CASE("a malformed manifest, or one naming a missing module, is one clear er
   j = json::parse(good);
   j["module"] = (kModules / "pose.so").string();
   j["node_types"][0]["params"][0].erase("type");
-  expect_error(write_file(dir / "no_type.json", j.dump()), "node_types[0] (pose.Moments2D).params[0] has no 'type'");
+  expect_error(write_file(dir / "no_type.json", j.dump()),
+               "node_types[0] (" + j["node_types"][0]["type"].get<std::string>() + ").params[0] has no 'type'");
   j = json::parse(good);
   j["module"] = (kModules / "pose.so").string();
   j["abi"] = 1;

@@ -9,6 +9,8 @@ void register_pose_nodes(Registry& registry) {
   add_moments_2d_node(registry);
   add_hypotheses_write_json_node(registry);
   add_hypotheses_overlay_node(registry);
+  add_log_polar_node(registry);
+  add_two_d_node(registry);
 }
 
 }  // namespace visatec

@@ -1,5 +1,5 @@
 #pragma once
-// Pose estimation nodes: pose.Moments2D, pose.WriteJson, pose.Overlay.
+// Pose estimation nodes: pose.Moments2D, pose.WriteJson, pose.Overlay, pose.LogPolar, pose.TwoD.
 namespace visatec {
 class Registry;
 void register_pose_nodes(Registry& registry);
