@@ -54,6 +54,7 @@ void write_options(knowledge::DatabaseWriter& w, const TensorEstimatorOptions& o
     w.f64(x);
   w.u64(o.min_votes);
   w.u32(o.weigh_matches ? 1 : 0);
+  w.f64(o.min_separation);
 }
 
 TensorEstimatorOptions read_options(knowledge::DatabaseReader& r) {
@@ -70,6 +71,7 @@ TensorEstimatorOptions read_options(knowledge::DatabaseReader& r) {
     *x = r.f64();
   o.min_votes = std::size_t(r.u64());
   o.weigh_matches = r.u32() != 0;
+  o.min_separation = r.f64();
   return o;
 }
 
@@ -89,6 +91,7 @@ std::string check_tensor_options(const TensorEstimatorOptions& o) {
   if (b.alpha > kPi / 2 || b.direction > kPi / 2) return "angle bandwidths must be at most 90 deg";
   if (!positive(o.half_confidence_votes)) return "half_confidence_votes must be positive";
   if (!(o.max_alpha > 0 && o.max_alpha <= kPi)) return "max_alpha must be within (0, pi]";
+  if (!(o.min_separation >= 0 && std::isfinite(o.min_separation))) return "min_separation must be a distance";
   if (o.doublets.neighbours < 1 || !(o.doublets.min_distance >= 0 && o.doublets.max_distance > o.doublets.min_distance))
     return "doublets need neighbours >= 1 and 0 <= min_distance < max_distance";
   return "";
@@ -326,8 +329,14 @@ std::vector<PoseVote> TensorEstimator::votes(const cv::Mat& image) const {
 ObjectHypotheses TensorEstimator::estimate(const cv::Mat& image, const CameraModel& camera, std::size_t count) const {
   ObjectHypotheses out;
   if (views_.empty() || count == 0) return out;
-  for (const PoseVoteMode& mode :
-       cluster_tensor_votes(votes(image), options_, count)) {
+  // More modes than hypotheses: some fall to min_separation.
+  const std::size_t modes = options_.min_separation > 0 ? 8 * count : count;
+  for (const PoseVoteMode& mode : cluster_tensor_votes(votes(image), options_, modes)) {
+    if (out.ranked.size() == count) break;
+    const bool apart = std::all_of(out.ranked.begin(), out.ranked.end(), [&](const ObjectHypothesis& h) {
+      return std::hypot(h.u - mode.u, h.v - mode.v) >= options_.min_separation;
+    });
+    if (!apart) continue;
     const double confidence = mode.support / (mode.support + options_.half_confidence_votes);
     out.ranked.push_back(mode_hypothesis(mode, vote_views_, camera, object_, kName, confidence));
   }

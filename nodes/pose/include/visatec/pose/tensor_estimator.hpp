@@ -67,6 +67,10 @@ struct TensorEstimatorOptions {
   // A match's vote weighs 1 - (d / max_match_distance)^2 for its distance d in
   // doublet space (false: every vote 1).
   bool weigh_matches = true;
+  // A mode whose reference point lies within this of a better mode's (pixels)
+  // is no further hypothesis: the five guesses go to different places, so that
+  // several objects in one image each get one (seed fig. 4.10). 0: keep all.
+  double min_separation = 32.0;
   std::size_t min_votes = 3;          // smaller modes are no hypotheses
   double half_confidence_votes = 20;  // effective votes that give confidence 0.5
 };
