@@ -10,6 +10,7 @@
 #include "visatec/robot/robot_nodes.hpp"
 #include "visatec/pose/pose_nodes.hpp"
 #include "visatec/servo/servo_nodes.hpp"
+#include "visatec/silhouette/silhouette_nodes.hpp"
 
 namespace visatec {
 
@@ -23,6 +24,7 @@ void register_builtin_nodes(Registry& registry) {
   register_servo_nodes(registry);
   register_classify_nodes(registry);
   register_knowledge_nodes(registry);
+  register_silhouette_nodes(registry);
 }
 
 }  // namespace visatec

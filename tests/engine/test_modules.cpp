@@ -31,7 +31,7 @@ using namespace visatec;
 namespace {
 
 const fs::path kModules = VISATEC_MODULE_DIR;
-const char* const kAreas[] = {"image", "features", "camera", "calib", "robot", "pose", "servo", "classify", "knowledge"};
+const char* const kAreas[] = {"image", "features", "camera", "calib", "robot", "pose", "servo", "classify", "knowledge", "silhouette"};
 
 fs::path scratch(const std::string& name) { return visatec::test::scratch_folder("modules/" + name); }
 

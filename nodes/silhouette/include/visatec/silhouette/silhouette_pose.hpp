@@ -1,0 +1,64 @@
+#pragma once
+// Pose from the silhouette (seed 4.4.3), the iterative algorithm:
+//   1. projection rays of the image contour's points (camera model),
+//   2. the current low-pass model projected into a virtual image,
+//   3. its 3D silhouette extracted (model_silhouette.hpp),
+//   4. each ray matched to its nearest silhouette point and the rigid motion
+//      minimising the point-line distances solved (point_line_pose.hpp),
+//   5. the model moved, and again from 2 until the motion is negligible,
+//   6. then the same at the next, finer low-pass level.
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "visatec/engine/formats/camera_model.hpp"
+#include "visatec/engine/formats/pose.hpp"
+#include "visatec/silhouette/surface_model.hpp"
+
+namespace visatec::silhouette {
+
+// The object's outline in the image: a grey-level threshold on the brightest
+// channel (the objects are lit, the backgrounds dark), the outer contours of
+// the thresholded regions, each contour pixel moved to where the threshold is
+// crossed between it and its outside neighbours (sub-pixel), then undistorted
+// to the pin-hole image of `camera`.
+struct ImageOutline {
+  std::vector<cv::Point2d> points;  // pin-hole pixel coordinates
+  std::vector<cv::Point2d> tangents;  // unit, along the outline at each point
+  cv::Mat mask;                     // CV_8U, 255 where the threshold is passed
+  double threshold = 0.0;           // the grey level used
+};
+// threshold 0: the triangle threshold of the image's histogram (OpenCV's
+// THRESH_TRIANGLE), which sits at the foot of the dark background's peak and
+// so keeps the objects' shadowed faces.
+ImageOutline image_outline(const cv::Mat& image, const CameraModel& camera, double threshold = 0.0);
+
+struct SilhouettePoseOptions {
+  std::vector<int> levels = {5, 10, 20, kAllPhaseVectors};  // phase vectors, coarse to fine
+  int iterations = 10;          // silhouette extractions per level at most
+  int solver_iterations = 3;    // Gauss-Newton steps per set of correspondences
+  double tolerance = 1e-6;      // a level ends when the motion (radians + metres) is below this
+  double search_radius = 40.0;  // pixels: image outline points further from the start's silhouette are not used
+  int max_rays = 400;           // the outline is thinned evenly to at most this many rays
+  double threshold = 0.0;       // image_outline's; 0: the triangle threshold
+  // Count only the point-line distances' component across the image outline
+  // (RayPointPair::across); false: the whole distance, as the seed.
+  bool across_outline = true;
+};
+
+struct SilhouettePoseResult {
+  Pose cMo;
+  double fit = 0.0;          // intersection over union of the model's and the image's regions near the object
+  double rms_pixels = 0.0;   // last matched rays' image distance to their silhouette points
+  int iterations = 0;        // silhouette extractions
+  std::size_t rays = 0;      // outline points used
+};
+
+// From an outline already extracted.
+SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraModel& camera, const SurfaceModel& model,
+                                   const Pose& cMo_start, const SilhouettePoseOptions& options = {});
+// From the image.
+SilhouettePoseResult estimate_pose(const cv::Mat& image, const CameraModel& camera, const SurfaceModel& model,
+                                   const Pose& cMo_start, const SilhouettePoseOptions& options = {});
+
+}  // namespace visatec::silhouette

@@ -1,0 +1,140 @@
+// silhouette.Pose: the silhouette-based pose (seed 4.4.3) refining a start pose
+// on each image.
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "visatec/engine/builtin_types.hpp"
+#include "visatec/engine/formats/object_hypotheses.hpp"
+#include "visatec/engine/registry.hpp"
+#include "visatec/silhouette/object_geometry.hpp"
+#include "visatec/silhouette/silhouette_pose.hpp"
+
+namespace visatec {
+namespace {
+
+struct SilhouettePoseNodeOptions {
+  std::string object = "power_socket";
+  std::vector<double> levels{5, 10, 20, 72};
+  int iterations = 10;
+  double search_radius = 40;
+  double threshold = 0;
+  std::array<double, 6> initial_pose{0, 0, 0, 0, 0, 0};
+  int hypotheses = 5;
+
+  template <class Schema>
+  static void describe(Schema& s) {
+    s.field("object", &SilhouettePoseNodeOptions::object, "the sim object whose surface model is fitted")
+        .choices({"power_socket", "motor_housing", "milk_carton"});
+    s.field("levels", &SilhouettePoseNodeOptions::levels,
+            "low-pass levels, coarse to fine, in phase vectors (seed 4.4.2); 72 is the full 144 x 37 model");
+    s.field("iterations", &SilhouettePoseNodeOptions::iterations, "silhouette extractions per level at most")
+        .range(1, 1000);
+    s.field("search_radius", &SilhouettePoseNodeOptions::search_radius,
+            "pixels: image outline points further from the start's silhouette are ignored")
+        .range(1, 10000);
+    s.field("threshold", &SilhouettePoseNodeOptions::threshold,
+            "grey level separating object and background, on the brightest channel; 0: the histogram's triangle threshold")
+        .range(0, 255);
+    s.field("initial_pose", &SilhouettePoseNodeOptions::initial_pose,
+            "the object in the world (wMo) [x, y, z, rx, ry, rz], the start when no `initial` hypotheses come "
+            "in; needs the camera's wMc");
+    s.field("hypotheses", &SilhouettePoseNodeOptions::hypotheses, "incoming hypotheses refined, best first")
+        .range(1, 100);
+    s.check([](const SilhouettePoseNodeOptions& o, OptionsCheck& c) {
+      if (o.levels.empty()) c.error("levels", "needs at least one level");
+      for (std::size_t i = 0; i < o.levels.size(); ++i) {
+        const double level = o.levels[i];
+        if (!(level >= 1 && level <= 1000 && level == std::floor(level))) {
+          c.error("levels", "level " + std::to_string(i + 1) + " must be a whole number of phase vectors in [1, 1000]");
+          return;
+        }
+        if (i > 0 && level <= o.levels[i - 1]) {
+          c.error("levels", "levels must rise, coarse to fine (level " + std::to_string(i + 1) + ")");
+          return;
+        }
+      }
+      for (double v : o.initial_pose)
+        if (!std::isfinite(v)) c.error("initial_pose", "must be finite");
+    });
+  }
+};
+
+class SilhouettePoseNode : public Node {
+ public:
+  static constexpr Input<cv::Mat> kImage{"image", "the view, 8-bit grey or BGR, the object brighter than the background"};
+  static constexpr Input<CameraModel> kCamera{"camera", "its intrinsics and, for initial_pose, its wMc"};
+  static constexpr OptionalInput<ObjectHypotheses> kInitial{
+      "initial", "start poses (cMo) from another estimator; without them, initial_pose"};
+  static constexpr Output<ObjectHypotheses> kHypotheses{
+      "hypotheses", "the refined poses, confidence = silhouette overlap (intersection over union), best first"};
+
+  static NodeSpec spec() {
+    return NodeSpec("silhouette.Pose",
+                    "Silhouette-based pose (seed 4.4, Pose2D3D): fits the object's low-pass surface model to the "
+                    "image outline from a start pose, coarse to fine.")
+        .ports(kImage, kCamera, kInitial, kHypotheses)
+        .options<SilhouettePoseNodeOptions>()
+        .concurrent();  // process() only reads the model
+  }
+
+  void open(const OpenContext& c) override {
+    const auto& o = c.options<SilhouettePoseNodeOptions>();
+    options_ = o;
+    std::vector<int> levels;
+    for (double level : o.levels) levels.push_back(int(level));
+    model_ = std::make_unique<silhouette::SurfaceModel>(silhouette::SurfaceModel::of_object(o.object, levels));
+    estimate_.levels = levels;
+    estimate_.iterations = o.iterations;
+    estimate_.search_radius = o.search_radius;
+    estimate_.threshold = o.threshold;
+  }
+
+  void process(ProcessContext& c) override {
+    const cv::Mat& image = kImage(c);
+    const CameraModel& camera = kCamera(c);
+    if (image.cols != camera.width || image.rows != camera.height)
+      throw std::runtime_error("silhouette.Pose: the image is " + std::to_string(image.cols) + "x" +
+                               std::to_string(image.rows) + " but the camera " + std::to_string(camera.width) + "x" +
+                               std::to_string(camera.height));
+    std::vector<Pose> starts;
+    if (const ObjectHypotheses* initial = kInitial.get(c)) {
+      for (const auto& h : initial->ranked)
+        if (starts.size() < std::size_t(options_.hypotheses)) starts.push_back(h.cMo);
+    } else {
+      if (!camera.wMc)
+        throw std::runtime_error("silhouette.Pose: initial_pose is in the world, but the camera has no wMc");
+      starts.push_back(camera.wMc->inverse() * Pose::from_array(options_.initial_pose));
+    }
+    const silhouette::ImageOutline outline = silhouette::image_outline(image, camera, options_.threshold);
+    ObjectHypotheses out;
+    for (const Pose& start : starts) {
+      const auto fit = silhouette::estimate_pose(outline, camera, *model_, start, estimate_);
+      ObjectHypothesis h;
+      h.object = options_.object;
+      h.algorithm = "silhouette_pose";
+      h.cMo = fit.cMo;
+      const Eigen::Vector3d camera_in_object = fit.cMo.inverse().translation;
+      h.theta = std::acos(std::clamp(camera_in_object.normalized().z(), -1.0, 1.0));
+      h.phi = std::atan2(camera_in_object.y(), camera_in_object.x());
+      const cv::Point2d centre = camera.project(fit.cMo.translation);
+      h.u = centre.x;
+      h.v = centre.y;
+      h.confidence = fit.fit;
+      out.ranked.push_back(h);
+    }
+    out.rank();
+    kHypotheses.send(c, std::move(out));
+  }
+
+ private:
+  SilhouettePoseNodeOptions options_;
+  silhouette::SilhouettePoseOptions estimate_;
+  std::unique_ptr<silhouette::SurfaceModel> model_;
+};
+
+}  // namespace
+
+void add_silhouette_pose_node(Registry& registry) { registry.add<SilhouettePoseNode>(); }
+
+}  // namespace visatec

@@ -1,0 +1,194 @@
+#include "visatec/silhouette/silhouette_pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "visatec/silhouette/model_silhouette.hpp"
+#include "visatec/silhouette/point_line_pose.hpp"
+
+namespace visatec::silhouette {
+namespace {
+
+cv::Mat brightest_channel(const cv::Mat& image) {
+  cv::Mat eight;
+  if (image.depth() == CV_8U)
+    eight = image;
+  else if (image.depth() == CV_16U)
+    image.convertTo(eight, CV_8U, 1.0 / 257.0);
+  else
+    image.convertTo(eight, CV_8U, 255.0);
+  if (eight.channels() == 1) return eight;
+  std::vector<cv::Mat> channels;
+  cv::split(eight, channels);
+  cv::Mat grey = channels[0];
+  for (std::size_t c = 1; c < std::min<std::size_t>(channels.size(), 3); ++c) grey = cv::max(grey, channels[c]);
+  return grey;
+}
+
+// Mask pixels within `radius` of the mask's edge.
+cv::Mat outline_band(const cv::Mat& mask, int radius) {
+  cv::Mat inner;
+  cv::erode(mask, inner, cv::getStructuringElement(cv::MORPH_RECT, {2 * radius + 1, 2 * radius + 1}));
+  return mask - inner;
+}
+
+double region_overlap(const cv::Mat& model, const cv::Mat& image, double margin) {
+  const cv::Rect box = cv::boundingRect(model);
+  if (box.area() == 0) return 0.0;
+  const int m = int(std::ceil(margin));
+  const cv::Rect roi = (box + cv::Point(-m, -m) + cv::Size(2 * m, 2 * m)) & cv::Rect(0, 0, model.cols, model.rows);
+  const cv::Mat a = model(roi), b = image(roi);
+  const double both = cv::countNonZero(a & b), either = cv::countNonZero(a | b);
+  return either > 0 ? both / either : 0.0;
+}
+
+}  // namespace
+
+ImageOutline image_outline(const cv::Mat& image, const CameraModel& camera, double threshold) {
+  if (image.empty()) throw std::invalid_argument("image_outline: empty image");
+  const cv::Mat grey = brightest_channel(image);
+  ImageOutline out;
+  if (threshold <= 0.0)
+    out.threshold = cv::threshold(grey, out.mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_TRIANGLE);
+  else
+    out.threshold = cv::threshold(grey, out.mask, threshold, 255, cv::THRESH_BINARY);
+  // The sub-pixel edge is where the grey level crosses halfway between object
+  // and background (an antialiased edge pixel's coverage); the threshold
+  // itself can sit anywhere between (0 for a two-level image).
+  const double crossing = 0.5 * (cv::mean(grey, out.mask)[0] + cv::mean(grey, 255 - out.mask)[0]);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(out.mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  const cv::Point steps[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  for (const auto& contour : contours) {
+    if (contour.size() < 12) continue;  // specks
+    const std::size_t n = contour.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const cv::Point& p = contour[k];
+      const double inside = grey.at<uchar>(p);
+      cv::Point2d shift(0, 0);
+      int outside_neighbours = 0;
+      for (const cv::Point& s : steps) {
+        const cv::Point q = p + s;
+        if (q.x < 0 || q.y < 0 || q.x >= grey.cols || q.y >= grey.rows || out.mask.at<uchar>(q)) continue;
+        const double outside = grey.at<uchar>(q);
+        const double t = inside > outside ? std::clamp((inside - crossing) / (inside - outside), 0.0, 1.0) : 0.5;
+        shift += t * cv::Point2d(s);
+        ++outside_neighbours;
+      }
+      if (outside_neighbours == 0) continue;  // on the image border
+      out.points.push_back(cv::Point2d(p) + shift / outside_neighbours);
+      const cv::Point2d along = cv::Point2d(contour[(k + 3) % n] - contour[(k + n - 3) % n]);
+      const double length = cv::norm(along);
+      out.tangents.push_back(length > 0.0 ? along / length : cv::Point2d(1, 0));
+    }
+  }
+  if (!camera.distortion.empty() && !out.points.empty()) {
+    std::vector<cv::Point2d> ideal;
+    std::vector<cv::Point2d> ahead(out.points.size()), ideal_ahead;
+    for (std::size_t k = 0; k < ahead.size(); ++k) ahead[k] = out.points[k] + out.tangents[k];
+    cv::undistortPoints(out.points, ideal, cv::Mat(camera.camera_matrix), camera.distortion, cv::noArray(),
+                        cv::Mat(camera.camera_matrix));
+    cv::undistortPoints(ahead, ideal_ahead, cv::Mat(camera.camera_matrix), camera.distortion, cv::noArray(),
+                        cv::Mat(camera.camera_matrix));
+    for (std::size_t k = 0; k < ideal.size(); ++k) {
+      const cv::Point2d along = ideal_ahead[k] - ideal[k];
+      const double length = cv::norm(along);
+      out.tangents[k] = length > 0.0 ? along / length : cv::Point2d(1, 0);
+    }
+    out.points = std::move(ideal);
+  }
+  return out;
+}
+
+SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraModel& camera, const SurfaceModel& model,
+                                   const Pose& cMo_start, const SilhouettePoseOptions& options) {
+  SilhouettePoseResult result;
+  result.cMo = cMo_start;
+  if (options.levels.empty()) throw std::invalid_argument("estimate_pose: no low-pass levels");
+  std::vector<SurfaceGrid> levels;
+  for (int level : options.levels) levels.push_back(model.at(level));
+
+  // The outline points near the start's silhouette, thinned evenly.
+  const ModelSilhouette start = extract_silhouette(levels.front(), camera, cMo_start);
+  cv::Mat not_edge = 255 - outline_band(start.mask, 1), distance;
+  if (cv::countNonZero(start.mask) == 0) return result;
+  cv::distanceTransform(not_edge, distance, cv::DIST_L2, 3);
+  std::vector<cv::Point2d> near, near_tangents;
+  for (std::size_t k = 0; k < outline.points.size(); ++k) {
+    const cv::Point2d& p = outline.points[k];
+    const int u = std::clamp(int(std::lround(p.x)), 0, camera.width - 1);
+    const int v = std::clamp(int(std::lround(p.y)), 0, camera.height - 1);
+    if (distance.at<float>(v, u) <= options.search_radius) {
+      near.push_back(p);
+      near_tangents.push_back(outline.tangents[k]);
+    }
+  }
+  const std::size_t stride = std::max<std::size_t>(1, (near.size() + options.max_rays - 1) / options.max_rays);
+  std::vector<cv::Point2d> rays_2d;
+  std::vector<Eigen::Vector3d> rays, across;
+  const cv::Matx33d k_inverse = camera.camera_matrix.inv();
+  for (std::size_t i = 0; i < near.size(); i += stride) {
+    const cv::Vec3d d = k_inverse * cv::Vec3d(near[i].x, near[i].y, 1.0);
+    rays_2d.push_back(near[i]);
+    rays.emplace_back(d[0] / d[2], d[1] / d[2], 1.0);
+    // The plane through the camera centre and the outline's tangent line.
+    const cv::Vec3d t = k_inverse * cv::Vec3d(near_tangents[i].x, near_tangents[i].y, 0.0);
+    across.push_back(rays.back().cross(Eigen::Vector3d(t[0], t[1], t[2])).normalized());
+  }
+  result.rays = rays.size();
+  if (rays.size() < 6) return result;
+
+  Pose cMo = cMo_start;
+  std::vector<double> distances(rays.size());
+  std::vector<std::size_t> nearest(rays.size());
+  for (const SurfaceGrid& grid : levels) {
+    for (int it = 0; it < options.iterations; ++it) {
+      const ModelSilhouette silhouette = extract_silhouette(grid, camera, cMo);
+      ++result.iterations;
+      if (silhouette.points.size() < 6) return result;
+      // Nearest silhouette point per ray, compared in the image.
+      for (std::size_t r = 0; r < rays.size(); ++r) {
+        double best = INFINITY;
+        for (std::size_t s = 0; s < silhouette.image_points.size(); ++s) {
+          const cv::Point2d d = silhouette.image_points[s] - rays_2d[r];
+          const double d2 = d.dot(d);
+          if (d2 < best) {
+            best = d2;
+            nearest[r] = s;
+          }
+        }
+        distances[r] = std::sqrt(best);
+      }
+      std::vector<double> sorted = distances;
+      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+      const double gate = std::max(2.0, 3.0 * sorted[sorted.size() / 2]);
+      std::vector<RayPointPair> pairs;
+      double squares = 0.0;
+      for (std::size_t r = 0; r < rays.size(); ++r)
+        if (distances[r] <= gate) {
+          pairs.push_back(ray_through(rays[r], silhouette.points[nearest[r]]));
+          if (options.across_outline) pairs.back().across = across[r];
+          squares += distances[r] * distances[r];
+        }
+      result.rms_pixels = pairs.empty() ? 0.0 : std::sqrt(squares / pairs.size());
+      const Pose next = solve_point_line_pose(pairs, cMo, options.solver_iterations, 0.0).cMo;
+      const double motion = rotation_distance(next, cMo) + translation_distance(next, cMo);
+      cMo = next;
+      if (motion < options.tolerance) break;
+    }
+  }
+  result.cMo = cMo;
+  result.fit = region_overlap(extract_silhouette(levels.back(), camera, cMo).mask, outline.mask, options.search_radius);
+  return result;
+}
+
+SilhouettePoseResult estimate_pose(const cv::Mat& image, const CameraModel& camera, const SurfaceModel& model,
+                                   const Pose& cMo_start, const SilhouettePoseOptions& options) {
+  return estimate_pose(image_outline(image, camera, options.threshold), camera, model, cMo_start, options);
+}
+
+}  // namespace visatec::silhouette

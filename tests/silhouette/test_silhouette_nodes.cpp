@@ -1,0 +1,47 @@
+// silhouette.Pose as a node: from initial_pose in the world or from incoming
+// hypotheses, out come ranked hypotheses with the silhouette overlap.
+#include <catch2/catch.hpp>
+
+#include "silhouette_test_views.hpp"
+#include "visatec/engine/builtin_types.hpp"
+#include "visatec/engine/formats/object_hypotheses.hpp"
+#include "visatec/engine/testing/node_harness.hpp"
+#include "visatec/nodes/builtin_nodes.hpp"
+#include "visatec/silhouette/model_silhouette.hpp"
+#include "visatec/silhouette/surface_model.hpp"
+
+using namespace visatec;
+
+TEST_CASE("silhouette.Pose refines initial_pose and incoming hypotheses into ranked hypotheses") {
+  Registry registry;
+  register_builtin_nodes(registry);
+  const test::SilhouetteView view = test::silhouette_view(160, 120, 25, 10, 0.4);
+  const auto model = silhouette::SurfaceModel::of_object("power_socket", {72});
+  const cv::Mat image = silhouette::extract_silhouette(model.samples(), view.camera, view.cMo).mask;
+
+  testing::NodeHarness node(registry, "silhouette.Pose",
+                            {{"initial_pose", std::vector<double>{0.005, -0.004, 0, 0, 0, 0.08}}});
+  node.set_input("image", image);
+  node.set_input("camera", view.camera);
+  node.process();
+  const auto& from_world = node.output<ObjectHypotheses>("hypotheses");
+  REQUIRE(from_world.ranked.size() == 1);
+  CHECK(from_world.ranked[0].object == "power_socket");
+  CHECK(from_world.ranked[0].algorithm == "silhouette_pose");
+  CHECK(rotation_distance(from_world.ranked[0].cMo, view.cMo) < 1.0 * test::kDegree);
+  CHECK(from_world.ranked[0].theta == Approx(25 * test::kDegree).margin(0.01));
+  CHECK(from_world.ranked[0].confidence > 0.9);
+
+  ObjectHypotheses initial;
+  initial.ranked.push_back({"power_socket", "elsewhere", Pose::from_array({0.3, 0.3, 0.1, 0, 0, 0}), 0, 0, 0, 1, 0, 0, 0.9});
+  initial.ranked.push_back({"power_socket", "elsewhere", from_world.ranked[0].cMo, 0, 0, 0, 1, 0, 0, 0.5});
+  testing::NodeHarness refine(registry, "silhouette.Pose", {});
+  refine.set_input("image", image);
+  refine.set_input("camera", view.camera);
+  refine.set_input("initial", initial);
+  refine.process();
+  const auto& refined = refine.output<ObjectHypotheses>("hypotheses");
+  REQUIRE(refined.ranked.size() == 2);
+  CHECK(refined.ranked[0].confidence > 0.9);  // the good start ranks first
+  CHECK(refined.ranked[1].confidence < 0.5);
+}

@@ -1,0 +1,73 @@
+// The surface models: samples on the objects' surfaces, the periodic extension
+// continuous over the poles, the precomputed low-pass levels, and the model's
+// projection covering the POV-Ray silhouette of the same object.
+#include <catch2/catch.hpp>
+
+#include <opencv2/imgproc.hpp>
+
+#include "silhouette_test_views.hpp"
+#include "visatec/silhouette/model_silhouette.hpp"
+#include "visatec/silhouette/silhouette_pose.hpp"
+#include "visatec/silhouette/surface_model.hpp"
+
+using namespace visatec;
+using namespace visatec::silhouette;
+
+TEST_CASE("every sample lies on its object's surface, seen from the centre") {
+  for (const std::string& name : object_names()) {
+    const ObjectGeometry& geometry = object_geometry(name);
+    const SurfaceGrid grid = sample_surface(geometry, 24, 13);
+    const Eigen::Vector3d centre = 0.5 * (geometry.lower() + geometry.upper());
+    for (int i = 0; i < grid.azimuths(); i += 5)
+      for (int j = 0; j < grid.polars(); j += 3) {
+        const Eigen::Vector3d p = grid.point(i, j), d = (p - centre).normalized();
+        INFO(name << " sample " << i << ", " << j);
+        CHECK(geometry.inside(p - 1e-4 * d));
+        CHECK_FALSE(geometry.inside(p + 1e-4 * d));
+      }
+  }
+}
+
+TEST_CASE("a box's samples: the top pole at the centre of its top face") {
+  const ObjectGeometry& carton = object_geometry("milk_carton");
+  const SurfaceGrid grid = sample_surface(carton, 8, 5);
+  CHECK(grid.point(0, 0).z() == Approx(0.251).margin(1e-5));   // top of the sealed fin
+  CHECK(grid.point(3, 4).z() == Approx(0.0).margin(1e-5));     // bottom pole
+  CHECK(grid.point(0, 2).x() == Approx(0.035).margin(1e-5));   // equator, +x face
+}
+
+TEST_CASE("the periodic extension is continuous over both poles and restricts back to the grid") {
+  const SurfaceGrid grid = sample_surface(object_geometry("power_socket"), 16, 9);
+  const auto extension = periodic_extension(grid);
+  REQUIRE(extension[0].cols() == 16);
+  // Column 9 is polar index 7 at the opposite azimuth: one step past the south pole.
+  for (int i = 0; i < 16; ++i) CHECK(extension[2](i, 9) == grid.z((i + 8) % 16, 7));
+  const SurfaceGrid back = restrict_extension(extension, 9);
+  CHECK((back.x - grid.x).abs().maxCoeff() == 0.0);
+}
+
+TEST_CASE("the model keeps its low-pass levels; the full level is the samples, fewer phase vectors smooth it") {
+  const SurfaceModel model = SurfaceModel::of_object("power_socket", {1, 5, kAllPhaseVectors}, 24, 13);
+  REQUIRE(model.levels().size() == 3);
+  CHECK((model.level(2).x - model.samples().x).abs().maxCoeff() < 1e-12);
+  const double error1 = (model.level(0).z - model.samples().z).abs().maxCoeff();
+  const double error5 = (model.level(1).z - model.samples().z).abs().maxCoeff();
+  CHECK(error5 < error1);
+  CHECK((model.at(5).y - model.level(1).y).abs().maxCoeff() == 0.0);
+  CHECK((low_pass(model.samples(), 5).y - model.level(1).y).abs().maxCoeff() < 1e-12);
+}
+
+TEST_CASE("each object's surface model covers its rendered silhouette (80x60)") {
+  for (const std::string& name : object_names()) {
+    const test::SilhouetteView view = test::silhouette_view(80, 60, 35, 30, 0.6);
+    const cv::Mat image = test::render_silhouette_view(name, view, 0);
+    const cv::Mat rendered = image_outline(image, view.camera).mask;
+    const SurfaceModel model = SurfaceModel::of_object(name, {kAllPhaseVectors});
+    const cv::Mat projected = extract_silhouette(model.level(0), view.camera, view.cMo).mask;
+    const double both = cv::countNonZero(rendered & projected), either = cv::countNonZero(rendered | projected);
+    INFO(name << ": rendered " << cv::countNonZero(rendered) << " px, model " << cv::countNonZero(projected) << " px");
+    // Measured at 80x60: power socket 0.91, motor housing 0.95, milk carton
+    // 0.82 (nodes/silhouette/README.md).
+    CHECK(both / either > 0.8);
+  }
+}
