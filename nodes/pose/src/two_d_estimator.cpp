@@ -79,7 +79,20 @@ RigidFit rigid_fit(const std::vector<std::pair<cv::Point2d, cv::Point2d>>& pairs
 TwoDFeatures two_d_features(const cv::Mat& grey, const TwoDEstimatorOptions& o) {
   TwoDFeatures out;
   const Keypoints keypoints = features::harris_corners(grey, o.harris);
-  const features::StructureMultivectorFields fields = features::structure_multivector(grey, o.multivector);
+  // The multivector (image-sized DFTs) only over the points' bounding box and
+  // a margin of real image around it, beyond which the Poisson kernels'
+  // weight is negligible: on a dark background that is the object alone.
+  cv::Rect box;
+  for (const Keypoint& k : keypoints) {
+    const cv::Rect pixel(int(std::floor(k.position.x)), int(std::floor(k.position.y)), 2, 2);
+    box = box.area() == 0 ? pixel : (box | pixel);
+  }
+  const int margin = int(std::ceil(12.0 * o.multivector.coarse_scale));
+  box = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
+        cv::Rect(0, 0, grey.cols, grey.rows);
+  const features::StructureMultivectorFields fields =
+      keypoints.empty() ? features::StructureMultivectorFields{}
+                        : features::structure_multivector(grey(box), o.multivector);
   const int per_scale = 7;
   out.descriptors.resize(Eigen::Index(keypoints.size()), Eigen::Index(per_scale * o.sigmas.size() + 3));
   for (std::size_t n = 0; n < keypoints.size(); ++n) {
@@ -96,7 +109,8 @@ TwoDFeatures two_d_features(const cv::Mat& grey, const TwoDEstimatorOptions& o) 
         out.descriptors(row, column++) = std::atan(ir[std::size_t(i)] / (lw * lw * lw * lw));
       if (k + 1 == o.sigmas.size()) out.directions.push_back(std::atan2(jet.ly, jet.lx));
     }
-    const int x = std::clamp(int(std::lround(p.x)), 0, grey.cols - 1), y = std::clamp(int(std::lround(p.y)), 0, grey.rows - 1);
+    const int x = std::clamp(int(std::lround(p.x)) - box.x, 0, box.width - 1);
+    const int y = std::clamp(int(std::lround(p.y)) - box.y, 0, box.height - 1);
     const double major = fields.major_amplitude.at<double>(y, x), minor = fields.minor_amplitude.at<double>(y, x);
     const double phase = fields.major_phase.at<double>(y, x);
     out.descriptors(row, column++) = minor / (major + minor + 1e-12);

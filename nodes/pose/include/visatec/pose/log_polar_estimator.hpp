@@ -42,8 +42,8 @@ namespace visatec::pose {
 struct LogPolarEstimatorOptions {
   features::HarrisOptions harris = [] {
     features::HarrisOptions h;
-    h.threshold = 0.01;
-    h.nms_radius = 4;
+    h.threshold = 0.003;  // the socket fills a small part of a 320x240 view: every corner counts
+    h.nms_radius = 2;
     h.max_keypoints = 80;
     return h;
   }();
