@@ -1,4 +1,4 @@
-// The trainable pose estimators on a 320x240 frame of the power socket with a
+// The trainable pose estimators (tensor, log_polar, two_d) on a 320x240 frame of the power socket with a
 // 200-view knowledge base (issue 10: at most 50 ms on one thread, features
 // included), each beside its feature extraction alone in the same run.
 //
@@ -19,7 +19,10 @@
 #include "visatec/features/tensor_doublets.hpp"
 #include "visatec/knowledge/render_views.hpp"
 #include "visatec/knowledge/view_grid.hpp"
+#include "visatec/features/point_feature_input.hpp"
+#include "visatec/pose/log_polar_estimator.hpp"
 #include "visatec/pose/tensor_estimator.hpp"
+#include "visatec/pose/two_d_estimator.hpp"
 
 namespace {
 
@@ -81,6 +84,27 @@ const pose::TensorEstimator& tensor() {
   return *estimator;
 }
 
+const pose::LogPolarEstimator& log_polar() {
+  static const std::unique_ptr<pose::LogPolarEstimator> estimator = [] {
+    OneThread one;
+    auto e = std::make_unique<pose::LogPolarEstimator>("power_socket");
+    e->train(data().training);
+    return e;
+  }();
+  return *estimator;
+}
+
+// Trains on the view nearest theta = 0: the pole view, not turned (id 0).
+const pose::TwoDEstimator& two_d() {
+  static const std::unique_ptr<pose::TwoDEstimator> estimator = [] {
+    OneThread one;
+    auto e = std::make_unique<pose::TwoDEstimator>("power_socket");
+    e->train(data().training);
+    return e;
+  }();
+  return *estimator;
+}
+
 // The tensor estimator's features alone: scene-tensor features and doublets.
 void BM_TensorFeatures(benchmark::State& state) {
   const cv::Mat& query = data().query;
@@ -114,5 +138,58 @@ void BM_TensorEstimate200Views(benchmark::State& state) {
   state.counters["views"] = double(estimator.trained_views());
 }
 BENCHMARK(BM_TensorEstimate200Views)->Unit(benchmark::kMillisecond);
+
+// The log-polar estimator's features alone: Harris points and their log-polar patches (with spectra).
+void BM_LogPolarFeatures(benchmark::State& state) {
+  const pose::LogPolarEstimator& estimator = log_polar();
+  OneThread one;
+  std::size_t patches = 0;
+  for (auto _ : state) {
+    patches = estimator.query_features(data().query).patches.size();
+    benchmark::DoNotOptimize(patches);
+  }
+  state.counters["patches"] = double(patches);
+}
+BENCHMARK(BM_LogPolarFeatures)->Unit(benchmark::kMillisecond);
+
+// The whole estimate: features, k nearest prototypes, circular correlations, votes, mean-shift.
+void BM_LogPolarEstimate200Views(benchmark::State& state) {
+  const pose::LogPolarEstimator& estimator = log_polar();
+  OneThread one;
+  for (auto _ : state) {
+    const ObjectHypotheses h = estimator.estimate(data().query, data().camera, 5);
+    benchmark::DoNotOptimize(h.ranked.data());
+  }
+  state.counters["prototypes"] = double(estimator.prototypes());
+  state.counters["views"] = double(estimator.trained_views());
+}
+BENCHMARK(BM_LogPolarEstimate200Views)->Unit(benchmark::kMillisecond);
+
+// The 2D algorithm's features alone: Harris points, their Cartesian invariants and the structure multivector.
+void BM_TwoDFeatures(benchmark::State& state) {
+  const pose::TwoDEstimator& estimator = two_d();
+  OneThread one;
+  std::size_t points = 0;
+  for (auto _ : state) {
+    points = pose::two_d_features(features::to_grey_double(data().query, "bench"), estimator.options()).positions.size();
+    benchmark::DoNotOptimize(points);
+  }
+  state.counters["points"] = double(points);
+}
+BENCHMARK(BM_TwoDFeatures)->Unit(benchmark::kMillisecond);
+
+// The whole 2D estimate (trained on the view at the pole) on the query, and
+// on the pole view turned by 18 deg, where every point matches.
+void BM_TwoDEstimate(benchmark::State& state) {
+  const pose::TwoDEstimator& estimator = two_d();
+  OneThread one;
+  const cv::Mat& image = state.range(0) == 0 ? data().query : data().training[10].image;
+  for (auto _ : state) {
+    const ObjectHypotheses h = estimator.estimate(image, data().camera, 5);
+    benchmark::DoNotOptimize(h.ranked.data());
+  }
+  state.counters["trained_points"] = double(estimator.trained_points());
+}
+BENCHMARK(BM_TwoDEstimate)->Arg(0)->Arg(1)->ArgNames({"near_pole"})->Unit(benchmark::kMillisecond);
 
 }  // namespace
