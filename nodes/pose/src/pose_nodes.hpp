@@ -8,4 +8,5 @@ void add_hypotheses_write_json_node(Registry& registry);
 void add_hypotheses_overlay_node(Registry& registry);
 void add_log_polar_node(Registry& registry);
 void add_two_d_node(Registry& registry);
+void add_tensor_node(Registry& registry);
 }  // namespace visatec

@@ -11,6 +11,7 @@ void register_pose_nodes(Registry& registry) {
   add_hypotheses_overlay_node(registry);
   add_log_polar_node(registry);
   add_two_d_node(registry);
+  add_tensor_node(registry);
 }
 
 }  // namespace visatec

@@ -99,7 +99,7 @@ std::vector<PoseVoteMode> cluster_tensor_votes(const std::vector<PoseVote>& vote
 class TensorEstimator : public knowledge::TrainableEstimator {
  public:
   static constexpr const char* kName = "tensor";
-  static constexpr std::uint32_t kVersion = 2;
+  static constexpr std::uint32_t kVersion = 3;
 
   explicit TensorEstimator(std::string object, TensorEstimatorOptions options = {});
 
