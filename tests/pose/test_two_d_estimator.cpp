@@ -9,6 +9,7 @@
 #include "synthetic_views.hpp"
 #include "visatec/features/point_feature_input.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
+#include "visatec/pose/similarity_2d.hpp"
 #include "visatec/pose/two_d_estimator.hpp"
 
 using namespace visatec;
@@ -158,4 +159,22 @@ TEST_CASE("2D: a saved and loaded database gives identical estimates; a broken o
   std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
   CHECK_THROWS_WITH(e.load(file), Catch::Contains(file.string()) && Catch::Contains("truncated"));
   CHECK(e.trained_views() == 0);
+}
+
+TEST_CASE("the least-squares similarity fit recovers a known similarity, and with scale fixed the rigid part") {
+  const Similarity2D truth{1.3, 0.7, {12.0, -4.0}};
+  std::vector<std::pair<cv::Point2d, cv::Point2d>> pairs;
+  for (const cv::Point2d p : {cv::Point2d(0, 0), cv::Point2d(10, 2), cv::Point2d(-3, 8), cv::Point2d(5, -6)})
+    pairs.emplace_back(p, truth.apply(p));
+  double rms = 1;
+  const Similarity2D fit = fit_similarity(pairs, true, &rms);
+  CHECK(fit.scale == Approx(1.3));
+  CHECK(fit.angle == Approx(0.7));
+  CHECK(fit.translation.x == Approx(12.0));
+  CHECK(fit.translation.y == Approx(-4.0));
+  CHECK(rms == Approx(0).margin(1e-9));
+  const Similarity2D rigid = fit_similarity(pairs, false, &rms);
+  CHECK(rigid.scale == 1.0);
+  CHECK(rigid.angle == Approx(0.7));
+  CHECK(rms > 1.0);  // the scale is not explained
 }

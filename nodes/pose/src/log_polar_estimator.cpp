@@ -10,6 +10,7 @@
 #include "visatec/features/point_feature_input.hpp"
 #include "visatec/knowledge/database_file.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
+#include "visatec/pose/similarity_2d.hpp"
 
 namespace visatec::pose {
 
@@ -31,6 +32,7 @@ void check_options(const LogPolarEstimatorOptions& o) {
   if (o.neighbours < 1 || o.neighbours > 100) fail("neighbours must be within 1..100");
   if (o.min_votes < 1) fail("min_votes must be at least 1");
   if (!(o.view_power >= 0 && o.view_power <= 10)) fail("view_power must be within 0..10");
+  if (!(o.inlier_distance > 0)) fail("inlier_distance must be positive");
 }
 
 cv::Mat to_grey(const cv::Mat& image) {
@@ -147,6 +149,7 @@ void LogPolarEstimator::save(const std::filesystem::path& file) const {
   for (int x : {o.radial_frequencies, o.angular_frequencies, o.neighbours, o.min_votes}) w.u32(std::uint32_t(x));
   w.f64(o.min_correlation);
   w.f64(o.view_power);
+  w.f64(o.inlier_distance);
   for (double x : {o.bandwidths.direction, o.bandwidths.alpha, o.bandwidths.position,
                    o.bandwidths.log_scale})
     w.f64(x);
@@ -195,6 +198,7 @@ void LogPolarEstimator::load(const std::filesystem::path& file) {
   o.min_votes = int(r.u32());
   o.min_correlation = r.f64();
   o.view_power = r.f64();
+  o.inlier_distance = r.f64();
   o.bandwidths.direction = r.f64();
   o.bandwidths.alpha = r.f64();
   o.bandwidths.position = r.f64();
@@ -249,6 +253,31 @@ void LogPolarEstimator::load(const std::filesystem::path& file) {
   view_of_ = std::move(view_of);
 }
 
+void LogPolarEstimator::refine_scale(PoseVoteMode& mode, const std::vector<PoseVote>& votes,
+                                     const std::vector<std::uint32_t>& voters,
+                                     const features::LogPolarPatches& query) const {
+  // The pairs (prototype relative to its view's reference point, query point)
+  // of the dominant view's votes, each point once.
+  const View& view = views_[mode.dominant_view];
+  std::vector<std::pair<cv::Point2d, cv::Point2d>> pairs;
+  std::vector<char> used_query(query.patches.size(), 0);
+  std::unordered_map<std::uint32_t, char> used_prototype;
+  for (std::size_t v : mode.votes) {
+    if (votes[v].view != mode.dominant_view || used_query[votes[v].feature] || used_prototype[voters[v]]) continue;
+    used_query[votes[v].feature] = used_prototype[voters[v]] = 1;
+    pairs.emplace_back(positions_[voters[v]] - view.reference, query.patches[votes[v].feature].keypoint.position);
+  }
+  if (pairs.size() < 3) return;
+  Similarity2D fit = fit_similarity(pairs, true);
+  std::vector<std::pair<cv::Point2d, cv::Point2d>> inliers;
+  for (const auto& [p, q] : pairs)
+    if (cv::norm(q - fit.apply(p)) <= options_.inlier_distance) inliers.emplace_back(p, q);
+  if (inliers.size() < 3) return;
+  fit = fit_similarity(inliers, true);
+  if (!(fit.scale > 0.5 && fit.scale < 2.0)) return;
+  mode.scale = fit.scale;
+}
+
 ObjectHypotheses LogPolarEstimator::estimate(const cv::Mat& image, const CameraModel& camera, std::size_t count) const {
   ObjectHypotheses out;
   if (views_.empty() || positions_.empty() || count == 0) return out;
@@ -263,6 +292,7 @@ ObjectHypotheses LogPolarEstimator::estimate(const cv::Mat& image, const CameraM
 
   const std::size_t k = std::min<std::size_t>(std::size_t(options_.neighbours), positions_.size());
   std::vector<PoseVote> votes;
+  std::vector<std::uint32_t> voters;  // the prototype of each vote
   votes.reserve(std::size_t(n) * k);
   std::vector<std::uint32_t> order(positions_.size());
   std::unordered_map<std::uint32_t, features::LogPolarPatch> prototypes;
@@ -293,13 +323,15 @@ ObjectHypotheses LogPolarEstimator::estimate(const cv::Mat& image, const CameraM
       vote.view = view_of_[p];
       vote.feature = std::size_t(i);
       votes.push_back(vote);
+      voters.push_back(p);
     }
   }
   std::vector<VoteView> vote_views;
   vote_views.reserve(views_.size());
   for (const View& v : views_) vote_views.push_back(v.vote);
-  for (const PoseVoteMode& mode :
+  for (PoseVoteMode mode :
        cluster_pose_votes(votes, options_.bandwidths, count, std::size_t(options_.min_votes), options_.view_power)) {
+    refine_scale(mode, votes, voters, query);
     const double confidence = double(mode.features) / double(n) * (1.0 - std::exp(-mode.support / 5.0));
     out.ranked.push_back(mode_hypothesis(mode, vote_views, camera, object_, kName, confidence));
   }

@@ -25,4 +25,36 @@ Similarity2D similarity_from_pairs(cv::Point2d p1, cv::Point2d p2, cv::Point2d q
   return out;
 }
 
+Similarity2D fit_similarity(const std::vector<std::pair<cv::Point2d, cv::Point2d>>& pairs, bool with_scale,
+                            double* rms) {
+  Similarity2D out;
+  if (rms) *rms = 0.0;
+  if (pairs.empty()) return out;
+  cv::Point2d mp(0, 0), mq(0, 0);
+  for (const auto& [p, q] : pairs) mp += p, mq += q;
+  mp *= 1.0 / double(pairs.size());
+  mq *= 1.0 / double(pairs.size());
+  double dot = 0, cross = 0, spread = 0;
+  for (const auto& [p, q] : pairs) {
+    const cv::Point2d a = p - mp, b = q - mq;
+    dot += a.x * b.x + a.y * b.y;
+    cross += a.x * b.y - a.y * b.x;
+    spread += a.dot(a);
+  }
+  if (pairs.size() > 1 && spread > 0) {
+    out.angle = std::atan2(cross, dot);
+    if (with_scale) out.scale = std::hypot(dot, cross) / spread;
+  }
+  out.translation = mq - Similarity2D{out.scale, out.angle, {0, 0}}.apply(mp);
+  if (rms) {
+    double squares = 0;
+    for (const auto& [p, q] : pairs) {
+      const cv::Point2d r = q - out.apply(p);
+      squares += r.dot(r);
+    }
+    *rms = std::sqrt(squares / double(pairs.size()));
+  }
+  return out;
+}
+
 }  // namespace visatec::pose

@@ -10,6 +10,7 @@
 #include "visatec/features/point_feature_input.hpp"
 #include "visatec/knowledge/database_file.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
+#include "visatec/pose/similarity_2d.hpp"
 
 namespace visatec::pose {
 
@@ -41,38 +42,6 @@ cv::Mat to_grey(const cv::Mat& image) {
 
 // The view order of the default choice: nearest theta = 0 first.
 auto view_rank(const knowledge::LabelledView& v) { return std::make_tuple(v.label.theta, v.label.phi, v.id); }
-
-struct RigidFit {
-  double angle = 0;
-  cv::Point2d translation;
-  double rms = 0;
-};
-
-// Least squares q = R(angle) p + t over the pairs (2D Procrustes without scale).
-RigidFit rigid_fit(const std::vector<std::pair<cv::Point2d, cv::Point2d>>& pairs) {
-  RigidFit fit;
-  if (pairs.empty()) return fit;
-  cv::Point2d mp(0, 0), mq(0, 0);
-  for (const auto& [p, q] : pairs) mp += p, mq += q;
-  mp *= 1.0 / double(pairs.size());
-  mq *= 1.0 / double(pairs.size());
-  double dot = 0, cross = 0;
-  for (const auto& [p, q] : pairs) {
-    const cv::Point2d a = p - mp, b = q - mq;
-    dot += a.x * b.x + a.y * b.y;
-    cross += a.x * b.y - a.y * b.x;
-  }
-  fit.angle = pairs.size() > 1 ? std::atan2(cross, dot) : 0.0;
-  const double c = std::cos(fit.angle), s = std::sin(fit.angle);
-  fit.translation = mq - cv::Point2d(c * mp.x - s * mp.y, s * mp.x + c * mp.y);
-  double squares = 0;
-  for (const auto& [p, q] : pairs) {
-    const cv::Point2d r = q - (cv::Point2d(c * p.x - s * p.y, s * p.x + c * p.y) + fit.translation);
-    squares += r.dot(r);
-  }
-  fit.rms = std::sqrt(squares / double(pairs.size()));
-  return fit;
-}
 
 }  // namespace
 
@@ -301,15 +270,15 @@ ObjectHypotheses TwoDEstimator::estimate(const cv::Mat& image, const CameraModel
     std::vector<std::pair<cv::Point2d, cv::Point2d>> pairs;
     for (std::size_t v : mode.votes)
       pairs.emplace_back(features_.positions[matches[v].trained], query.positions[matches[v].query]);
-    RigidFit fit = rigid_fit(pairs);
+    double rms = 0;
+    Similarity2D fit = fit_similarity(pairs, false, &rms);
     std::size_t inliers = 0;
     for (int round = 0; round < 2; ++round) {
-      const double c = std::cos(fit.angle), s = std::sin(fit.angle);
       pairs.clear();
       std::set<std::size_t> used_query, used_trained;
       for (const Match& m : matches) {
         const cv::Point2d p = features_.positions[m.trained], q = query.positions[m.query];
-        const cv::Point2d r = q - (cv::Point2d(c * p.x - s * p.y, s * p.x + c * p.y) + fit.translation);
+        const cv::Point2d r = q - fit.apply(p);
         if (std::hypot(r.x, r.y) > options_.inlier_distance) continue;
         if (used_query.count(m.query) || used_trained.count(m.trained)) continue;
         used_query.insert(m.query);
@@ -317,13 +286,11 @@ ObjectHypotheses TwoDEstimator::estimate(const cv::Mat& image, const CameraModel
         pairs.emplace_back(p, q);
       }
       if (pairs.size() < 2) break;
-      fit = rigid_fit(pairs);
+      fit = fit_similarity(pairs, false, &rms);
       inliers = pairs.size();
     }
     if (inliers < std::size_t(options_.min_votes)) continue;
-    const double c = std::cos(fit.angle), s = std::sin(fit.angle);
-    const cv::Point2d position = cv::Point2d(c * reference_.x - s * reference_.y, s * reference_.x + c * reference_.y) +
-                                 fit.translation;
+    const cv::Point2d position = fit.apply(reference_);
     bool duplicate = false;
     for (const auto& [a, p] : found)
       duplicate = duplicate || (std::abs(std::remainder(a - fit.angle, 2 * kPi)) < options_.alpha_bandwidth &&
@@ -339,7 +306,7 @@ ObjectHypotheses TwoDEstimator::estimate(const cv::Mat& image, const CameraModel
     refined.scale = 1.0;
     refined.dominant_view = 0;
     const double share = std::min(1.0, double(inliers) / double(trained_points));
-    const double quality = std::exp(-std::pow(fit.rms / options_.inlier_distance, 2));
+    const double quality = std::exp(-std::pow(rms / options_.inlier_distance, 2));
     out.ranked.push_back(mode_hypothesis(refined, views, camera, object_, kName, share * quality));
     if (out.ranked.size() == count) break;
   }

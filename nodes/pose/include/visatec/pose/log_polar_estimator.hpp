@@ -12,7 +12,8 @@
 // gives the in-plane rotation and the scale; with the prototype's position
 // relative to its view's reference point these give a vote in the
 // six-dimensional space (theta, phi, alpha, u, v, log scale), whose mean-shift
-// modes are the hypotheses (pose_votes.hpp).
+// modes are the hypotheses (pose_votes.hpp). A mode's scale is
+// then refined by a similarity fit of its dominant view's matched points.
 //
 // Descriptor: the square roots of the magnitudes at the lowest
 // radial_frequencies x (2 angular_frequencies - 1) frequencies (the magnitude
@@ -59,6 +60,7 @@ struct LogPolarEstimatorOptions {
   }();
   double view_power = 3;        // theta and phi between the voting views (cluster_pose_votes)
   int min_votes = 3;            // a hypothesis needs this many votes
+  double inlier_distance = 3.0; // pixels, of the similarity fit that refines the scale
 };
 
 // The log-polar descriptor of a patch's magnitude (see above), `options`' size.
@@ -92,6 +94,13 @@ class LogPolarEstimator : public knowledge::TrainableEstimator {
   features::LogPolarPatches query_features(const cv::Mat& image) const;
 
  private:
+  // The scale of a mode by a least-squares similarity fit of its
+  // dominant view's matched points (their patches cannot tell the scale: a
+  // corner looks alike at every scale), kept when at least three points fit
+  // within inlier_distance.
+  void refine_scale(PoseVoteMode& mode, const std::vector<PoseVote>& votes, const std::vector<std::uint32_t>& voters,
+                    const features::LogPolarPatches& query) const;
+
   struct View {
     std::size_t id = 0;
     VoteView vote;
