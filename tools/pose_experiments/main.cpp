@@ -7,6 +7,7 @@
 //                 (theta 5-35, phi 5-175): fig. 4.9, the MAE of theta and phi
 //   validation    other off-grid views (theta 8, 18, 28; phi 3-163), for tuning
 //                 without touching the test views
+//   pole          views at and near the pole turned in-plane (the 2D algorithm's case)
 //   light_2, background_2..4, clutter_1, clutter_2, scale_0.8, scale_1.25
 //                 robustness (seed 6.3, fig. 4.11) on a subset of off-grid views
 //   three_sockets three sockets in one image: do the first three hypotheses
@@ -87,6 +88,11 @@ std::vector<TestSet> test_sets(double distance, const fs::path& scenes) {
   add("half_way", "half-way views, theta 5-35, phi 5-175 (seed 4.2.3)", grid_labels(range(5, 35, 10), range(5, 175, 10), distance));
   add("validation", "off-grid views theta 8, 18, 28, phi 3-163 step 20 (for tuning)",
       grid_labels({8, 18, 28}, range(3, 163, 20), distance));
+  // The 2D algorithm's case (state 4 near the optimal view): at the pole the
+  // views of different phi are in-plane turns of one another; at theta 3 and
+  // 6 deg a small tilt is added, which the 2D algorithm does not model.
+  add("pole", "at and near the pole: theta 0, 3, 6, phi 15-345 step 30 (in-plane turns)",
+      grid_labels({0, 3, 6}, range(15, 345, 30), distance));
   const auto robust = grid_labels({15, 25, 35}, range(15, 165, 30), distance);
   add("light_2", "light 2: lamp A on, B off", robust).light_b = false;
   for (int b : {2, 3, 4}) {

@@ -273,9 +273,14 @@ void LogPolarEstimator::refine_scale(PoseVoteMode& mode, const std::vector<PoseV
   for (const auto& [p, q] : pairs)
     if (cv::norm(q - fit.apply(p)) <= options_.inlier_distance) inliers.emplace_back(p, q);
   if (inliers.size() < 3) return;
-  fit = fit_similarity(inliers, true);
+  double free_rms = 0, fixed_rms = 0;
+  fit = fit_similarity(inliers, true, &free_rms);
   if (!(fit.scale > 0.5 && fit.scale < 2.0)) return;
-  mode.scale = fit.scale;
+  // The votes' scale, kept unless the fitted one explains the points much better.
+  std::vector<std::pair<cv::Point2d, cv::Point2d>> scaled = inliers;
+  for (auto& [p, q] : scaled) p *= mode.scale;
+  fit_similarity(scaled, false, &fixed_rms);
+  if (free_rms < 0.5 * fixed_rms) mode.scale = fit.scale;
 }
 
 ObjectHypotheses LogPolarEstimator::estimate(const cv::Mat& image, const CameraModel& camera, std::size_t count) const {

@@ -96,8 +96,10 @@ class LogPolarEstimator : public knowledge::TrainableEstimator {
  private:
   // The scale of a mode by a least-squares similarity fit of its
   // dominant view's matched points (their patches cannot tell the scale: a
-  // corner looks alike at every scale), kept when at least three points fit
-  // within inlier_distance.
+  // corner looks alike at every scale), taken when at least three points fit
+  // within inlier_distance and their residual is less than half that of the
+  // best fit at the votes' scale (a fit of a few close points is noisier than
+  // the votes when those are right).
   void refine_scale(PoseVoteMode& mode, const std::vector<PoseVote>& votes, const std::vector<std::uint32_t>& voters,
                     const features::LogPolarPatches& query) const;
 
