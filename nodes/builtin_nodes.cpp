@@ -3,6 +3,7 @@
 #include "visatec/classify/classify_nodes.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/features/features_nodes.hpp"
+#include "visatec/fusion/fusion_nodes.hpp"
 #include "visatec/calib/calib_nodes.hpp"
 #include "visatec/camera/camera_nodes.hpp"
 #include "visatec/image/image_nodes.hpp"
@@ -21,6 +22,7 @@ void register_builtin_nodes(Registry& registry) {
   register_calib_nodes(registry);
   register_robot_nodes(registry);
   register_pose_nodes(registry);
+  register_fusion_nodes(registry);
   register_servo_nodes(registry);
   register_classify_nodes(registry);
   register_knowledge_nodes(registry);
