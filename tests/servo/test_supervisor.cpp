@@ -1,0 +1,173 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <map>
+#include <random>
+#include <vector>
+
+#include "visatec/knowledge/view_coordinates.hpp"
+#include "visatec/servo/supervisor.hpp"
+
+using namespace visatec;
+using namespace visatec::servo;
+
+namespace {
+
+constexpr double kDegree = M_PI / 180.0;
+
+// A scripted world: the object at wMo, a camera on the tool at tMc, and an
+// estimator that sees the object when its reference point is in the image and
+// reports cMo (with optional noise) at confidence 0.9.
+struct World {
+  Pose wMo = Pose::from_array({0.08, -0.05, 0.03, 0, 0, 0.4});
+  Pose tMc = Pose::from_array({0.03, -0.02, 0.06, 0, 0, 0.05});
+  CameraModel intrinsics = CameraModel::from_fov(320, 240, 60 * kDegree);
+  std::mt19937 random{3};
+  double noise_deg = 0.0;
+
+  CameraModel camera(const RobotState& robot) const {
+    CameraModel c = intrinsics;
+    c.wMc = robot.wMt * tMc;
+    return c;
+  }
+  ObjectHypotheses see(const CameraModel& camera) {
+    ObjectHypotheses out;
+    Pose cMo = camera.wMc->inverse() * wMo;
+    const Eigen::Vector3d& p = cMo.translation;
+    if (p.z() <= 0) return out;
+    const double u = camera.fx() * p.x() / p.z() + camera.cx(), v = camera.fy() * p.y() / p.z() + camera.cy();
+    if (u < 0 || v < 0 || u >= camera.width || v >= camera.height) return out;
+    if (noise_deg > 0) {
+      std::normal_distribution<double> n(0.0, 1.0);
+      const Eigen::Vector3d axis(n(random), n(random), n(random));
+      Eigen::Isometry3d noisy = cMo.to_isometry();
+      noisy.linear() = noisy.linear() * Eigen::AngleAxisd(noise_deg * kDegree * n(random), axis.normalized()).toRotationMatrix();
+      cMo = Pose::from_isometry(noisy);
+    }
+    ObjectHypothesis h;
+    h.object = "power_socket";
+    h.algorithm = "multi_cue";
+    h.cMo = cMo;
+    h.u = u;
+    h.v = v;
+    h.confidence = 0.9;
+    out.ranked.push_back(h);
+    return out;
+  }
+};
+
+SupervisorOptions options() {
+  SupervisorOptions o;
+  o.search_area = {-0.25, 0.25, -0.25, 0.25};
+  o.cells = 3;
+  o.optimal_view = {30 * kDegree, 60 * kDegree, 10 * kDegree, 0.35};
+  return o;
+}
+
+struct Run {
+  std::vector<SupervisorStatus> statuses;
+  RobotState robot;
+};
+
+Run run(World& world, Supervisor& supervisor, int iterations) {
+  Run r;
+  r.robot.wMt = Pose::from_array({-0.2, 0.2, 0.5, M_PI, 0, 0});
+  for (int i = 0; i < iterations; ++i) {
+    const CameraModel camera = world.camera(r.robot);
+    const SupervisorDecision d = supervisor.step(r.robot, world.see(camera), camera);
+    r.statuses.push_back(d.status);
+    if (d.command.kind == RobotCommand::Kind::MoveAbsolute) r.robot.wMt = d.command.target;
+    if (d.status.converged) break;
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("with exact estimates the supervisor passes states 1 to 4 and stops at the optimal view") {
+  World world;
+  SupervisorOptions o = options();
+  o.true_wMo = world.wMo;
+  Supervisor supervisor(o);
+  const Run r = run(world, supervisor, 60);
+  REQUIRE(r.statuses.back().converged);
+  // States come in order. With exact estimates state 3 ends centred at the
+  // optimal view, so state 4 finds nothing to move and is done at once.
+  std::vector<SupervisorState> order;
+  for (const auto& s : r.statuses)
+    if (order.empty() || order.back() != s.state) order.push_back(s.state);
+  CHECK(order == std::vector<SupervisorState>{SupervisorState::Search, SupervisorState::Center,
+                                              SupervisorState::HalfSphere, SupervisorState::Done});
+  const Pose goal = supervisor.optimal_camera_pose(world.wMo, 0.35);
+  const Pose wMc = r.robot.wMt * world.tMc;
+  CHECK(translation_distance(wMc, goal) < 1e-6);
+  CHECK(rotation_distance(wMc, goal) < 1e-6);
+  CHECK(r.statuses.back().truth_angular_error < 1e-6);
+  CHECK(r.statuses.back().truth_roll_error < 1e-6);
+  CHECK(r.statuses.back().truth_position_error < 1e-6);
+  // The camera at the goal sees the object's reference point at the centre.
+  CHECK(r.statuses.back().image_error < 1e-3);
+}
+
+TEST_CASE("the seed's protocol: 7 moves in each of states 2, 3 and 4 after the object is found") {
+  World world;
+  SupervisorOptions o = options();
+  o.iterations_per_state = 7;
+  Supervisor supervisor(o);
+  const Run r = run(world, supervisor, 100);
+  REQUIRE(r.statuses.back().converged);
+  std::map<SupervisorState, int> count;
+  for (const auto& s : r.statuses) ++count[s.state];
+  CHECK(count[SupervisorState::Center] == 7);
+  CHECK(count[SupervisorState::HalfSphere] == 7);
+  CHECK(count[SupervisorState::TangentPlane] == 7);
+  const Pose goal = supervisor.optimal_camera_pose(world.wMo, 0.35);
+  CHECK(rotation_distance(r.robot.wMt * world.tMc, goal) < 1e-6);
+  // State 3's steps are equal parts of the way on the sphere.
+  std::vector<double> view_errors;
+  for (const auto& s : r.statuses)
+    if (s.state == SupervisorState::HalfSphere) view_errors.push_back(s.view_error);
+  REQUIRE(view_errors.size() == 7);
+  for (std::size_t i = 1; i < view_errors.size(); ++i)
+    CHECK(view_errors[i] == Approx(view_errors[0] * double(7 - i) / 7.0).margin(1e-6));
+}
+
+TEST_CASE("the same options and estimates give the same trajectory, bit for bit") {
+  World a, b;
+  a.noise_deg = b.noise_deg = 0.5;
+  Supervisor first(options()), second(options());
+  const Run ra = run(a, first, 60), rb = run(b, second, 60);
+  REQUIRE(ra.statuses.size() == rb.statuses.size());
+  for (std::size_t i = 0; i < ra.statuses.size(); ++i) {
+    CHECK(ra.statuses[i].wMt.translation == rb.statuses[i].wMt.translation);
+    CHECK(ra.statuses[i].wMt.rotation == rb.statuses[i].wMt.rotation);
+  }
+}
+
+TEST_CASE("an object lost in state 3 sends the supervisor back to the search") {
+  World world;
+  Supervisor supervisor(options());
+  RobotState robot;
+  robot.wMt = Pose::from_array({0.08, -0.05, 0.45, M_PI, 0, 0});
+  SupervisorState state = SupervisorState::Search;
+  for (int i = 0; i < 40 && state != SupervisorState::HalfSphere; ++i) {
+    const CameraModel camera = world.camera(robot);
+    const auto d = supervisor.step(robot, world.see(camera), camera);
+    if (d.command.kind == RobotCommand::Kind::MoveAbsolute) robot.wMt = d.command.target;
+    state = d.status.state;
+  }
+  REQUIRE(state == SupervisorState::HalfSphere);
+  const CameraModel camera = world.camera(robot);
+  const auto d = supervisor.step(robot, ObjectHypotheses{}, camera);
+  CHECK(d.status.state == SupervisorState::Search);
+  CHECK(supervisor.state() == SupervisorState::Search);
+}
+
+TEST_CASE("bad supervisor options and a camera without a pose are clear errors") {
+  SupervisorOptions o = options();
+  o.optimal_view.theta = 2.0;
+  CHECK_THROWS_WITH(Supervisor(o), Catch::Contains("optimal_view") && Catch::Contains("upper half-sphere"));
+  Supervisor supervisor(options());
+  CHECK_THROWS_WITH(supervisor.step(RobotState{}, ObjectHypotheses{}, CameraModel::from_fov(320, 240, 1.0)),
+                    Catch::Contains("no pose wMc"));
+}
