@@ -39,6 +39,11 @@ GraphBuilder& GraphBuilder::plugin(std::filesystem::path library) {
   impl_->graph.plugins_.push_back(std::move(library));
   return *this;
 }
+GraphBuilder& GraphBuilder::prepare(PrepareStep step) {
+  impl_->graph.prepare_.push_back(std::move(step));
+  return *this;
+}
+
 GraphBuilder& GraphBuilder::run_settings(GraphRunSettings settings) {
   impl_->graph.run_ = settings;
   return *this;

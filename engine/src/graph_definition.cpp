@@ -2,6 +2,11 @@
 
 namespace visatec {
 
+bool PrepareStep::pending() const {
+  std::error_code error;
+  return unless_exists.empty() || !std::filesystem::exists(unless_exists, error);
+}
+
 const NodeDefinition* GraphDefinition::find_node(std::string_view id) const {
   const int i = node_index(id);
   return i < 0 ? nullptr : &nodes_[std::size_t(i)];

@@ -22,7 +22,8 @@ namespace {
 
 using namespace detail;
 
-const std::vector<std::string> kTopLevelKeys{"graph", "description", "params", "plugins", "nodes", "run"};
+const std::vector<std::string> kTopLevelKeys{"graph", "description", "params", "prepare", "plugins", "nodes", "run"};
+const std::vector<std::string> kPrepareKeys{"graph", "unless_exists", "set"};
 const std::vector<std::string> kRunKeys{"max_ticks", "threads", "max_in_flight"};
 // Bounds for the run settings: beyond them `2 x threads` and the in-flight
 // limit would overflow an int, and nobody has a million cores.
@@ -96,6 +97,7 @@ class Loader {
     params_.apply_overrides(options_.overrides, command_line_location(), reporter());
     for (auto& plugin : load_plugins(doc_, root_, options_.plugins, params_, base_, registry_, reporter()))
       builder_.plugin(std::move(plugin));
+    read_prepare(root_["prepare"]);
     read_run(root_["run"]);
     nodes_.read(root_);
     apply_node_overrides();
@@ -149,6 +151,97 @@ class Loader {
       if (key == "max_in_flight") settings.max_in_flight = int(n);
     }
     builder_.run_settings(settings);
+  }
+
+  // A scalar with ${name} substituted, as text; nullopt when that failed (reported).
+  std::optional<std::string> text_of(const YAML::Node& scalar) {
+    bool substituted = false;
+    bool failed = false;
+    const Report report = [&](Diagnostic d) {
+      failed = true;
+      builder_.report(std::move(d));
+    };
+    const std::optional<ParamValue> value = params_.substitute(scalar, substituted, report);
+    if (failed) return std::nullopt;
+    if (!substituted) return scalar.Scalar();
+    if (!value) return std::nullopt;
+    if (const auto* text = std::get_if<std::string>(&*value)) return *text;
+    return format_param(*value);
+  }
+
+  // `prepare:` a list of {graph, unless_exists, set}: graphs the CLI runs first.
+  void read_prepare(const YAML::Node& prepare) {
+    if (!prepare) return;
+    if (!prepare.IsSequence()) {
+      error(doc_.value_location(key_node(root_, "prepare"), prepare),
+            std::string("'prepare' must be a list of steps ({graph, unless_exists, set}), not ") + yaml_kind(prepare));
+      return;
+    }
+    for (const YAML::Node& item : prepare) {
+      if (!item.IsMap()) {
+        error(item, std::string("a prepare step must be a map (graph, unless_exists, set), not ") + yaml_kind(item));
+        continue;
+      }
+      report_duplicates(item, "prepare key ");
+      PrepareStep step;
+      step.where = doc_.where(item);
+      bool ok = true;
+      for (auto it = item.begin(); it != item.end(); ++it) {
+        const std::string key = it->first.Scalar();
+        if (!allowed(kPrepareKeys, key)) {
+          error(it->first, "unknown prepare key " + quote(key) + suggestion(key, kPrepareKeys) + " (allowed: " +
+                               list_names(kPrepareKeys) + ")");
+          ok = false;
+        }
+      }
+      const YAML::Node graph = item["graph"];
+      if (!graph || !graph.IsScalar() || graph.Scalar().empty()) {
+        error(graph ? graph : item, "a prepare step needs 'graph': the graph file to run first");
+        continue;
+      }
+      const auto resolve = [this](const std::string& path) {
+        const std::filesystem::path p(path);
+        return p.is_absolute() ? p : base_ / p;
+      };
+      if (auto text = text_of(graph)) {
+        step.graph = resolve(*text);
+        std::error_code missing;
+        if (!std::filesystem::is_regular_file(step.graph, missing)) {
+          error(graph, "prepare graph " + quote(step.graph.string()) + " does not exist");
+          ok = false;
+        }
+      } else {
+        ok = false;
+      }
+      if (const YAML::Node unless = item["unless_exists"]) {
+        if (!unless.IsScalar()) {
+          error(unless, std::string("'unless_exists' must be a file path, not ") + yaml_kind(unless));
+          ok = false;
+        } else if (auto text = text_of(unless)) {
+          step.unless_exists = resolve(*text);
+        } else {
+          ok = false;
+        }
+      }
+      if (const YAML::Node set = item["set"]) {
+        if (!set.IsMap()) {
+          error(set, std::string("'set' must be a map of the prepare graph's parameters, not ") + yaml_kind(set));
+          ok = false;
+        } else {
+          for (auto it = set.begin(); it != set.end(); ++it) {
+            const YAML::Node& v = it->second;
+            if (!v.IsScalar()) {
+              error(v, "prepare parameter " + quote(it->first.Scalar()) + " must be a scalar");
+              ok = false;
+              continue;
+            }
+            if (auto text = text_of(v)) step.overrides.push_back(it->first.Scalar() + "=" + *text);
+            else ok = false;
+          }
+        }
+      }
+      if (ok) builder_.prepare(std::move(step));
+    }
   }
 
   // --set NODE.PARAM=VALUE: read like the node's own parameters, checked by

@@ -193,3 +193,53 @@ TEST_CASE("visatec graph prints dot and mermaid") {
       {VISATEC_CLI, "graph", std::string(VISATEC_SOURCE_DIR) + "/pipelines/example_edges.yaml", "--format", "mermaid"});
   CHECK(mermaid.output.find("flowchart LR") != std::string::npos);
 }
+
+TEST_CASE("prepare: a graph runs its prepare step first when the step's file is missing, then reuses it") {
+  const fs::path dir = scratch("prepare");
+  const fs::path out = dir / "edges";
+  const std::string source = VISATEC_SOURCE_DIR;
+  // The main graph reads what the prepare step writes: before the step has run
+  // its image.Read has nothing to read, so validate checks its structure only.
+  write_file(dir / "main.yaml",
+             "graph: uses_edges\n"
+             "params: {out: " + out.string() + "}\n"
+             "prepare:\n"
+             "  - graph: " + source + "/pipelines/example_edges.yaml\n"
+             "    unless_exists: \"${out}/edges_000.png\"\n"
+             "    set: {output: \"${out}\"}\n"
+             "nodes:\n"
+             "  read: {type: image.Read, params: {path: \"${out}/edges_*.png\"}}\n");
+  auto validate = run_process({VISATEC_CLI, "validate", (dir / "main.yaml").string()});
+  INFO(validate.output);
+  CHECK(validate.exit_code == 0);
+  CHECK(validate.output.find("structure only") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));  // validate runs nothing
+
+  auto first = run_process({VISATEC_CLI, "run", (dir / "main.yaml").string()});
+  INFO(first.output);
+  REQUIRE(first.exit_code == 0);
+  CHECK(first.output.find("preparing with") != std::string::npos);
+  CHECK(fs::exists(out / "edges_002.png"));
+  CHECK(first.output.find("uses_edges: 3 ticks") != std::string::npos);
+
+  auto second = run_process({VISATEC_CLI, "run", (dir / "main.yaml").string()});
+  INFO(second.output);
+  REQUIRE(second.exit_code == 0);
+  CHECK(second.output.find("preparing with") == std::string::npos);
+  auto again = run_process({VISATEC_CLI, "validate", (dir / "main.yaml").string()});
+  CHECK(again.exit_code == 0);
+  CHECK(again.output.find("structure only") == std::string::npos);
+
+  // A failing prepare step stops the run before the graph starts, naming it.
+  write_file(dir / "failing.yaml",
+             "graph: failing\n"
+             "prepare:\n"
+             "  - graph: " + source + "/pipelines/example_edges.yaml\n"
+             "    set: {input: " + (dir / "no_such_images").string() + "/*.png}\n"
+             "nodes:\n"
+             "  read: {type: image.Read, params: {path: " + source + "/pipelines/images/*.*}}\n");
+  auto failing = run_process({VISATEC_CLI, "run", (dir / "failing.yaml").string()});
+  INFO(failing.output);
+  CHECK(failing.exit_code == 2);
+  CHECK(failing.output.find("the prepare step") != std::string::npos);
+}

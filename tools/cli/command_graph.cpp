@@ -61,6 +61,90 @@ std::string dot_id(const std::string& s) {
   return out + "\"";
 }
 
+// A graph's prepare steps that have to run, as the arguments to run them with.
+// Nullopt when the graph's structure has errors (printed).
+constexpr int kMaxPrepareDepth = 8;
+
+std::optional<std::vector<GraphArguments>> pending_prepare_steps(const GraphArguments& args) {
+  Registry registry;
+  auto graph = load(registry, args, /*structure_only=*/true);
+  if (!graph) return std::nullopt;
+  std::vector<GraphArguments> steps;
+  for (const PrepareStep& step : graph->prepare())
+    if (step.pending()) steps.push_back({step.graph.string(), step.overrides, args.plugins});
+  return steps;
+}
+
+// visatec run: the pending prepare steps first, each a run of its own, then the graph.
+int run_file(const GraphArguments& args, const RunOptions& cli_options, const std::string& trace_file, int depth) {
+  if (depth > kMaxPrepareDepth) {
+    std::cerr << "visatec: error: " << args.file << ": prepare steps nest deeper than " << kMaxPrepareDepth
+              << " (a graph that prepares itself?)\n";
+    return 2;
+  }
+  const auto steps = pending_prepare_steps(args);
+  if (!steps) return 2;
+  for (const GraphArguments& step : *steps) {
+    spdlog::info("{}: preparing with {}", args.file, step.file);
+    RunOptions step_options;
+    step_options.threads = cli_options.threads;
+    if (const int code = run_file(step, step_options, "", depth + 1); code != 0) {
+      std::cerr << "visatec: error: " << args.file << ": the prepare step " << step.file << " failed\n";
+      return code;
+    }
+  }
+
+  Registry registry;
+  auto graph = load(registry, args);
+  if (!graph) return 2;
+  RunOptions options = merge_run_settings(*graph, cli_options);
+  options.trace_file = trace_file;
+  options.interrupt = &g_interrupted;
+  g_interrupted.store(false);
+  auto previous = std::signal(SIGINT, on_interrupt);
+  RunReport report;
+  try {
+    report = run_graph(*graph, options);
+  } catch (const std::exception& e) {
+    std::signal(SIGINT, previous);
+    std::cerr << "visatec: error: " << e.what() << "\n";
+    return 1;
+  }
+  std::signal(SIGINT, previous);
+  if (!report.ok) {
+    std::cerr << "visatec: error: " << report.error << "\n";
+    if (!trace_file.empty()) std::cerr << "trace written to " << trace_file << "\n";
+    return 1;
+  }
+  spdlog::info("{}: {} ticks in {:.3f} s{}", graph->name().empty() ? args.file : graph->name(), report.ticks,
+               report.wall_seconds, report.interrupted ? " (interrupted)" : "");
+  if (!trace_file.empty()) spdlog::info("trace written to {}", trace_file);
+  return report.interrupted ? 130 : 0;
+}
+
+// visatec validate: the prepare graphs completely; the graph itself completely
+// once its prepare steps have made their files, before that its structure (its
+// options may name what they will make).
+int validate_file(const GraphArguments& args, int depth) {
+  if (depth > kMaxPrepareDepth) {
+    std::cerr << args.file << ": error: prepare steps nest deeper than " << kMaxPrepareDepth << "\n";
+    return 2;
+  }
+  const auto steps = pending_prepare_steps(args);
+  if (!steps) return 2;
+  for (const GraphArguments& step : *steps)
+    if (const int code = validate_file(step, depth + 1); code != 0) return code;
+  Registry registry;
+  auto graph = load(registry, args, /*structure_only=*/!steps->empty());
+  if (!graph) return 2;
+  std::cout << args.file << ": ok (" << graph->nodes().size() << " nodes, " << graph->edges().size() << " edges)";
+  if (!steps->empty())
+    std::cout << "; its structure only: its options are checked once the prepare step" << (steps->size() > 1 ? "s have" : " has")
+              << " run (visatec run does that first)";
+  std::cout << "\n";
+  return 0;
+}
+
 }  // namespace
 
 void add_graph_commands(CLI::App& app, CommandResult& result) {
@@ -81,53 +165,14 @@ void add_graph_commands(CLI::App& app, CommandResult& result) {
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   run->callback([&result, run_args, run_options, trace_file, log_level] {
     spdlog::set_level(spdlog::level::from_str(*log_level));
-    Registry registry;
-    auto graph = load(registry, *run_args);
-    if (!graph) {
-      result.exit_code = 2;
-      return;
-    }
-    RunOptions options = merge_run_settings(*graph, *run_options);
-    options.trace_file = *trace_file;
-    options.interrupt = &g_interrupted;
-    g_interrupted.store(false);
-    auto previous = std::signal(SIGINT, on_interrupt);
-    RunReport report;
-    try {
-      report = run_graph(*graph, options);
-    } catch (const std::exception& e) {
-      std::signal(SIGINT, previous);
-      std::cerr << "visatec: error: " << e.what() << "\n";
-      result.exit_code = 1;
-      return;
-    }
-    std::signal(SIGINT, previous);
-    if (!report.ok) {
-      std::cerr << "visatec: error: " << report.error << "\n";
-      if (!trace_file->empty()) std::cerr << "trace written to " << *trace_file << "\n";
-      result.exit_code = 1;
-      return;
-    }
-    spdlog::info("{}: {} ticks in {:.3f} s{}", graph->name().empty() ? run_args->file : graph->name(), report.ticks,
-                 report.wall_seconds, report.interrupted ? " (interrupted)" : "");
-    if (!trace_file->empty()) spdlog::info("trace written to {}", *trace_file);
-    result.exit_code = report.interrupted ? 130 : 0;
+    result.exit_code = run_file(*run_args, *run_options, *trace_file, 0);
   });
 
   // ---- validate ----------------------------------------------------------------
   auto validate_args = std::make_shared<GraphArguments>();
   CLI::App* validate = app.add_subcommand("validate", "check a graph completely without running it");
   add_graph_arguments(validate, *validate_args);
-  validate->callback([&result, validate_args] {
-    Registry registry;
-    auto graph = load(registry, *validate_args);
-    if (!graph) {
-      result.exit_code = 2;
-      return;
-    }
-    std::cout << validate_args->file << ": ok (" << graph->nodes().size() << " nodes, " << graph->edges().size()
-              << " edges)\n";
-  });
+  validate->callback([&result, validate_args] { result.exit_code = validate_file(*validate_args, 0); });
 
   // ---- graph -------------------------------------------------------------------
   auto graph_args = std::make_shared<GraphArguments>();

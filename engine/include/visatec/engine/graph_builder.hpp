@@ -84,6 +84,7 @@ class GraphBuilder {
   GraphBuilder& directory(std::filesystem::path directory);
   GraphBuilder& graph_param(std::string name, ParamValue value);  // recorded, for tools
   GraphBuilder& plugin(std::filesystem::path library);             // recorded, for tools
+  GraphBuilder& prepare(PrepareStep step);                          // recorded, for the CLI
   GraphBuilder& run_settings(GraphRunSettings settings);
   // true: build() checks the graph's structure (node types, parameters,
   // ports, edges, cycles) but runs no code of the node types' libraries: not

@@ -66,6 +66,19 @@ struct GraphRunSettings {
   std::optional<int> max_in_flight;
 };
 
+// A graph to run before this one (`prepare:`), unless a file it makes is there
+// already: the demonstrator trains its object's knowledge base once, then
+// reuses it. Paths are resolved against the graph file's folder.
+struct PrepareStep {
+  std::filesystem::path graph;
+  std::filesystem::path unless_exists;  // empty: always run
+  std::vector<std::string> overrides;   // "NAME=VALUE", as --set
+  SourceLocation where;                 // the step in the graph file
+
+  // The step has to run: no `unless_exists`, or that file is missing.
+  bool pending() const;
+};
+
 class GraphDefinition {
  public:
   const std::string& name() const { return name_; }
@@ -76,6 +89,7 @@ class GraphDefinition {
   const std::map<std::string, ParamValue>& params() const { return params_; }  // graph parameters after --set
   const std::vector<std::filesystem::path>& plugins() const { return plugins_; }
   const GraphRunSettings& run() const { return run_; }
+  const std::vector<PrepareStep>& prepare() const { return prepare_; }
   // Built with GraphBuilder::structure_only: fit to show, not to run.
   bool structure_only() const { return structure_only_; }
 
@@ -101,6 +115,7 @@ class GraphDefinition {
   std::map<std::string, ParamValue> params_;
   std::vector<std::filesystem::path> plugins_;
   GraphRunSettings run_;
+  std::vector<PrepareStep> prepare_;
   bool structure_only_ = false;
   std::vector<NodeDefinition> nodes_;
   std::vector<EdgeDefinition> edges_;
