@@ -40,6 +40,17 @@ TEST_CASE("every pipeline and every valid test graph opens once validate accepts
     INFO(file.string());
     Registry registry;
     register_builtin_nodes(registry);
+    // A graph whose prepare steps have not run yet (the demonstrator before its
+    // knowledge base is trained) is checked as `visatec validate` checks it:
+    // its structure now, its options after the steps.
+    LoadOptions structure;
+    structure.structure_only = true;
+    LoadResult shape = load_graph_file(file, registry, structure);
+    INFO(format_diagnostics(shape.diagnostics));
+    REQUIRE(shape.ok());
+    if (std::any_of(shape.graph->prepare().begin(), shape.graph->prepare().end(),
+                    [](const PrepareStep& step) { return step.pending(); }))
+      continue;
     LoadResult loaded = load_graph_file(file, registry);
     INFO(format_diagnostics(loaded.diagnostics));
     REQUIRE(loaded.ok());

@@ -1,0 +1,83 @@
+# The VISATEC demonstrator (seed 6.1.3, 6.2): the camera on the robot's hand
+# searches the reference plane, centres the object, moves on the half-sphere
+# to the object's optimal view and centres again in the tangent plane (states
+# 1-4), its estimate fused over estimators and views (fusion.MultiCue). The
+# object's knowledge base is trained first when it is missing (prepare:).
+#
+#   visatec run pipelines/demonstrator.yaml
+#   visatec run pipelines/demonstrator.yaml --set object_x=-0.05 --set seed=3
+#
+# Writes OUTPUT/demonstrator.csv (one row per iteration: state, poses,
+# estimate, and the errors against the true object's optimal view) and
+# OUTPUT/demonstrator_errors.png, and prints the final errors.
+graph: demonstrator
+description: Search, centre, move to the optimal view, centre again (states 1-4), over a trained knowledge base
+params:
+  object: power_socket
+  knowledge: ../build/knowledge
+  output: ../build/output/demonstrator
+  backend: sim
+  connection: ""
+  start: [0.2, -0.15, 0.45, 3.14159265358979, 0, 0]
+  seed: 1
+  object_x: 0.08
+  object_y: -0.05
+  object_yaw: 0.4
+  iterations_per_state: 0
+  max_iterations: 60
+  width: 320
+  height: 240
+prepare:
+  - graph: train_object.yaml
+    unless_exists: "${knowledge}/${object}/knowledge.yaml"
+    set: {object: "${object}", knowledge: "${knowledge}", width: "${width}", height: "${height}"}
+run:
+  max_in_flight: 1
+nodes:
+  robot:
+    type: robot.Robot
+    params:
+      backend: "${backend}"
+      connection: "${connection}"
+      start_pose: "${start}"
+      workspace_min: [-0.4, -0.4, 0.2]
+      workspace_max: [0.4, 0.4, 0.8]
+      max_step_translation: 0.7
+      max_step_rotation: 0.8
+    inputs:
+      command: {from: supervisor.command, feedback: true, seed: hold}
+  camera:
+    type: camera.Sim
+    params:
+      scene: ../sim/scenes/workplace.pov
+      declarations: "Object=1, ObjectX=${object_x}, ObjectY=${object_y}, ObjectYaw=${object_yaw}"
+      hand_eye: [0.03, -0.02, 0.06, 0, 0, 0.05]
+      width: "${width}"
+      height: "${height}"
+      fov_deg: 40
+      antialias: 0
+    inputs: {state: robot.state}
+  nearest_view:
+    type: knowledge.Estimate
+    params: {knowledge: "${knowledge}/${object}", estimator: ncc_nearest_view}
+    inputs: {image: camera.image, camera: camera.camera}
+  fused:
+    type: fusion.MultiCue
+    params: {history_views: 5, forget_factor: 0.7}
+    inputs: {camera: camera.camera, estimates_1: nearest_view.hypotheses}
+  supervisor:
+    type: servo.Supervisor
+    params:
+      knowledge: "${knowledge}/${object}"
+      reference_height: 0.45
+      search_area: [-0.25, 0.25, -0.25, 0.25]
+      cells: 3
+      seed: "${seed}"
+      iterations_per_state: "${iterations_per_state}"
+      max_iterations: "${max_iterations}"
+      true_object_pose: ["${object_x}", "${object_y}", 0, 0, 0, "${object_yaw}"]
+    inputs: {state: robot.state, hypotheses: fused.hypotheses, camera: camera.camera}
+  log:
+    type: servo.SupervisorLog
+    params: {path: "${output}/demonstrator.csv", plot: "${output}/demonstrator_errors.png"}
+    inputs: {status: supervisor.status}
