@@ -71,12 +71,14 @@ TEST_CASE("agreeing cues give their weighted mean, and full agreement a confiden
   CHECK(rotation_distance(fused.ranked[0].cMo, a.cMo) < 1e-9);
   CHECK(translation_distance(fused.ranked[0].cMo, a.cMo) < 1e-9);
 
-  // Close together (well inside the bandwidths): the confidence-weighted mean.
+  // Close together (half a bandwidth): the density's mode, next to the
+  // confidence-weighted mean.
   const auto b = at(25, 30, 5, 161, 120, 0.40, 0.75);
   const auto c = at(25, 30, 5, 165, 120, 0.40, 0.25);
   fused = integrate_cues({cue({b}), cue({c})}, kCamera);
   REQUIRE(fused.ranked.size() == 1);
-  CHECK(fused.ranked[0].u == Approx(0.75 * 161 + 0.25 * 165).margin(0.05));
+  CHECK(fused.ranked[0].u == Approx(0.75 * 161 + 0.25 * 165).margin(0.1));
+  CHECK(fused.ranked[0].u < 162.0);  // pulled towards the heavier cue
   CHECK(fused.ranked[0].confidence <= 0.5);
 }
 

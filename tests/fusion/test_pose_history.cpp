@@ -62,8 +62,8 @@ TEST_CASE("eq. 4.15 moves an estimate to another camera as poses composed by han
   // reference point is at the principal point.
   const Pose above = looking_down(0.05, -0.02, 0.43, 0.4);
   const ObjectHypotheses moved = transfer_to_camera(one(c1Mo, 0.8, camera_at(wMc1)), wMc1, camera_at(above));
-  CHECK(moved.ranked[0].u == Approx(160).margin(1e-9));
-  CHECK(moved.ranked[0].v == Approx(120).margin(1e-9));
+  CHECK(moved.ranked[0].u == Approx(camera_at(above).cx()).margin(1e-9));
+  CHECK(moved.ranked[0].v == Approx(camera_at(above).cy()).margin(1e-9));
   CHECK(moved.ranked[0].theta == Approx(0).margin(1e-6));
   CHECK(moved.ranked[0].confidence == 0.8);
   CHECK_THROWS_WITH(transfer_to_camera(moved, wMc1, CameraModel::from_fov(320, 240, 1.0)), Catch::Contains("no pose wMc"));
