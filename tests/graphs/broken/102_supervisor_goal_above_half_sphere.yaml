@@ -1,4 +1,4 @@
-# expect: 9:37: node 'supervisor' (servo.Supervisor): parameter 'optimal_view_deg': theta must be within [0, 90] deg
+# expect: 9:55: node 'supervisor' (servo.Supervisor): parameter 'optimal_view_deg': theta must be within [0, 90] deg
 graph: supervisor_goal_above_half_sphere
 nodes:
   robot: {type: robot.Robot, params: {backend: sim}, inputs: {command: {from: supervisor.command, feedback: true, seed: hold}}}

@@ -1,4 +1,4 @@
-# expect: 9:36: node 'fused' (fusion.MultiCue): parameter 'rotation_bandwidth_deg'
+# expect: 9:38: node 'fused': parameter 'rotation_bandwidth_deg' = 40 is outside its range
 graph: multi_cue_rotation_bandwidth
 nodes:
   robot: {type: robot.Robot, params: {backend: sim}, inputs: {command: {from: supervisor.command, feedback: true, seed: hold}}}
