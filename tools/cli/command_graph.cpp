@@ -35,7 +35,9 @@ void add_graph_arguments(CLI::App* command, GraphArguments& args) {
 
 // Loads and checks; prints every diagnostic. Empty optional on failure.
 // `structure_only`: GraphBuilder::structure_only, for `graph`.
-std::optional<GraphDefinition> load(Registry& registry, const GraphArguments& args, bool structure_only = false) {
+// `quiet`: print nothing (a first look whose errors the full load reports).
+std::optional<GraphDefinition> load(Registry& registry, const GraphArguments& args, bool structure_only = false,
+                                    bool quiet = false) {
   if (!setup_registry(registry, {})) return std::nullopt;
   LoadOptions options;
   options.structure_only = structure_only;
@@ -43,6 +45,7 @@ std::optional<GraphDefinition> load(Registry& registry, const GraphArguments& ar
   for (const auto& p : args.plugins) options.plugins.emplace_back(p);
   LoadResult result = load_graph_file(args.file, registry, options);
   if (!result.ok()) {
+    if (quiet) return std::nullopt;
     std::cerr << format_diagnostics(result.diagnostics);
     std::cerr << result.diagnostics.size() << (result.diagnostics.size() == 1 ? " error" : " errors") << " in "
               << args.file << "\n";
@@ -62,14 +65,14 @@ std::string dot_id(const std::string& s) {
 }
 
 // A graph's prepare steps that have to run, as the arguments to run them with.
-// Nullopt when the graph's structure has errors (printed).
+// None when its structure has errors: the full load then reports them all.
 constexpr int kMaxPrepareDepth = 8;
 
 std::optional<std::vector<GraphArguments>> pending_prepare_steps(const GraphArguments& args) {
   Registry registry;
-  auto graph = load(registry, args, /*structure_only=*/true);
-  if (!graph) return std::nullopt;
+  auto graph = load(registry, args, /*structure_only=*/true, /*quiet=*/true);
   std::vector<GraphArguments> steps;
+  if (!graph) return steps;
   for (const PrepareStep& step : graph->prepare())
     if (step.pending()) steps.push_back({step.graph.string(), step.overrides, args.plugins});
   return steps;
