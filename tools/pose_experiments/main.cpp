@@ -37,6 +37,7 @@
 #include "visatec/pose/optimal_view.hpp"
 #include "visatec/pose/pose_errors.hpp"
 #include "visatec/pose/pose_estimators.hpp"
+#include "visatec/pose/tensor_estimator.hpp"
 
 using namespace visatec;
 using namespace visatec::knowledge;
@@ -60,7 +61,7 @@ struct TestSet {
 };
 
 // The sockets of sim/scenes/three_sockets.pov: x, y (metres), yaw (degrees).
-const double kThreeSockets[3][3] = {{-0.11, 0.07, 20}, {0.11, 0.06, -35}, {0, -0.08, 80}};
+const double kThreeSockets[3][3] = {{-0.09, 0.05, 20}, {0.1, 0.04, -35}, {0, -0.06, 80}};
 
 std::vector<ViewLabel> grid_labels(std::vector<double> thetas, std::vector<double> phis, double distance) {
   std::vector<ViewLabel> out;
@@ -131,8 +132,9 @@ std::string read_text(const fs::path& file) {
 // Loads the set's cached views or renders them (all of them when the cache was
 // made for other labels or settings).
 void load_or_render(TestSet& set, const KnowledgeBase& base, const sim::RenderOptions& render, const fs::path& cache) {
-  const std::string key = labels_text(set.views) + "scene " + (set.scene.empty() ? base.render.scene : set.scene).string() +
-                          "\n" + [&] {
+  const fs::path scene = set.scene.empty() ? base.render.scene : set.scene;
+  const std::string key = labels_text(set.views) + "scene " + scene.string() + " " +
+                          std::to_string(std::hash<std::string>{}(read_text(scene))) + "\n" + [&] {
                             std::string d;
                             for (const auto& [k, v] : set.declarations) d += k + "=" + std::to_string(v) + "\n";
                             return d;
@@ -186,10 +188,10 @@ struct Summary {
   std::vector<double> theta, phi;  // estimates, degrees (half_way plot)
 };
 
-Summary evaluate(const TrainableEstimator& estimator, const TestSet& set, const KnowledgeBase& base, double threshold,
-                 const fs::path& csv_file) {
+Summary evaluate(const TrainableEstimator& estimator, const std::string& label, const TestSet& set,
+                 const KnowledgeBase& base, double threshold, const fs::path& csv_file) {
   Summary s;
-  s.estimator = estimator.name();
+  s.estimator = label;
   s.set = set.name;
   s.views = set.views.size();
   std::ofstream csv(csv_file);
@@ -292,6 +294,7 @@ int main(int argc, char** argv) {
   int width = 320, height = 240, antialias = 0;
   double fov_deg = 40, distance = 0.4, threshold = 0.5;
   bool optimal_view = false;
+  double tensor_max_alpha_deg = 0;
   const pose::OptimalViewCriterion criterion = pose::OptimalViewCriterion::error;
   app.add_option("-o,--output", output, "output folder: results.md, CSVs, plots, the knowledge base and the test views");
   app.add_option("--estimators", estimators_text, "comma-separated estimators of the catalog (default: all)");
@@ -301,6 +304,10 @@ int main(int argc, char** argv) {
   app.add_flag("--optimal-view", optimal_view,
                "choose the optimal view (seed 6.1.2, lowest angular error on test views beside each training view) "
                "and record it in the knowledge base");
+  app.add_option("--tensor-max-alpha", tensor_max_alpha_deg,
+                 "also run the tensor estimator with in-plane rotations limited to +-DEG (an upright object, as the "
+                 "test views are), as the row 'tensor_upright'")
+      ->check(CLI::Range(0.0, 180.0));
   app.add_option("--scene", scene, "the workplace scene")->check(CLI::ExistingFile);
   app.add_option("--povray", povray, "the povray program");
   app.add_option("--width", width, "image width, pixels")->check(CLI::Range(32, 4096));
@@ -351,15 +358,28 @@ int main(int argc, char** argv) {
     for (TestSet& set : sets) load_or_render(set, base, s.render, cache);
 
     std::vector<std::unique_ptr<TrainableEstimator>> estimators;
-    for (const auto& name : names) estimators.push_back(load_estimator(s.knowledge, name, catalog));
+    std::vector<std::string> labels;
+    for (const auto& name : names) {
+      estimators.push_back(load_estimator(s.knowledge, name, catalog));
+      labels.push_back(name);
+      if (name == pose::TensorEstimator::kName && tensor_max_alpha_deg > 0) {
+        auto upright = load_estimator(s.knowledge, name, catalog);
+        auto& tensor = dynamic_cast<pose::TensorEstimator&>(*upright);
+        pose::TensorEstimatorOptions o = tensor.options();
+        o.max_alpha = tensor_max_alpha_deg * kDegree;
+        tensor.set_options(o);
+        estimators.push_back(std::move(upright));
+        labels.push_back("tensor_upright");
+      }
+    }
 
     std::vector<Summary> summaries;
-    for (const auto& estimator : estimators) {
-      fs::create_directories(output / estimator->name());
+    for (std::size_t e = 0; e < estimators.size(); ++e) {
+      fs::create_directories(output / labels[e]);
       for (const TestSet& set : sets) {
-        summaries.push_back(evaluate(*estimator, set, base, threshold, output / estimator->name() / (set.name + ".csv")));
-        spdlog::info("{} on {}: theta MAE {:.2f}, phi MAE {:.2f}", estimator->name(), set.name,
-                     summaries.back().theta_mae, summaries.back().phi_mae);
+        summaries.push_back(evaluate(*estimators[e], labels[e], set, base, threshold, output / labels[e] / (set.name + ".csv")));
+        spdlog::info("{} on {}: theta MAE {:.2f}, phi MAE {:.2f}", labels[e], set.name, summaries.back().theta_mae,
+                     summaries.back().phi_mae);
       }
     }
 
@@ -433,7 +453,8 @@ int main(int argc, char** argv) {
       load_or_render(beside, base, s.render, cache);
       std::vector<pose::ViewTrial> trials;
       std::vector<const TrainableEstimator*> pointers;
-      for (const auto& e : estimators) pointers.push_back(e.get());
+      for (std::size_t e = 0; e < estimators.size(); ++e)
+        if (labels[e] == estimators[e]->name()) pointers.push_back(estimators[e].get());
       std::vector<pose::TestView> tests;
       for (std::size_t i = 0; i < beside.views.size(); ++i)
         tests.push_back({i, beside.images[i], (base.wMo * half_sphere_view(beside.views[i])).inverse() * base.wMo});
