@@ -66,8 +66,20 @@ TEST_CASE("each object's surface model covers its rendered silhouette (80x60)") 
     const cv::Mat projected = extract_silhouette(model.level(0), view.camera, view.cMo).mask;
     const double both = cv::countNonZero(rendered & projected), either = cv::countNonZero(rendered | projected);
     INFO(name << ": rendered " << cv::countNonZero(rendered) << " px, model " << cv::countNonZero(projected) << " px");
-    // Measured at 80x60: power socket 0.91, motor housing 0.95, milk carton
-    // 0.82 (nodes/silhouette/README.md).
+    // Measured at 80x60, where the outline pixels are a large share: power
+    // socket 0.89, motor housing 0.93, milk carton 0.82.
     CHECK(both / either > 0.8);
   }
+}
+
+TEST_CASE("a subsampled grid keeps every step-th sample and both poles") {
+  const SurfaceGrid grid = sample_surface(object_geometry("motor_housing"), 24, 13);
+  const auto [azimuth_step, polar_step] = subsampling_steps(grid, 8);
+  CHECK(azimuth_step == 3);
+  CHECK(polar_step == 3);
+  const SurfaceGrid coarse = subsampled(grid, azimuth_step, polar_step);
+  REQUIRE(coarse.azimuths() == 8);
+  REQUIRE(coarse.polars() == 5);
+  CHECK(coarse.point(2, 4) == grid.point(6, 12));
+  CHECK(subsampling_steps(grid, 1000) == std::pair{1, 1});
 }

@@ -15,7 +15,7 @@ namespace {
 
 struct SilhouettePoseNodeOptions {
   std::string object = "power_socket";
-  std::vector<double> levels{5, 10, 20, 72};
+  std::vector<double> levels{5, 10, 20, 144};
   int iterations = 10;
   double search_radius = 40;
   double threshold = 0;
@@ -27,7 +27,7 @@ struct SilhouettePoseNodeOptions {
     s.field("object", &SilhouettePoseNodeOptions::object, "the sim object whose surface model is fitted")
         .choices({"power_socket", "motor_housing", "milk_carton"});
     s.field("levels", &SilhouettePoseNodeOptions::levels,
-            "low-pass levels, coarse to fine, in phase vectors (seed 4.4.2); 72 is the full 144 x 37 model");
+            "low-pass levels, coarse to fine, in phase vectors (seed 4.4.2); 144 is the full 288 x 73 model");
     s.field("iterations", &SilhouettePoseNodeOptions::iterations, "silhouette extractions per level at most")
         .range(1, 1000);
     s.field("search_radius", &SilhouettePoseNodeOptions::search_radius,

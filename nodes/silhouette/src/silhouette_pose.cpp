@@ -36,6 +36,50 @@ cv::Mat outline_band(const cv::Mat& mask, int radius) {
   return mask - inner;
 }
 
+// Points in square buckets: the nearest one to a query searches rings of
+// buckets outwards until no closer point can be left.
+class NearestPoints {
+ public:
+  NearestPoints(const std::vector<cv::Point2d>& points, int width, int height)
+      : points_(points), columns_(std::max(1, width / kCell + 2)), rows_(std::max(1, height / kCell + 2)),
+        buckets_(std::size_t(columns_) * rows_) {
+    for (std::size_t k = 0; k < points.size(); ++k) buckets_[index(cell_of(points[k]))].push_back(k);
+  }
+  // The distance to the nearest point (INFINITY when there are none), its index in `nearest`.
+  double nearest(const cv::Point2d& query, std::size_t& nearest) const {
+    const cv::Point c = cell_of(query);
+    double best = INFINITY;
+    for (int ring = 0; ring < std::max(columns_, rows_); ++ring) {
+      if (best < double(ring - 1) * kCell) break;  // every point further out is at least this far
+      for (int y = c.y - ring; y <= c.y + ring; ++y)
+        for (int x = c.x - ring; x <= c.x + ring; ++x) {
+          if (std::max(std::abs(x - c.x), std::abs(y - c.y)) != ring || x < 0 || y < 0 || x >= columns_ || y >= rows_)
+            continue;
+          for (std::size_t k : buckets_[index({x, y})]) {
+            const cv::Point2d d = points_[k] - query;
+            const double d2 = d.dot(d);
+            if (d2 < best * best) {
+              best = std::sqrt(d2);
+              nearest = k;
+            }
+          }
+        }
+    }
+    return best;
+  }
+
+ private:
+  static constexpr int kCell = 8;  // pixels
+  cv::Point cell_of(const cv::Point2d& p) const {
+    return {std::clamp(int(std::floor(p.x / kCell)) + 1, 0, columns_ - 1),
+            std::clamp(int(std::floor(p.y / kCell)) + 1, 0, rows_ - 1)};
+  }
+  std::size_t index(const cv::Point& c) const { return std::size_t(c.y) * columns_ + c.x; }
+  const std::vector<cv::Point2d>& points_;
+  int columns_, rows_;
+  std::vector<std::vector<std::size_t>> buckets_;
+};
+
 double region_overlap(const cv::Mat& model, const cv::Mat& image, double margin) {
   const cv::Rect box = cv::boundingRect(model);
   if (box.area() == 0) return 0.0;
@@ -56,10 +100,9 @@ ImageOutline image_outline(const cv::Mat& image, const CameraModel& camera, doub
     out.threshold = cv::threshold(grey, out.mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_TRIANGLE);
   else
     out.threshold = cv::threshold(grey, out.mask, threshold, 255, cv::THRESH_BINARY);
-  // The sub-pixel edge is where the grey level crosses halfway between object
-  // and background (an antialiased edge pixel's coverage); the threshold
-  // itself can sit anywhere between (0 for a two-level image).
-  const double crossing = 0.5 * (cv::mean(grey, out.mask)[0] + cv::mean(grey, 255 - out.mask)[0]);
+  // The sub-pixel edge is where the grey level crosses half-way between the
+  // object just inside and the background just outside (an antialiased edge
+  // pixel's coverage), found locally: shading makes the object's faces differ.
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(out.mask.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   const cv::Point steps[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
@@ -75,6 +118,11 @@ ImageOutline image_outline(const cv::Mat& image, const CameraModel& camera, doub
         const cv::Point q = p + s;
         if (q.x < 0 || q.y < 0 || q.x >= grey.cols || q.y >= grey.rows || out.mask.at<uchar>(q)) continue;
         const double outside = grey.at<uchar>(q);
+        const cv::Point deeper = p - 2 * s;
+        double object = inside;
+        if (deeper.x >= 0 && deeper.y >= 0 && deeper.x < grey.cols && deeper.y < grey.rows && out.mask.at<uchar>(deeper))
+          object = std::max(object, double(grey.at<uchar>(deeper)));
+        const double crossing = 0.5 * (object + outside);
         const double t = inside > outside ? std::clamp((inside - crossing) / (inside - outside), 0.0, 1.0) : 0.5;
         shift += t * cv::Point2d(s);
         ++outside_neighbours;
@@ -110,7 +158,11 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
   result.cMo = cMo_start;
   if (options.levels.empty()) throw std::invalid_argument("estimate_pose: no low-pass levels");
   std::vector<SurfaceGrid> levels;
-  for (int level : options.levels) levels.push_back(model.at(level));
+  for (int level : options.levels) {
+    SurfaceGrid grid = model.at(level);
+    const auto [azimuth_step, polar_step] = subsampling_steps(grid, 4 * level);
+    levels.push_back(subsampled(grid, azimuth_step, polar_step));
+  }
 
   // The outline points near the start's silhouette, thinned evenly.
   const ModelSilhouette start = extract_silhouette(levels.front(), camera, cMo_start);
@@ -151,18 +203,8 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
       ++result.iterations;
       if (silhouette.points.size() < 6) return result;
       // Nearest silhouette point per ray, compared in the image.
-      for (std::size_t r = 0; r < rays.size(); ++r) {
-        double best = INFINITY;
-        for (std::size_t s = 0; s < silhouette.image_points.size(); ++s) {
-          const cv::Point2d d = silhouette.image_points[s] - rays_2d[r];
-          const double d2 = d.dot(d);
-          if (d2 < best) {
-            best = d2;
-            nearest[r] = s;
-          }
-        }
-        distances[r] = std::sqrt(best);
-      }
+      const NearestPoints lookup(silhouette.image_points, camera.width, camera.height);
+      for (std::size_t r = 0; r < rays.size(); ++r) distances[r] = lookup.nearest(rays_2d[r], nearest[r]);
       std::vector<double> sorted = distances;
       std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
       const double gate = std::max(2.0, 3.0 * sorted[sorted.size() / 2]);
@@ -178,7 +220,7 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
       const Pose next = solve_point_line_pose(pairs, cMo, options.solver_iterations, 0.0).cMo;
       const double motion = rotation_distance(next, cMo) + translation_distance(next, cMo);
       cMo = next;
-      if (motion < options.tolerance) break;
+      if (motion < (&grid == &levels.back() ? options.tolerance : options.coarse_tolerance)) break;
     }
   }
   result.cMo = cMo;

@@ -55,6 +55,32 @@ std::array<Eigen::ArrayXXd, 3> periodic_extension(const SurfaceGrid& grid) {
   return out;
 }
 
+SurfaceGrid subsampled(const SurfaceGrid& grid, int azimuth_step, int polar_step) {
+  if (azimuth_step < 1 || polar_step < 1 || grid.azimuths() % azimuth_step != 0 ||
+      (grid.polars() - 1) % polar_step != 0)
+    throw std::invalid_argument("subsampled: the steps must divide the grid");
+  const int n1 = grid.azimuths() / azimuth_step, n2 = (grid.polars() - 1) / polar_step + 1;
+  SurfaceGrid out{Eigen::ArrayXXd(n1, n2), Eigen::ArrayXXd(n1, n2), Eigen::ArrayXXd(n1, n2)};
+  for (int j = 0; j < n2; ++j)
+    for (int i = 0; i < n1; ++i) {
+      out.x(i, j) = grid.x(i * azimuth_step, j * polar_step);
+      out.y(i, j) = grid.y(i * azimuth_step, j * polar_step);
+      out.z(i, j) = grid.z(i * azimuth_step, j * polar_step);
+    }
+  return out;
+}
+
+std::pair<int, int> subsampling_steps(const SurfaceGrid& grid, int samples_per_turn) {
+  const auto largest_step = [](int n, int keep) {
+    int best = 1;
+    for (int step = 1; step <= n; ++step)
+      if (n % step == 0 && n / step >= keep) best = step;
+    return best;
+  };
+  return {largest_step(grid.azimuths(), samples_per_turn),
+          largest_step(grid.polars() - 1, std::max(2, samples_per_turn / 2))};
+}
+
 SurfaceGrid restrict_extension(const std::array<Eigen::ArrayXXd, 3>& extension, int polars) {
   return {extension[0].leftCols(polars), extension[1].leftCols(polars), extension[2].leftCols(polars)};
 }

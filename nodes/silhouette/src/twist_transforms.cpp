@@ -213,14 +213,15 @@ ArrayXXd direct_inverse_fourier_transform(const ArrayXXcd& spectrum, int phase_v
 ArrayXXd direct_inverse_hartley_transform(const ArrayXXd& spectrum, int phase_vectors) {
   const int r = int(spectrum.rows()), c = int(spectrum.cols());
   const auto k1s = kept_indices(r, phase_vectors), k2s = kept_indices(c, phase_vectors);
+  const auto root1 = unit_roots(r), root2 = unit_roots(c);
   ArrayXXd out(r, c);
   for (int n2 = 0; n2 < c; ++n2)
     for (int n1 = 0; n1 < r; ++n1) {
       double sum = 0.0;
       for (int k2 : k2s)
         for (int k1 : k1s) {
-          const double theta = 2.0 * M_PI * (double((k1 * n1) % r) / r + double((k2 * n2) % c) / c);
-          sum += spectrum(k1, k2) * (std::cos(theta) + std::sin(theta));
+          const std::complex<double> e = root1[(k1 * n1) % r] * root2[(k2 * n2) % c];
+          sum += spectrum(k1, k2) * (e.real() + e.imag());  // cas
         }
       out(n1, n2) = sum / (double(r) * c);
     }
@@ -231,14 +232,15 @@ std::array<ArrayXXd, 3> direct_inverse_quaternion_fourier_transform(const Quater
   const int r = int(p.w.rows()), c = int(p.w.cols());
   const auto k1s = kept_indices(r, phase_vectors), k2s = kept_indices(c, phase_vectors);
   const Vector3d l = p.axis;
+  const auto root1 = unit_roots(r), root2 = unit_roots(c);
   std::array<ArrayXXd, 3> out{ArrayXXd(r, c), ArrayXXd(r, c), ArrayXXd(r, c)};
   for (int n2 = 0; n2 < c; ++n2)
     for (int n1 = 0; n1 < r; ++n1) {
       Vector3d sum = Vector3d::Zero();
       for (int k2 : k2s)
         for (int k1 : k1s) {
-          const double theta = 2.0 * M_PI * (double((k1 * n1) % r) / r + double((k2 * n2) % c) / c);
-          const double cs = std::cos(theta), sn = std::sin(theta);
+          const std::complex<double> e = root1[(k1 * n1) % r] * root2[(k2 * n2) % c];
+          const double cs = e.real(), sn = e.imag();
           // vector part of (cos + l sin) (w + v)
           const Vector3d v(p.x(k1, k2), p.y(k1, k2), p.z(k1, k2));
           sum += cs * v + sn * p.w(k1, k2) * l + sn * l.cross(v);

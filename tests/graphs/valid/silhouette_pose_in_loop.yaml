@@ -24,7 +24,7 @@ nodes:
     inputs: {image: camera.image, camera: camera.camera}
   refine:
     type: silhouette.Pose
-    params: {object: power_socket, levels: [5, 10, 20, 72], hypotheses: 2}
+    params: {object: power_socket, levels: [5, 10, 20, 144], hypotheses: 2}
     inputs: {image: camera.image, camera: camera.camera, initial: estimate.hypotheses}
   from_world:
     type: silhouette.Pose

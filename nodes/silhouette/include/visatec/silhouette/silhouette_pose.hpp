@@ -19,8 +19,9 @@ namespace visatec::silhouette {
 
 // The object's outline in the image: a grey-level threshold on the brightest
 // channel (the objects are lit, the backgrounds dark), the outer contours of
-// the thresholded regions, each contour pixel moved to where the threshold is
-// crossed between it and its outside neighbours (sub-pixel), then undistorted
+// the thresholded regions, each contour pixel moved to where the grey level
+// crosses half-way between the object (two pixels further in) and its outside
+// neighbours (sub-pixel), then undistorted
 // to the pin-hole image of `camera`.
 struct ImageOutline {
   std::vector<cv::Point2d> points;  // pin-hole pixel coordinates
@@ -37,9 +38,10 @@ struct SilhouettePoseOptions {
   std::vector<int> levels = {5, 10, 20, kAllPhaseVectors};  // phase vectors, coarse to fine
   int iterations = 10;          // silhouette extractions per level at most
   int solver_iterations = 3;    // Gauss-Newton steps per set of correspondences
-  double tolerance = 1e-6;      // a level ends when the motion (radians + metres) is below this
+  double tolerance = 1e-6;          // the last level ends when the motion (radians + metres) is below this
+  double coarse_tolerance = 1e-4;   // the levels before it: they only bring the pose near
   double search_radius = 40.0;  // pixels: image outline points further from the start's silhouette are not used
-  int max_rays = 400;           // the outline is thinned evenly to at most this many rays
+  int max_rays = 1000;          // the outline is thinned evenly to at most this many rays
   double threshold = 0.0;       // image_outline's; 0: the triangle threshold
   // Count only the point-line distances' component across the image outline
   // (RayPointPair::across); false: the whole distance, as the seed.

@@ -7,6 +7,7 @@
 // phi2_j): the object as a closed, star-shaped surface, which is all a
 // silhouette can show.
 #include <array>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -27,6 +28,15 @@ struct SurfaceGrid {
 // periodic extension below pairs azimuth i with i + azimuths / 2), >= 4;
 // `polars` >= 3.
 SurfaceGrid sample_surface(const ObjectGeometry& geometry, int azimuths = 72, int polars = 37);
+
+// Every `azimuth_step`-th azimuth and `polar_step`-th polar sample, poles
+// kept; the steps must divide azimuths and polars - 1. A low-pass surface with
+// K phase vectors is smooth on the scale of 1 / (4 K) of a turn, so it needs
+// no more samples than that to be drawn (silhouette_pose.cpp's coarse levels).
+SurfaceGrid subsampled(const SurfaceGrid& grid, int azimuth_step, int polar_step);
+// The largest steps that divide the grid and keep at least `samples_per_turn`
+// azimuths (and half as many polar intervals).
+std::pair<int, int> subsampling_steps(const SurfaceGrid& grid, int samples_per_turn);
 
 // The grid as a function on the torus, periodic in both directions (what the
 // 2D transforms need): the polar index runs on over the -z pole and back up

@@ -25,7 +25,7 @@ class SurfaceModel {
   SurfaceModel(std::string object, SurfaceGrid samples, std::vector<int> levels);
   // The object's geometry (object_geometry.hpp) sampled and approximated.
   static SurfaceModel of_object(const std::string& object, std::vector<int> levels = seed_levels(),
-                                int azimuths = 144, int polars = 37);
+                                int azimuths = 288, int polars = 73);
 
   const std::string& object() const { return object_; }
   const SurfaceGrid& samples() const { return samples_; }
