@@ -73,7 +73,7 @@ features::LogPolarPatch log_polar_patch_from_samples(const cv::Mat& samples);
 class LogPolarEstimator : public knowledge::TrainableEstimator {
  public:
   static constexpr const char* kName = "log_polar";
-  static constexpr std::uint32_t kVersion = 1;
+  static constexpr std::uint32_t kVersion = 2;
 
   explicit LogPolarEstimator(std::string object, LogPolarEstimatorOptions options = {});
   ~LogPolarEstimator() override;

@@ -20,7 +20,7 @@ grids:
 estimators:
   - {name: ncc_nearest_view, version: 1, database: ncc_nearest_view.db}
   - {name: tensor, version: 3, database: tensor.db}
-  - {name: log_polar, version: 1, database: log_polar.db}
+  - {name: log_polar, version: 2, database: log_polar.db}
   - {name: two_d, version: 1, database: two_d.db}
 optimal_view: ~
 views:
