@@ -11,6 +11,7 @@
 #include "visatec/knowledge/database_file.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
 #include "visatec/pose/similarity_2d.hpp"
+#include "estimator_database.hpp"
 
 namespace visatec::pose {
 
@@ -138,10 +139,7 @@ void LogPolarEstimator::save(const std::filesystem::path& file) const {
   knowledge::DatabaseWriter w;
   const LogPolarEstimatorOptions& o = options_;
   w.text(object_);
-  for (double x : {o.harris.derivative_sigma, o.harris.integration_sigma, o.harris.k, o.harris.threshold}) w.f64(x);
-  for (int x : {o.harris.nms_radius, int(o.harris.subpixel), o.harris.max_keypoints, int(o.harris.window),
-                o.harris.window_size})
-    w.u32(std::uint32_t(x));
+  write_harris_options(w, o.harris);
   w.u32(std::uint32_t(o.grid.radial_samples));
   w.u32(std::uint32_t(o.grid.angular_samples));
   w.f64(o.grid.min_radius);
@@ -157,9 +155,8 @@ void LogPolarEstimator::save(const std::filesystem::path& file) const {
   w.u64(views_.size());
   for (const View& v : views_) {
     w.u64(v.id);
-    for (double x : {v.vote.label.theta, v.vote.label.phi, v.vote.label.roll, v.vote.label.distance, v.vote.depth,
-                     v.vote.focal, v.reference.x, v.reference.y})
-      w.f64(x);
+    write_view_label(w, v.vote.label);
+    for (double x : {v.vote.depth, v.vote.focal, v.reference.x, v.reference.y}) w.f64(x);
   }
   w.u64(positions_.size());
   cv::Mat descriptors(int(descriptors_.rows()), int(descriptors_.cols()), CV_32F, const_cast<float*>(descriptors_.data()));
@@ -179,15 +176,7 @@ void LogPolarEstimator::load(const std::filesystem::path& file) {
   const std::string object = r.text();
   if (object != object_) r.fail("was trained on '" + object + "', not '" + object_ + "'");
   LogPolarEstimatorOptions o;
-  o.harris.derivative_sigma = r.f64();
-  o.harris.integration_sigma = r.f64();
-  o.harris.k = r.f64();
-  o.harris.threshold = r.f64();
-  o.harris.nms_radius = int(r.u32());
-  o.harris.subpixel = r.u32() != 0;
-  o.harris.max_keypoints = int(r.u32());
-  o.harris.window = features::HarrisWindow(r.u32());
-  o.harris.window_size = int(r.u32());
+  o.harris = read_harris_options(r);
   o.grid.radial_samples = int(r.u32());
   o.grid.angular_samples = int(r.u32());
   o.grid.min_radius = r.f64();
@@ -215,10 +204,7 @@ void LogPolarEstimator::load(const std::filesystem::path& file) {
   for (std::uint64_t i = 0; i < view_count; ++i) {
     View v;
     v.id = r.u64();
-    v.vote.label.theta = r.f64();
-    v.vote.label.phi = r.f64();
-    v.vote.label.roll = r.f64();
-    v.vote.label.distance = r.f64();
+    v.vote.label = read_view_label(r);
     v.vote.depth = r.f64();
     v.vote.focal = r.f64();
     v.reference.x = r.f64();

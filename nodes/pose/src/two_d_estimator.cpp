@@ -11,6 +11,7 @@
 #include "visatec/knowledge/database_file.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
 #include "visatec/pose/similarity_2d.hpp"
+#include "estimator_database.hpp"
 
 namespace visatec::pose {
 
@@ -120,10 +121,7 @@ void TwoDEstimator::save(const std::filesystem::path& file) const {
   knowledge::DatabaseWriter w;
   const TwoDEstimatorOptions& o = options_;
   w.text(object_);
-  for (double x : {o.harris.derivative_sigma, o.harris.integration_sigma, o.harris.k, o.harris.threshold}) w.f64(x);
-  for (int x : {o.harris.nms_radius, int(o.harris.subpixel), o.harris.max_keypoints, int(o.harris.window),
-                o.harris.window_size})
-    w.u32(std::uint32_t(x));
+  write_harris_options(w, o.harris);
   w.u32(std::uint32_t(o.sigmas.size()));
   for (double s : o.sigmas) w.f64(s);
   const auto& m = o.multivector;
@@ -135,9 +133,8 @@ void TwoDEstimator::save(const std::filesystem::path& file) const {
   w.u64(o.view_id.value_or(0));
   w.u32(trained_ ? 1 : 0);
   w.u64(view_id_);
-  for (double x : {view_.label.theta, view_.label.phi, view_.label.roll, view_.label.distance, view_.depth, view_.focal,
-                   reference_.x, reference_.y})
-    w.f64(x);
+  write_view_label(w, view_.label);
+  for (double x : {view_.depth, view_.focal, reference_.x, reference_.y}) w.f64(x);
   w.u64(features_.positions.size());
   w.u32(std::uint32_t(features_.descriptors.cols()));
   for (std::size_t i = 0; i < features_.positions.size(); ++i) {
@@ -154,15 +151,7 @@ void TwoDEstimator::load(const std::filesystem::path& file) {
   const std::string object = r.text();
   if (object != object_) r.fail("was trained on '" + object + "', not '" + object_ + "'");
   TwoDEstimatorOptions o;
-  o.harris.derivative_sigma = r.f64();
-  o.harris.integration_sigma = r.f64();
-  o.harris.k = r.f64();
-  o.harris.threshold = r.f64();
-  o.harris.nms_radius = int(r.u32());
-  o.harris.subpixel = r.u32() != 0;
-  o.harris.max_keypoints = int(r.u32());
-  o.harris.window = features::HarrisWindow(r.u32());
-  o.harris.window_size = int(r.u32());
+  o.harris = read_harris_options(r);
   const std::uint32_t scales = r.u32();
   if (scales > 8) r.fail("holds " + std::to_string(scales) + " invariant scales (corrupt)");
   o.sigmas.assign(scales, 0.0);
@@ -189,10 +178,7 @@ void TwoDEstimator::load(const std::filesystem::path& file) {
   const bool trained = r.u32() != 0;
   const std::uint64_t view_id = r.u64();
   VoteView view;
-  view.label.theta = r.f64();
-  view.label.phi = r.f64();
-  view.label.roll = r.f64();
-  view.label.distance = r.f64();
+  view.label = read_view_label(r);
   view.depth = r.f64();
   view.focal = r.f64();
   cv::Point2d reference;
