@@ -42,7 +42,7 @@ TEST_CASE("the model's own silhouette image gives its pose back from 10 deg away
     const SilhouettePoseResult r = estimate_pose(image, view.camera, socket_model(), start);
     INFO("rotation error " << rotation_distance(r.cMo, view.cMo) / test::kDegree << " deg, translation "
                            << translation_distance(r.cMo, view.cMo) * 1000 << " mm");
-    // Measured 0.66 deg and 2.6 mm: the rasterised mask's outline is not the
+    // Measured 0.85 deg and 2.7 mm: the rasterised mask's outline is not the
     // mesh's exact projection.
     CHECK(rotation_distance(r.cMo, view.cMo) < 1.0 * test::kDegree);
     CHECK(translation_distance(r.cMo, view.cMo) < 0.004);
@@ -50,16 +50,15 @@ TEST_CASE("the model's own silhouette image gives its pose back from 10 deg away
   }
 }
 
-// The issue's goal is 0.5 deg and 2 mm; measured 0.59 deg and 0.39 mm
-// (nodes/silhouette/README.md).
-TEST_CASE("a rendered view of the power socket gives its pose within 1 deg and 2 mm from 10 deg away") {
+// The issue's goal; measured 0.27 deg and 0.39 mm.
+TEST_CASE("a rendered view of the power socket gives its pose within 0.5 deg and 2 mm from 10 deg away") {
   const test::SilhouetteView view = test::silhouette_view(320, 240, 30, 50, 0.4);
   const cv::Mat image = test::render_silhouette_view("power_socket", view, 1);
   const Pose start = test::perturbed(view.cMo, 10 * test::kDegree, Eigen::Vector3d(0.6, -0.3, 0.7), socket_centre());
   const SilhouettePoseResult r = estimate_pose(image, view.camera, socket_model(), start);
   INFO("rotation error " << rotation_distance(r.cMo, view.cMo) / test::kDegree << " deg, translation "
                          << translation_distance(r.cMo, view.cMo) * 1000 << " mm, fit " << r.fit);
-  CHECK(rotation_distance(r.cMo, view.cMo) < 1.0 * test::kDegree);
+  CHECK(rotation_distance(r.cMo, view.cMo) < 0.5 * test::kDegree);
   CHECK(translation_distance(r.cMo, view.cMo) < 0.002);
   CHECK(r.fit > 0.95);
 }

@@ -13,15 +13,15 @@
 using namespace visatec;
 using namespace visatec::silhouette;
 
-TEST_CASE("every sample lies on its object's surface, seen from the centre") {
-  for (const std::string& name : object_names()) {
-    const ObjectGeometry& geometry = object_geometry(name);
+TEST_CASE("every sample lies on its part's surface, seen from the part's centre") {
+  for (const std::string& name : object_names())
+  for (const Solid& geometry : object_geometry(name).parts) {
     const SurfaceGrid grid = sample_surface(geometry, 24, 13);
     const Eigen::Vector3d centre = 0.5 * (geometry.lower() + geometry.upper());
     for (int i = 0; i < grid.azimuths(); i += 5)
       for (int j = 0; j < grid.polars(); j += 3) {
         const Eigen::Vector3d p = grid.point(i, j), d = (p - centre).normalized();
-        INFO(name << " sample " << i << ", " << j);
+        INFO(name << " " << geometry.name << " sample " << i << ", " << j);
         CHECK(geometry.inside(p - 1e-4 * d));
         CHECK_FALSE(geometry.inside(p + 1e-4 * d));
       }
@@ -29,15 +29,14 @@ TEST_CASE("every sample lies on its object's surface, seen from the centre") {
 }
 
 TEST_CASE("a box's samples: the top pole at the centre of its top face") {
-  const ObjectGeometry& carton = object_geometry("milk_carton");
-  const SurfaceGrid grid = sample_surface(carton, 8, 5);
+  const SurfaceGrid grid = sample_surface(object_geometry("milk_carton").parts.at(0), 8, 5);
   CHECK(grid.point(0, 0).z() == Approx(0.251).margin(1e-5));   // top of the sealed fin
   CHECK(grid.point(3, 4).z() == Approx(0.0).margin(1e-5));     // bottom pole
   CHECK(grid.point(0, 2).x() == Approx(0.035).margin(1e-5));   // equator, +x face
 }
 
 TEST_CASE("the periodic extension is continuous over both poles and restricts back to the grid") {
-  const SurfaceGrid grid = sample_surface(object_geometry("power_socket"), 16, 9);
+  const SurfaceGrid grid = sample_surface(object_geometry("power_socket").parts.at(0), 16, 9);
   const auto extension = periodic_extension(grid);
   REQUIRE(extension[0].cols() == 16);
   // Column 9 is polar index 7 at the opposite azimuth: one step past the south pole.
@@ -49,12 +48,16 @@ TEST_CASE("the periodic extension is continuous over both poles and restricts ba
 TEST_CASE("the model keeps its low-pass levels; the full level is the samples, fewer phase vectors smooth it") {
   const SurfaceModel model = SurfaceModel::of_object("power_socket", {1, 5, kAllPhaseVectors}, 24, 13);
   REQUIRE(model.levels().size() == 3);
-  CHECK((model.level(2).x - model.samples().x).abs().maxCoeff() < 1e-12);
-  const double error1 = (model.level(0).z - model.samples().z).abs().maxCoeff();
-  const double error5 = (model.level(1).z - model.samples().z).abs().maxCoeff();
+  REQUIRE(model.samples().size() == 2);  // body and cable
+  const SurfaceGrid& body = model.samples()[0];
+  CHECK(body.azimuths() == 24);
+  CHECK(model.samples()[1].azimuths() == 36);  // the cable keeps its own grid
+  CHECK((model.level(2)[0].x - body.x).abs().maxCoeff() < 1e-12);
+  const double error1 = (model.level(0)[0].z - body.z).abs().maxCoeff();
+  const double error5 = (model.level(1)[0].z - body.z).abs().maxCoeff();
   CHECK(error5 < error1);
-  CHECK((model.at(5).y - model.level(1).y).abs().maxCoeff() == 0.0);
-  CHECK((low_pass(model.samples(), 5).y - model.level(1).y).abs().maxCoeff() < 1e-12);
+  CHECK((model.at(5)[0].y - model.level(1)[0].y).abs().maxCoeff() == 0.0);
+  CHECK((low_pass(body, 5).y - model.level(1)[0].y).abs().maxCoeff() < 1e-12);
 }
 
 TEST_CASE("each object's surface model covers its rendered silhouette (80x60)") {
@@ -73,7 +76,7 @@ TEST_CASE("each object's surface model covers its rendered silhouette (80x60)") 
 }
 
 TEST_CASE("a subsampled grid keeps every step-th sample and both poles") {
-  const SurfaceGrid grid = sample_surface(object_geometry("motor_housing"), 24, 13);
+  const SurfaceGrid grid = sample_surface(object_geometry("motor_housing").parts.at(0), 24, 13);
   const auto [azimuth_step, polar_step] = subsampling_steps(grid, 8);
   CHECK(azimuth_step == 3);
   CHECK(polar_step == 3);

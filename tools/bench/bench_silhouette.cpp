@@ -18,7 +18,7 @@ using namespace visatec;
 using namespace visatec::silhouette;
 
 const SurfaceGrid& seed_sized_grid() {
-  static const SurfaceGrid grid = sample_surface(object_geometry("power_socket"), 70, 21);
+  static const SurfaceGrid grid = sample_surface(object_geometry("power_socket").parts.at(0), 70, 21);
   return grid;
 }
 

@@ -34,17 +34,20 @@ bool inside_gable(const Gable& g, const Vector3d& p) {
 // sim/scenes/objects/power_socket.inc: the superellipsoid body and the cable
 // entry; the outlets are cut into the top and the clips sit below its rim.
 ObjectGeometry power_socket() {
-  ObjectGeometry g;
-  g.name = "power_socket";
-  g.superellipsoids.push_back({0.25, 0.25, {0.075, 0.0375, 0.0175}, {0, 0, 0.0175}});
-  g.cylinders.push_back({{-0.075, 0, 0.012}, {-0.11, 0, 0.012}, 0.005});
-  return g;
+  Solid body;
+  body.name = "body";
+  body.superellipsoids.push_back({0.25, 0.25, {0.075, 0.0375, 0.0175}, {0, 0, 0.0175}});
+  Solid cable;
+  cable.name = "cable";
+  cable.cylinders.push_back({{-0.075, 0, 0.012}, {-0.11, 0, 0.012}, 0.005});
+  cable.azimuths = 36, cable.polars = 19;
+  return {"power_socket", {body, cable}};
 }
 
 // sim/scenes/objects/motor_housing.inc.
 ObjectGeometry motor_housing() {
-  ObjectGeometry g;
-  g.name = "motor_housing";
+  Solid g;
+  g.name = "body";
   const double axis_z = 0.058;
   g.cylinders.push_back({{-0.07, 0, axis_z}, {0.07, 0, axis_z}, 0.045});
   for (int fin = 0; fin < 12; ++fin)
@@ -52,7 +55,6 @@ ObjectGeometry motor_housing() {
   g.cylinders.push_back({{-0.08, 0, axis_z}, {-0.07, 0, axis_z}, 0.042});
   g.cylinders.push_back({{0.07, 0, axis_z}, {0.08, 0, axis_z}, 0.042});
   g.cylinders.push_back({{0.08, 0, axis_z}, {0.09, 0, axis_z}, 0.016});
-  g.cylinders.push_back({{0.09, 0, axis_z}, {0.115, 0, axis_z}, 0.007});
   g.boxes.push_back({{-0.06, -0.055, 0}, {0.06, 0.055, 0.008}});
   g.boxes.push_back({{-0.05, -0.03, 0.006}, {0.05, 0.03, axis_z}});
   g.boxes.push_back({{-0.025, -0.028, axis_z + 0.04}, {0.025, 0.028, axis_z + 0.062}});
@@ -60,24 +62,28 @@ ObjectGeometry motor_housing() {
     const Vector3d at(-0.019 + 0.038 * (screw % 2), -0.022 + 0.044 * (screw / 2), axis_z + 0.062);
     g.cylinders.push_back({at, at + Vector3d(0, 0, 0.003), 0.003});
   }
-  return g;
+  Solid shaft;
+  shaft.name = "shaft";
+  shaft.cylinders.push_back({{0.09, 0, axis_z}, {0.115, 0, axis_z}, 0.007});
+  shaft.azimuths = 36, shaft.polars = 19;
+  return {"motor_housing", {g, shaft}};
 }
 
 // sim/scenes/objects/milk_carton.inc: body, gable top and the sealed fin; the
 // printed logo and date stripe stand off the faces by under half a millimetre.
 ObjectGeometry milk_carton() {
-  ObjectGeometry g;
-  g.name = "milk_carton";
+  Solid g;
+  g.name = "carton";
   const double width = 0.07, body = 0.195;
   g.boxes.push_back({{-width / 2, -width / 2, 0}, {width / 2, width / 2, body}});
   g.gables.push_back({width / 2, width / 2, body, 0.045});
   g.boxes.push_back({{-width / 2, -0.002, body + 0.044}, {width / 2, 0.002, body + 0.056}});
-  return g;
+  return {"milk_carton", {g}};
 }
 
 }  // namespace
 
-bool ObjectGeometry::inside(const Vector3d& p) const {
+bool Solid::inside(const Vector3d& p) const {
   for (const auto& b : boxes)
     if (inside_box(b, p)) return true;
   for (const auto& c : cylinders)
@@ -89,7 +95,7 @@ bool ObjectGeometry::inside(const Vector3d& p) const {
   return false;
 }
 
-Vector3d ObjectGeometry::lower() const {
+Vector3d Solid::lower() const {
   Vector3d lo = Vector3d::Constant(INFINITY);
   for (const auto& b : boxes) lo = lo.cwiseMin(b.lower);
   for (const auto& c : cylinders) lo = lo.cwiseMin(c.a.cwiseMin(c.b) - Vector3d::Constant(c.radius));
@@ -98,12 +104,30 @@ Vector3d ObjectGeometry::lower() const {
   return lo;
 }
 
-Vector3d ObjectGeometry::upper() const {
+Vector3d Solid::upper() const {
   Vector3d hi = Vector3d::Constant(-INFINITY);
   for (const auto& b : boxes) hi = hi.cwiseMax(b.upper);
   for (const auto& c : cylinders) hi = hi.cwiseMax(c.a.cwiseMax(c.b) + Vector3d::Constant(c.radius));
   for (const auto& s : superellipsoids) hi = hi.cwiseMax(s.centre + s.scale);
   for (const auto& g : gables) hi = hi.cwiseMax(Vector3d(g.half_length, g.half_width, g.base + g.height));
+  return hi;
+}
+
+bool ObjectGeometry::inside(const Vector3d& p) const {
+  for (const auto& part : parts)
+    if (part.inside(p)) return true;
+  return false;
+}
+
+Vector3d ObjectGeometry::lower() const {
+  Vector3d lo = Vector3d::Constant(INFINITY);
+  for (const auto& part : parts) lo = lo.cwiseMin(part.lower());
+  return lo;
+}
+
+Vector3d ObjectGeometry::upper() const {
+  Vector3d hi = Vector3d::Constant(-INFINITY);
+  for (const auto& part : parts) hi = hi.cwiseMax(part.upper());
   return hi;
 }
 

@@ -157,11 +157,14 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
   SilhouettePoseResult result;
   result.cMo = cMo_start;
   if (options.levels.empty()) throw std::invalid_argument("estimate_pose: no low-pass levels");
-  std::vector<SurfaceGrid> levels;
+  std::vector<Surfaces> levels;
   for (int level : options.levels) {
-    SurfaceGrid grid = model.at(level);
-    const auto [azimuth_step, polar_step] = subsampling_steps(grid, 4 * level);
-    levels.push_back(subsampled(grid, azimuth_step, polar_step));
+    Surfaces parts;
+    for (const SurfaceGrid& grid : model.at(level)) {
+      const auto [azimuth_step, polar_step] = subsampling_steps(grid, 4 * level);
+      parts.push_back(subsampled(grid, azimuth_step, polar_step));
+    }
+    levels.push_back(std::move(parts));
   }
 
   // The outline points near the start's silhouette, thinned evenly.
@@ -197,7 +200,7 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
   Pose cMo = cMo_start;
   std::vector<double> distances(rays.size());
   std::vector<std::size_t> nearest(rays.size());
-  for (const SurfaceGrid& grid : levels) {
+  for (const Surfaces& grid : levels) {
     for (int it = 0; it < options.iterations; ++it) {
       const ModelSilhouette silhouette = extract_silhouette(grid, camera, cMo);
       ++result.iterations;

@@ -5,7 +5,7 @@
 
 namespace visatec::silhouette {
 
-SurfaceGrid sample_surface(const ObjectGeometry& geometry, int azimuths, int polars) {
+SurfaceGrid sample_surface(const Solid& geometry, int azimuths, int polars) {
   if (azimuths < 4 || azimuths % 2 != 0 || polars < 3)
     throw std::invalid_argument("sample_surface: azimuths must be even and >= 4, polars >= 3");
   const Eigen::Vector3d lower = geometry.lower(), upper = geometry.upper();

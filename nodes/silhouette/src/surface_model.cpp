@@ -20,22 +20,30 @@ SurfaceGrid low_pass(const SurfaceGrid& samples, int phase_vectors) {
   return inverse_at(quaternion_fourier_transform(periodic_extension(samples)), samples.polars(), phase_vectors);
 }
 
-SurfaceModel::SurfaceModel(std::string object, SurfaceGrid samples, std::vector<int> levels)
+SurfaceModel::SurfaceModel(std::string object, Surfaces samples, std::vector<int> levels)
     : object_(std::move(object)), samples_(std::move(samples)), levels_(std::move(levels)) {
+  if (samples_.empty()) throw std::invalid_argument("a surface model needs at least one surface");
   for (int level : levels_)
     if (level <= 0) throw std::invalid_argument("surface model levels must be positive phase-vector counts");
-  spectrum_ = quaternion_fourier_transform(periodic_extension(samples_));
-  for (int level : levels_) approximations_.push_back(inverse_at(spectrum_, samples_.polars(), level));
+  for (const SurfaceGrid& grid : samples_) spectra_.push_back(quaternion_fourier_transform(periodic_extension(grid)));
+  for (int level : levels_) approximations_.push_back(at(level));
 }
 
 SurfaceModel SurfaceModel::of_object(const std::string& object, std::vector<int> levels, int azimuths, int polars) {
-  return SurfaceModel(object, sample_surface(object_geometry(object), azimuths, polars), std::move(levels));
+  Surfaces parts;
+  for (const Solid& part : object_geometry(object).parts)
+    parts.push_back(sample_surface(part, part.azimuths > 0 ? part.azimuths : azimuths,
+                                   part.polars > 0 ? part.polars : polars));
+  return SurfaceModel(object, std::move(parts), std::move(levels));
 }
 
-SurfaceGrid SurfaceModel::at(int phase_vectors) const {
-  for (std::size_t i = 0; i < levels_.size(); ++i)
+Surfaces SurfaceModel::at(int phase_vectors) const {
+  for (std::size_t i = 0; i < approximations_.size(); ++i)
     if (levels_[i] == phase_vectors) return approximations_[i];
-  return inverse_at(spectrum_, samples_.polars(), phase_vectors);
+  Surfaces out;
+  for (std::size_t k = 0; k < samples_.size(); ++k)
+    out.push_back(inverse_at(spectra_[k], samples_[k].polars(), phase_vectors));
+  return out;
 }
 
 }  // namespace visatec::silhouette

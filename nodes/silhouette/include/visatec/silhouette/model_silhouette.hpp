@@ -26,5 +26,8 @@ struct ModelSilhouette {
 // are undistorted before they are compared with it). Quads with a corner
 // behind the camera are left out.
 ModelSilhouette extract_silhouette(const SurfaceGrid& surface, const CameraModel& camera, const Pose& cMo);
+// Several parts: one virtual image of all, the silhouette on its outline.
+ModelSilhouette extract_silhouette(const std::vector<SurfaceGrid>& surfaces, const CameraModel& camera,
+                                   const Pose& cMo);
 
 }  // namespace visatec::silhouette

@@ -6,6 +6,12 @@
 // POV-Ray and checks the model's projection against it, so the two cannot drift
 // apart unnoticed. Cuts that never reach the outline (the outlets' recesses,
 // the feet's bolt holes) are left out: a silhouette cannot see them.
+//
+// An object is one or more parts, each a union of primitives that is
+// star-shaped about the centre of its bounds and sampled as one closed surface
+// (surface_grid.hpp): a thin part sticking out of the body (the socket's cable,
+// the motor's shaft) is a part of its own, since rays from the body's centre
+// would meet it in only a few directions.
 #include <string>
 #include <vector>
 
@@ -33,15 +39,27 @@ struct Gable {
   double half_length = 0.0, half_width = 0.0, base = 0.0, height = 0.0;
 };
 
-struct ObjectGeometry {
+struct Solid {
   std::string name;
   std::vector<Box> boxes;
   std::vector<Cylinder> cylinders;
   std::vector<Superellipsoid> superellipsoids;
   std::vector<Gable> gables;
 
+  // The grid this part is sampled on; 0: the model's.
+  int azimuths = 0, polars = 0;
+
   bool inside(const Eigen::Vector3d& point) const;  // in the union of the primitives
   // Axis-aligned bounds of the union.
+  Eigen::Vector3d lower() const;
+  Eigen::Vector3d upper() const;
+};
+
+struct ObjectGeometry {
+  std::string name;
+  std::vector<Solid> parts;  // the body first
+
+  bool inside(const Eigen::Vector3d& point) const;
   Eigen::Vector3d lower() const;
   Eigen::Vector3d upper() const;
 };

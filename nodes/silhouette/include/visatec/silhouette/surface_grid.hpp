@@ -23,11 +23,11 @@ struct SurfaceGrid {
   Eigen::Vector3d point(int i, int j) const { return {x(i, j), y(i, j), z(i, j)}; }
 };
 
-// Ray casting from the centre of the object's bounds: the outermost point of
+// Ray casting from the centre of the part's bounds: the outermost point of
 // the solid in each direction, to 0.01 mm. `azimuths` must be even (the
 // periodic extension below pairs azimuth i with i + azimuths / 2), >= 4;
 // `polars` >= 3.
-SurfaceGrid sample_surface(const ObjectGeometry& geometry, int azimuths = 72, int polars = 37);
+SurfaceGrid sample_surface(const Solid& part, int azimuths = 72, int polars = 37);
 
 // Every `azimuth_step`-th azimuth and `polar_step`-th polar sample, poles
 // kept; the steps must divide azimuths and polars - 1. A low-pass surface with
