@@ -46,6 +46,8 @@ inline knowledge::LabelledView synthetic_view(std::size_t id, double theta, doub
   return v;
 }
 
+inline cv::Point2d principal_point(const CameraModel& c) { return {c.cx(), c.cy()}; }
+
 // `image` turned by alpha (radians, image x toward y) and scaled about `centre`.
 inline cv::Mat turned(const cv::Mat& image, cv::Point2d centre, double alpha, double scale = 1.0) {
   // OpenCV's positive angle turns x toward -y on screen.

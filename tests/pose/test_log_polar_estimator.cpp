@@ -34,8 +34,6 @@ const LogPolarEstimator& trained() {
   return *estimator;
 }
 
-cv::Point2d principal_point(const CameraModel& c) { return {c.cx(), c.cy()}; }
-
 }  // namespace
 
 TEST_CASE("log-polar: the circular correlation recovers a known rotation and scale of a patch") {
@@ -112,7 +110,7 @@ TEST_CASE("log-polar: a turned and shifted training view gives the rotation and 
   const auto views = two_views();
   const auto& view = views[0];
   const double alpha = 40 * kDegree;
-  cv::Mat image = test::turned(view.image, principal_point(view.camera), alpha);
+  cv::Mat image = test::turned(view.image, test::principal_point(view.camera), alpha);
   const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, 9, 0, 1, -6);
   cv::warpAffine(image, image, shift, image.size());
   const ObjectHypotheses h = trained().estimate(image, view.camera, 5);
@@ -133,7 +131,7 @@ TEST_CASE("log-polar: a saved and loaded database gives identical estimates") {
   CHECK(loaded.trained_views() == 2);
   CHECK(loaded.prototypes() == trained().prototypes());
   const auto views = two_views();
-  const cv::Mat query = test::turned(views[1].image, principal_point(views[1].camera), -25 * kDegree, 1.1);
+  const cv::Mat query = test::turned(views[1].image, test::principal_point(views[1].camera), -25 * kDegree, 1.1);
   const ObjectHypotheses a = trained().estimate(query, views[1].camera, 5);
   const ObjectHypotheses b = loaded.estimate(query, views[1].camera, 5);
   REQUIRE(a.ranked.size() == b.ranked.size());

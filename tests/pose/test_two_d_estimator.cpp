@@ -36,8 +36,6 @@ const TwoDEstimator& trained() {
   return *estimator;
 }
 
-cv::Point2d principal_point(const CameraModel& c) { return {c.cx(), c.cy()}; }
-
 }  // namespace
 
 TEST_CASE("2D: trains on the view nearest theta = 0, the same in one run or several, or on a given view") {
@@ -109,7 +107,7 @@ TEST_CASE("2D: an image turned and shifted by a known amount gives that rotation
   for (double alpha_deg : {30.0, -75.0, 160.0}) {
     CAPTURE(alpha_deg);
     const double alpha = alpha_deg * kDegree;
-    cv::Mat image = test::turned(view.image, principal_point(view.camera), alpha);
+    cv::Mat image = test::turned(view.image, test::principal_point(view.camera), alpha);
     const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, 7, 0, 1, -5);
     cv::warpAffine(image, image, shift, image.size());
     const ObjectHypotheses h = trained().estimate(image, view.camera, 5);
@@ -135,7 +133,7 @@ TEST_CASE("2D: a saved and loaded database gives identical estimates; a broken o
   CHECK(loaded.trained_view_id() == trained().trained_view_id());
   CHECK(loaded.trained_points() == trained().trained_points());
   const auto views = three_views();
-  const cv::Mat query = test::turned(views[2].image, principal_point(views[2].camera), 12 * kDegree);
+  const cv::Mat query = test::turned(views[2].image, test::principal_point(views[2].camera), 12 * kDegree);
   const ObjectHypotheses a = trained().estimate(query, views[2].camera, 5);
   const ObjectHypotheses b = loaded.estimate(query, views[2].camera, 5);
   REQUIRE(a.ranked.size() == b.ranked.size());
