@@ -55,6 +55,8 @@ void write_options(knowledge::DatabaseWriter& w, const TensorEstimatorOptions& o
   w.u64(o.min_votes);
   w.u32(o.weigh_matches ? 1 : 0);
   w.f64(o.min_separation);
+  w.u32(std::uint32_t(o.training_scale_steps));
+  w.f64(o.training_scale_ratio);
 }
 
 TensorEstimatorOptions read_options(knowledge::DatabaseReader& r) {
@@ -72,7 +74,17 @@ TensorEstimatorOptions read_options(knowledge::DatabaseReader& r) {
   o.min_votes = std::size_t(r.u64());
   o.weigh_matches = r.u32() != 0;
   o.min_separation = r.f64();
+  o.training_scale_steps = int(r.u32());
+  o.training_scale_ratio = r.f64();
   return o;
+}
+
+std::vector<double> training_scales(const TensorEstimatorOptions& o) {
+  if (o.training_scale_steps == 0) return {1.0};
+  std::vector<double> out;
+  for (int k = -o.training_scale_steps; k <= o.training_scale_steps; ++k)
+    out.push_back(std::pow(o.training_scale_ratio, double(k)));
+  return out;
 }
 
 }  // namespace
@@ -92,6 +104,8 @@ std::string check_tensor_options(const TensorEstimatorOptions& o) {
   if (!positive(o.half_confidence_votes)) return "half_confidence_votes must be positive";
   if (!(o.max_alpha > 0 && o.max_alpha <= kPi)) return "max_alpha must be within (0, pi]";
   if (!(o.min_separation >= 0 && std::isfinite(o.min_separation))) return "min_separation must be a distance";
+  if (o.training_scale_steps < 0 || o.training_scale_steps > 4) return "training_scale_steps must be within 0..4";
+  if (!(o.training_scale_ratio > 1.0 && o.training_scale_ratio <= 2.0)) return "training_scale_ratio must be within (1, 2]";
   if (o.doublets.neighbours < 1 || !(o.doublets.min_distance >= 0 && o.doublets.max_distance > o.doublets.min_distance))
     return "doublets need neighbours >= 1 and 0 <= min_distance < max_distance";
   return "";
@@ -183,13 +197,19 @@ void TensorEstimator::train(const std::vector<knowledge::LabelledView>& views) {
     view.vote = {v.label, v.cMo.translation.z(), v.camera.fx()};
     view.reference = v.camera.project(v.cMo.translation);
     // A view without doublets (too small, edge-on) is kept: it votes for nothing.
-    const features::TensorDoublets doublets = image_doublets(to_grey(v.image), options_);
     const std::uint32_t index = std::uint32_t(views_.size());
     views_.push_back(view);
-    for (const features::TensorDoublet& d : doublets)
-      prototypes_.push_back({index, float(d.alpha1), float(d.alpha2), float(d.beta1), float(d.beta2),
-                             float(d.first_position.x), float(d.first_position.y), float(d.second_position.x),
-                             float(d.second_position.y)});
+    const cv::Mat grey = to_grey(v.image);
+    for (double factor : training_scales(options_)) {
+      cv::Mat scaled = grey;
+      if (factor != 1.0) cv::resize(grey, scaled, cv::Size(), factor, factor, cv::INTER_AREA);
+      // Positions back in the view's own pixels: the doublets of the view seen
+      // at another size, its reference point unchanged.
+      for (const features::TensorDoublet& d : image_doublets(scaled, options_))
+        prototypes_.push_back({index, float(d.alpha1), float(d.alpha2), float(d.beta1), float(d.beta2),
+                               float(d.first_position.x / factor), float(d.first_position.y / factor),
+                               float(d.second_position.x / factor), float(d.second_position.y / factor)});
+    }
   }
   build_index();
 }

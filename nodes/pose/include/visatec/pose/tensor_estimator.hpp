@@ -71,6 +71,11 @@ struct TensorEstimatorOptions {
   // is no further hypothesis: the five guesses go to different places, so that
   // several objects in one image each get one (seed fig. 4.10). 0: keep all.
   double min_separation = 32.0;
+  // Each training view is also taken at ratio^k times its size, k = -steps..steps,
+  // its doublets stored in the view's own pixels: the scene tensor's window is
+  // fixed in pixels, so an object at another size shows other features.
+  int training_scale_steps = 1;
+  double training_scale_ratio = 1.15;
   std::size_t min_votes = 3;          // smaller modes are no hypotheses
   double half_confidence_votes = 20;  // effective votes that give confidence 0.5
 };
@@ -99,7 +104,7 @@ std::vector<PoseVoteMode> cluster_tensor_votes(const std::vector<PoseVote>& vote
 class TensorEstimator : public knowledge::TrainableEstimator {
  public:
   static constexpr const char* kName = "tensor";
-  static constexpr std::uint32_t kVersion = 3;
+  static constexpr std::uint32_t kVersion = 4;
 
   explicit TensorEstimator(std::string object, TensorEstimatorOptions options = {});
 
