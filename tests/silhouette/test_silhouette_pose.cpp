@@ -2,6 +2,8 @@
 // view, recovered from a start 10 deg away.
 #include <catch2/catch.hpp>
 
+#include <opencv2/imgproc.hpp>
+
 #include "silhouette_test_views.hpp"
 #include "visatec/silhouette/model_silhouette.hpp"
 #include "visatec/silhouette/silhouette_pose.hpp"
@@ -61,4 +63,18 @@ TEST_CASE("a rendered view of the power socket gives its pose within 0.5 deg and
   CHECK(rotation_distance(r.cMo, view.cMo) < 0.5 * test::kDegree);
   CHECK(translation_distance(r.cMo, view.cMo) < 0.002);
   CHECK(r.fit > 0.95);
+}
+
+TEST_CASE("the chroma outline keeps a dark red face on grey and leaves out a grey shadow; brightness does not") {
+  const CameraModel camera = CameraModel::from_fov(80, 60, 40 * test::kDegree);
+  cv::Mat image(60, 80, CV_8UC3, cv::Scalar(90, 90, 90));                               // grey belt
+  cv::rectangle(image, {10, 30}, {60, 50}, cv::Scalar(20, 20, 20), cv::FILLED);         // its shadow
+  cv::rectangle(image, {20, 10}, {49, 29}, cv::Scalar(20, 20, 200), cv::FILLED);        // lit red top
+  cv::rectangle(image, {20, 30}, {49, 39}, cv::Scalar(5, 5, 45), cv::FILLED);           // dark red side
+  const ImageOutline chroma = image_outline(image, camera, 0.0, OutlineChannel::chroma);
+  cv::Mat object = cv::Mat::zeros(60, 80, CV_8U);
+  cv::rectangle(object, {20, 10}, {49, 39}, cv::Scalar(255), cv::FILLED);
+  CHECK(cv::countNonZero(chroma.mask != object) == 0);
+  const ImageOutline brightness = image_outline(image, camera, 0.0, OutlineChannel::brightness);
+  CHECK(cv::countNonZero(brightness.mask != object) > 100);
 }

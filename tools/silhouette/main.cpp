@@ -218,9 +218,13 @@ int main(int argc, char** argv) {
             fixed(100.0 * ok / total, 0) + " % | " + fixed(ok ? sum / ok : 0.0, 2) + " |\n";
     }
     md += "\n| scene (pitch 30 deg, yaw every 30 deg, start 10 deg away) | frames | converged | mean rotation error (deg) |\n|---|---|---|---|\n";
-    for (const auto& [name, background, clutter] :
-         {std::tuple{"background 2 (conveyor belt)", 2, 0}, std::tuple{"black velvet, clutter 2 (occluder)", 1, 2},
-          std::tuple{"background 2, clutter 2", 2, 2}}) {
+    for (const auto& [name, background, clutter, channel] :
+         {std::tuple{"background 2 (conveyor belt)", 2, 0, OutlineChannel::brightness},
+          std::tuple{"background 2, outline by chroma", 2, 0, OutlineChannel::chroma},
+          std::tuple{"black velvet, clutter 2 (occluder)", 1, 2, OutlineChannel::brightness},
+          std::tuple{"black velvet, clutter 2, outline by chroma", 1, 2, OutlineChannel::chroma},
+          std::tuple{"background 2, clutter 2", 2, 2, OutlineChannel::brightness},
+          std::tuple{"background 2, clutter 2, outline by chroma", 2, 2, OutlineChannel::chroma}}) {
       std::vector<Frame> subset;
       for (int yaw = 0; yaw < 360; yaw += 30)
         subset.push_back({30 * kDegree, yaw * kDegree, knowledge::half_sphere_view({30 * kDegree, yaw * kDegree, 0.0, distance})});
@@ -232,10 +236,15 @@ int main(int argc, char** argv) {
                                       name);
       int ok = 0;
       double sum = 0;
+      SilhouettePoseOptions options;
+      options.channel = channel;
+      std::mt19937 same_starts(7);  // each scene from the same starts
+      std::normal_distribution<double> n01;
       for (std::size_t i = 0; i < subset.size(); ++i) {
         const Pose truth = subset[i].wMc.inverse();
+        const Eigen::Vector3d axis(n01(same_starts), n01(same_starts), n01(same_starts));
         const SilhouettePoseResult r =
-            estimate_pose(views[i], camera, model, turned(truth, 10 * kDegree, random_axis(), centre, {0, 0, 0}));
+            estimate_pose(views[i], camera, model, turned(truth, 10 * kDegree, axis, centre, {0, 0, 0}), options);
         ok += converged(r, truth);
         sum += rotation_distance(r.cMo, truth) / kDegree;
       }

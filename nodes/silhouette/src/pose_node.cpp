@@ -19,6 +19,7 @@ struct SilhouettePoseNodeOptions {
   int iterations = 10;
   double search_radius = 40;
   double threshold = 0;
+  std::string outline = "brightness";
   std::array<double, 6> initial_pose{0, 0, 0, 0, 0, 0};
   int hypotheses = 5;
 
@@ -36,6 +37,10 @@ struct SilhouettePoseNodeOptions {
     s.field("threshold", &SilhouettePoseNodeOptions::threshold,
             "grey level separating object and background, on the brightest channel; 0: the histogram's triangle threshold")
         .range(0, 255);
+    s.field("outline", &SilhouettePoseNodeOptions::outline,
+            "the channel thresholded for the outline: brightness (lit object, dark background) or chroma "
+            "(coloured object, grey background)")
+        .choices({"brightness", "chroma"});
     s.field("initial_pose", &SilhouettePoseNodeOptions::initial_pose,
             "the object in the world (wMo) [x, y, z, rx, ry, rz], the start when no `initial` hypotheses come "
             "in; needs the camera's wMc");
@@ -88,6 +93,7 @@ class SilhouettePoseNode : public Node {
     estimate_.iterations = o.iterations;
     estimate_.search_radius = o.search_radius;
     estimate_.threshold = o.threshold;
+    estimate_.channel = o.outline == "chroma" ? silhouette::OutlineChannel::chroma : silhouette::OutlineChannel::brightness;
   }
 
   void process(ProcessContext& c) override {
@@ -106,7 +112,7 @@ class SilhouettePoseNode : public Node {
         throw std::runtime_error("silhouette.Pose: initial_pose is in the world, but the camera has no wMc");
       starts.push_back(camera.wMc->inverse() * Pose::from_array(options_.initial_pose));
     }
-    const silhouette::ImageOutline outline = silhouette::image_outline(image, camera, options_.threshold);
+    const silhouette::ImageOutline outline = silhouette::image_outline(image, camera, estimate_.threshold, estimate_.channel);
     ObjectHypotheses out;
     for (const Pose& start : starts) {
       const auto fit = silhouette::estimate_pose(outline, camera, *model_, start, estimate_);

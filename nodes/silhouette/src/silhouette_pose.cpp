@@ -13,7 +13,7 @@
 namespace visatec::silhouette {
 namespace {
 
-cv::Mat brightest_channel(const cv::Mat& image) {
+cv::Mat outline_channel(const cv::Mat& image, OutlineChannel which) {
   cv::Mat eight;
   if (image.depth() == CV_8U)
     eight = image;
@@ -24,9 +24,14 @@ cv::Mat brightest_channel(const cv::Mat& image) {
   if (eight.channels() == 1) return eight;
   std::vector<cv::Mat> channels;
   cv::split(eight, channels);
-  cv::Mat grey = channels[0];
-  for (std::size_t c = 1; c < std::min<std::size_t>(channels.size(), 3); ++c) grey = cv::max(grey, channels[c]);
-  return grey;
+  cv::Mat brightest = channels[0].clone(), darkest = channels[0].clone();  // cv::max assigns in place
+  for (std::size_t c = 1; c < std::min<std::size_t>(channels.size(), 3); ++c) {
+    brightest = cv::max(brightest, channels[c]);
+    darkest = cv::min(darkest, channels[c]);
+  }
+  if (which == OutlineChannel::brightness) return brightest;
+  cv::Mat chroma = brightest - darkest;
+  return chroma;
 }
 
 // Mask pixels within `radius` of the mask's edge.
@@ -92,9 +97,10 @@ double region_overlap(const cv::Mat& model, const cv::Mat& image, double margin)
 
 }  // namespace
 
-ImageOutline image_outline(const cv::Mat& image, const CameraModel& camera, double threshold) {
+ImageOutline image_outline(const cv::Mat& image, const CameraModel& camera, double threshold,
+                           OutlineChannel channel) {
   if (image.empty()) throw std::invalid_argument("image_outline: empty image");
-  const cv::Mat grey = brightest_channel(image);
+  const cv::Mat grey = outline_channel(image, channel);
   ImageOutline out;
   if (threshold <= 0.0)
     out.threshold = cv::threshold(grey, out.mask, 0, 255, cv::THRESH_BINARY | cv::THRESH_TRIANGLE);
@@ -233,7 +239,8 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
 
 SilhouettePoseResult estimate_pose(const cv::Mat& image, const CameraModel& camera, const SurfaceModel& model,
                                    const Pose& cMo_start, const SilhouettePoseOptions& options) {
-  return estimate_pose(image_outline(image, camera, options.threshold), camera, model, cMo_start, options);
+  return estimate_pose(image_outline(image, camera, options.threshold, options.channel), camera, model, cMo_start,
+                       options);
 }
 
 }  // namespace visatec::silhouette

@@ -17,8 +17,14 @@
 
 namespace visatec::silhouette {
 
-// The object's outline in the image: a grey-level threshold on the brightest
-// channel (the objects are lit, the backgrounds dark), the outer contours of
+// What separates object and background: the brightest channel (lit objects on
+// a dark background), or the chroma, brightest minus darkest channel (a
+// coloured object on a grey background, its shadowed faces included, which
+// are as dark as the shadows beside them).
+enum class OutlineChannel { brightness, chroma };
+
+// The object's outline in the image: a grey-level threshold on the outline
+// channel, the outer contours of
 // the thresholded regions, each contour pixel moved to where the grey level
 // crosses half-way between the object (two pixels further in) and its outside
 // neighbours (sub-pixel), then undistorted
@@ -32,7 +38,8 @@ struct ImageOutline {
 // threshold 0: the triangle threshold of the image's histogram (OpenCV's
 // THRESH_TRIANGLE), which sits at the foot of the dark background's peak and
 // so keeps the objects' shadowed faces.
-ImageOutline image_outline(const cv::Mat& image, const CameraModel& camera, double threshold = 0.0);
+ImageOutline image_outline(const cv::Mat& image, const CameraModel& camera, double threshold = 0.0,
+                           OutlineChannel channel = OutlineChannel::brightness);
 
 struct SilhouettePoseOptions {
   std::vector<int> levels = {5, 10, 20, kAllPhaseVectors};  // phase vectors, coarse to fine
@@ -43,6 +50,7 @@ struct SilhouettePoseOptions {
   double search_radius = 40.0;  // pixels: image outline points further from the start's silhouette are not used
   int max_rays = 1000;          // the outline is thinned evenly to at most this many rays
   double threshold = 0.0;       // image_outline's; 0: the triangle threshold
+  OutlineChannel channel = OutlineChannel::brightness;
   // Count only the point-line distances' component across the image outline
   // (RayPointPair::across); false: the whole distance, as the seed.
   bool across_outline = true;
