@@ -1,11 +1,16 @@
 // The surface models: samples on the objects' surfaces, the periodic extension
-// continuous over the poles, the precomputed low-pass levels, and the model's
-// projection covering the POV-Ray silhouette of the same object.
+// continuous over the poles, the precomputed low-pass levels, the primitives
+// rendering as the scene's objects do, and the model's projection covering the
+// POV-Ray silhouette of the same object.
 #include <catch2/catch.hpp>
+
+#include <fstream>
+#include <map>
 
 #include <opencv2/imgproc.hpp>
 
 #include "silhouette_test_views.hpp"
+#include "support/scratch_files.hpp"
 #include "visatec/silhouette/model_silhouette.hpp"
 #include "visatec/silhouette/silhouette_pose.hpp"
 #include "visatec/silhouette/surface_model.hpp"
@@ -85,4 +90,42 @@ TEST_CASE("a subsampled grid keeps every step-th sample and both poles") {
   REQUIRE(coarse.polars() == 5);
   CHECK(coarse.point(2, 4) == grid.point(6, 12));
   CHECK(subsampling_steps(grid, 1000) == std::pair{1, 1});
+}
+
+TEST_CASE("the primitives render as the .inc objects do: the geometry is the scene's (160x120)") {
+  // A scene with the .inc's object or the primitives as SDL, lit by a strong
+  // ambient light so that every surface is far above the black background.
+  const std::filesystem::path dir = test::scratch_folder("silhouette/geometry");
+  std::filesystem::create_directories(dir / "objects");
+  const std::filesystem::path objects = std::filesystem::path(VISATEC_SOURCE_DIR) / "sim/scenes/objects";
+  const std::map<std::string, std::string> declared = {
+      {"power_socket", "PowerSocket"}, {"motor_housing", "MotorHousing"}, {"milk_carton", "MilkCarton"}};
+  const test::SilhouetteView view = test::silhouette_view(160, 120, 35, 30, 0.6);
+  for (const std::string& name : object_names()) {
+    std::filesystem::copy_file(objects / (name + ".inc"), dir / "objects" / (name + ".inc"),
+                               std::filesystem::copy_options::overwrite_existing);
+    const auto mask_of = [&](bool generated) {
+      const std::filesystem::path scene = dir / (name + (generated ? "_generated.pov" : "_declared.pov"));
+      std::ofstream(scene) << "#include \"objects/" << name << ".inc\"\n"
+                           << "global_settings { ambient_light rgb 40 }\nbackground { color rgb 0 }\n"
+                           << "object { "
+                           << (generated ? povray_sdl(object_geometry(name)) + " pigment { color rgb 1 }"
+                                         : declared.at(name))
+                           << " transform { VisatecWorld } }\n";
+      sim::RenderOptions options;
+      options.antialias_depth = 0;
+      options.threads = 1;
+      cv::Mat image = sim::render(scene, view.camera, view.wMc, options), grey, mask;
+      cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+      cv::threshold(grey, mask, 10, 255, cv::THRESH_BINARY);
+      return mask;
+    };
+    const cv::Mat scene_mask = mask_of(false), model_mask = mask_of(true);
+    const double both = cv::countNonZero(scene_mask & model_mask), either = cv::countNonZero(scene_mask | model_mask);
+    INFO(name << ": " << either - both << " of " << either << " pixels differ");
+    CHECK(cv::countNonZero(scene_mask) > 300);
+    // Measured: 0, 6 and 0 pixels differ (the motor's bolt holes, left out on
+    // purpose with the other cuts and the prints under half a millimetre).
+    CHECK(both / either > 0.99);
+  }
 }

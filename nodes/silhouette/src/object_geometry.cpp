@@ -1,6 +1,7 @@
 #include "visatec/silhouette/object_geometry.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace visatec::silhouette {
@@ -129,6 +130,34 @@ Vector3d ObjectGeometry::upper() const {
   Vector3d hi = Vector3d::Constant(-INFINITY);
   for (const auto& part : parts) hi = hi.cwiseMax(part.upper());
   return hi;
+}
+
+std::string povray_sdl(const ObjectGeometry& geometry) {
+  std::ostringstream out;
+  out.precision(17);
+  const auto v = [&out](const Vector3d& p) -> std::ostringstream& {
+    out << "<" << p.x() << ", " << p.y() << ", " << p.z() << ">";
+    return out;
+  };
+  out << "union {\n";
+  for (const Solid& part : geometry.parts) {
+    for (const auto& b : part.boxes) {
+      out << "  box { ", v(b.lower) << ", ", v(b.upper) << " }\n";
+    }
+    for (const auto& c : part.cylinders) {
+      out << "  cylinder { ", v(c.a) << ", ", v(c.b) << ", " << c.radius << " }\n";
+    }
+    for (const auto& e : part.superellipsoids) {
+      out << "  superellipsoid { <" << e.e << ", " << e.n << "> scale ", v(e.scale) << " translate ", v(e.centre)
+                                                                                           << " }\n";
+    }
+    for (const auto& g : part.gables)
+      out << "  prism { linear_sweep linear_spline " << -g.half_length << ", " << g.half_length << ", 4, <"
+          << -g.half_width << ", 0>, <" << g.half_width << ", 0>, <0, " << g.height << ">, <" << -g.half_width
+          << ", 0> rotate <0, 0, 90> translate <0, 0, " << g.base << "> }\n";
+  }
+  out << "}\n";
+  return out.str();
 }
 
 const std::vector<std::string>& object_names() {

@@ -64,6 +64,10 @@ struct ObjectGeometry {
   Eigen::Vector3d upper() const;
 };
 
+// The primitives as POV-Ray SDL, one union without texture: rendered beside
+// the .inc's object it shows whether the numbers here are still the scene's.
+std::string povray_sdl(const ObjectGeometry& geometry);
+
 // "power_socket", "motor_housing", "milk_carton" (the knowledge area's sim
 // objects). Throws std::invalid_argument naming the object otherwise.
 const ObjectGeometry& object_geometry(const std::string& object);
