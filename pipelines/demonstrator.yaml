@@ -24,13 +24,14 @@ params:
   object_y: -0.05
   object_yaw: 0.4
   iterations_per_state: 0
+  history_views: 5
   max_iterations: 60
   width: 320
   height: 240
 prepare:
   - graph: train_object.yaml
     unless_exists: "${knowledge}/${object}/knowledge.yaml"
-    set: {object: "${object}", knowledge: "${knowledge}", width: "${width}", height: "${height}"}
+    set: {object: "${object}", knowledge: "${knowledge}", width: "${width}", height: "${height}", optimal_view: true}
 run:
   max_in_flight: 1
 nodes:
@@ -57,14 +58,26 @@ nodes:
       fov_deg: 40
       antialias: 0
     inputs: {state: robot.state}
-  nearest_view:
-    type: knowledge.Estimate
-    params: {knowledge: "${knowledge}/${object}", estimator: ncc_nearest_view}
+  tensor:
+    type: pose.Tensor
+    params: {knowledge: "${knowledge}/${object}"}
+    inputs: {image: camera.image, camera: camera.camera}
+  log_polar:
+    type: pose.LogPolar
+    params: {knowledge: "${knowledge}/${object}"}
+    inputs: {image: camera.image, camera: camera.camera}
+  two_d:
+    type: pose.TwoD
+    params: {knowledge: "${knowledge}/${object}"}
     inputs: {image: camera.image, camera: camera.camera}
   fused:
     type: fusion.MultiCue
-    params: {history_views: 5, forget_factor: 0.7}
-    inputs: {camera: camera.camera, estimates_1: nearest_view.hypotheses}
+    params: {history_views: "${history_views}", forget_factor: 0.7}
+    inputs:
+      camera: camera.camera
+      estimates_1: tensor.hypotheses
+      estimates_2: log_polar.hypotheses
+      in_plane: two_d.hypotheses
   supervisor:
     type: servo.Supervisor
     params:

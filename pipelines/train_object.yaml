@@ -19,6 +19,8 @@ params:
   width: 320
   height: 240
   antialias: 0
+  estimators: ""          # comma-separated; empty: every trainable estimator
+  optimal_view: false     # then choose the optimal view (seed 6.1.2) and record it
 nodes:
   train:
     type: knowledge.Train
@@ -37,3 +39,5 @@ nodes:
       width: "${width}"
       height: "${height}"
       antialias: "${antialias}"
+      estimators: "${estimators}"
+      optimal_view: "${optimal_view}"

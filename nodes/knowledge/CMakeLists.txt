@@ -12,5 +12,5 @@ visatec_library(visatec_knowledge SOURCES ${ALGORITHMS}
   PRIVATE_DEPS opencv_imgcodecs yaml-cpp nlohmann_json::nlohmann_json spdlog::spdlog)
 visatec_library(visatec_knowledge_nodes SOURCES ${NODES}
   PUBLIC_DEPS visatec_engine visatec_knowledge visatec_pose
-  PRIVATE_DEPS visatec_support)
+  PRIVATE_DEPS visatec_support spdlog::spdlog)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

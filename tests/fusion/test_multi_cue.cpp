@@ -168,3 +168,17 @@ TEST_CASE("state 4: the 2D algorithm's roll and position extended with the best 
   CHECK(pose::roll_error(kept.cMo, truth.cMo) < 1e-9);
   CHECK(pose::angular_error(kept.cMo, truth.cMo) < 1e-9);
 }
+
+TEST_CASE("a cue that saw nothing lowers the confidence; over views the current view's cues are the reference") {
+  const auto seen = at(20, 40, 0, 100, 80, 0.40, 0.8);
+  ObjectHypotheses fused = integrate_cues({cue({seen}), cue({})}, kCamera);
+  REQUIRE(fused.ranked.size() == 1);
+  CHECK(fused.ranked[0].confidence == Approx(0.4));
+  // Two current cues and two past views that saw nothing: 0.8 of 2.
+  fused = integrate_cues({cue({seen}), cue({}), cue({}, 0.7), cue({}, 0.49)}, kCamera, {}, 2.0);
+  CHECK(fused.ranked[0].confidence == Approx(0.4));
+  // A past view that agrees raises it.
+  fused = integrate_cues({cue({seen}), cue({}), cue({seen}, 0.7)}, kCamera, {}, 2.0);
+  CHECK(fused.ranked[0].confidence == Approx((0.8 + 0.7 * 0.8) / 2));
+  CHECK_THROWS_WITH(integrate_cues({cue({seen})}, kCamera, {}, -1.0), Catch::Contains("reference weight"));
+}

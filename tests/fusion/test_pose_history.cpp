@@ -85,10 +85,15 @@ TEST_CASE("history weights: the forget factor to the power of the age, old views
   // Every cue, moved to the newest camera, is the same object pose there.
   const Pose expected = looking_down(0.04, 0.0, 0.4, 0.0).inverse() * wMo;
   for (const Cue& c : cues) CHECK(translation_distance(c.hypotheses.ranked[0].cMo, expected) < 1e-12);
-  // All agree with confidence 1: the fused confidence is 1.
-  const ObjectHypotheses fused = integrate_cues(cues, camera_at(looking_down(0.04, 0.0, 0.4, 0.0)));
+  // All agree with confidence 1: the fused confidence is 1 of all their
+  // weight, and clamped to 1 against the current view's alone.
+  const CameraModel now = camera_at(looking_down(0.04, 0.0, 0.4, 0.0));
+  ObjectHypotheses fused = integrate_cues(cues, now);
   REQUIRE(fused.ranked.size() == 1);
   CHECK(fused.ranked[0].confidence == Approx(1.0));
+  CHECK(history.current_weight() == 1.0);
+  fused = integrate_cues(cues, now, {}, history.current_weight());
+  CHECK(fused.ranked[0].confidence == 1.0);
   CHECK(history.weight(2) == Approx(0.49));
 
   CHECK_THROWS_WITH(history.add(4, camera_at(expected), {}), Catch::Contains("not after step 4"));

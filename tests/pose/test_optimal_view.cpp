@@ -6,6 +6,7 @@
 #include "visatec/knowledge/knowledge_base.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
 #include "visatec/pose/optimal_view.hpp"
+#include "visatec/pose/pose_estimators.hpp"
 
 using namespace visatec;
 using namespace visatec::pose;
@@ -51,4 +52,24 @@ TEST_CASE("the optimal view is recorded in knowledge.yaml; a view the base lacks
   CHECK_THROWS_WITH(record_optimal_view(base, 4), Catch::Contains("has no view 4"));
   CHECK(knowledge::read_knowledge_base(base).optimal_view == std::optional<std::size_t>(2));
   CHECK_THROWS_AS(record_optimal_view(dir / "missing", 0), knowledge::KnowledgeError);
+}
+
+TEST_CASE("find_optimal_view renders a test view beside every training view and records the best") {
+  const fs::path dir = test::scratch_folder("pose/find_optimal_view");
+  const fs::path base = dir / "power_socket";
+  fs::copy(fs::path(VISATEC_SOURCE_DIR) / "tests/graphs/valid/data/knowledge/power_socket", base,
+           fs::copy_options::recursive);
+  std::size_t renders = 0;
+  OptimalViewSearch search;
+  search.progress = [&renders](std::size_t done, std::size_t) { renders = done; };
+  const OptimalViews chosen = find_optimal_view(base, pose_estimators(), search);
+  const knowledge::KnowledgeBase after = knowledge::read_knowledge_base(base);
+  CHECK(renders == after.views.size());
+  REQUIRE(after.optimal_view);
+  CHECK(*after.optimal_view == chosen.overall.view);
+  CHECK(chosen.per_estimator.count("two_d") == 0);  // in-plane only: no candidate
+  CHECK(chosen.per_estimator.count("ncc_nearest_view") == 1);
+  // The choice has the lowest mean error of its estimator.
+  CHECK(chosen.overall.error <= chosen.per_estimator.at(chosen.overall.estimator).error);
+  CHECK_THROWS_AS(find_optimal_view(dir / "missing", pose_estimators()), knowledge::KnowledgeError);
 }

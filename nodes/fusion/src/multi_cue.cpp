@@ -49,7 +49,8 @@ std::string check_multi_cue_options(const MultiCueOptions& o, std::string* which
   return "";
 }
 
-ObjectHypotheses integrate_cues(const std::vector<Cue>& cues, const CameraModel& camera, const MultiCueOptions& o) {
+ObjectHypotheses integrate_cues(const std::vector<Cue>& cues, const CameraModel& camera, const MultiCueOptions& o,
+                                double reference_weight) {
   if (std::string which, why = check_multi_cue_options(o, &which); !why.empty())
     throw std::invalid_argument("multi-cue: " + which + " " + why);
   double total_weight = 0.0;
@@ -66,6 +67,9 @@ ObjectHypotheses integrate_cues(const std::vector<Cue>& cues, const CameraModel&
     }
   }
 
+  if (!(std::isfinite(reference_weight) && reference_weight >= 0.0))
+    throw std::invalid_argument("multi-cue: the reference weight must be finite and not negative");
+  if (reference_weight > 0.0) total_weight = reference_weight;
   ObjectHypotheses fused;
   if (total_weight <= 0.0) return fused;
   const cluster::MeanShift mean_shift(

@@ -95,13 +95,15 @@ class MultiCueNode : public Node {
       }
     }
     std::vector<fusion::Cue> cues;
+    double reference = 0.0;  // the current view's cues
     if (camera.wMc) {
       history_->add(c.tick(), camera, std::move(estimates));
       cues = history_->cues();
+      reference = history_->current_weight();
     } else {
       for (auto& e : estimates) cues.push_back({std::move(e), 1.0});
     }
-    kHypotheses.send(c, fusion::integrate_cues(cues, camera, options_));
+    kHypotheses.send(c, fusion::integrate_cues(cues, camera, options_, reference));
   }
 
  private:

@@ -57,6 +57,8 @@ void PoseHistory::add(std::int64_t step, const CameraModel& camera, std::vector<
 
 double PoseHistory::weight(std::int64_t age) const { return std::pow(options_.forget_factor, double(age)); }
 
+double PoseHistory::current_weight() const { return views_.empty() ? 0.0 : double(views_.back().estimates.size()); }
+
 std::vector<Cue> PoseHistory::cues() const {
   std::vector<Cue> out;
   if (views_.empty()) return out;

@@ -3,12 +3,16 @@
 #include <cmath>
 #include <sstream>
 
+#include <spdlog/spdlog.h>
+
 #include "knowledge_nodes.hpp"
+#include "visatec/knowledge/knowledge_base.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/engine/progress_bar.hpp"
 #include "visatec/knowledge/trainable_estimator.hpp"
 #include "visatec/knowledge/training.hpp"
+#include "visatec/pose/optimal_view.hpp"
 #include "visatec/pose/pose_estimators.hpp"
 
 namespace visatec {
@@ -35,6 +39,7 @@ struct TrainOptions {
   std::string povray = "povray";
   std::string estimators;
   bool contact_sheet = true;
+  bool optimal_view = false;
 
   std::vector<std::string> estimator_names() const {
     std::vector<std::string> names;
@@ -106,6 +111,9 @@ struct TrainOptions {
     s.field("estimators", &TrainOptions::estimators,
             "the estimators to train, comma-separated; empty: every trainable estimator");
     s.field("contact_sheet", &TrainOptions::contact_sheet, "write contact_sheet.png of the views into the base");
+    s.field("optimal_view", &TrainOptions::optimal_view,
+            "then choose the optimal view (seed 6.1.2: every 3D estimator on a test view beside each training view, "
+            "the lowest angular error) and record it in the base; again only when this run added views");
     // The grid and the estimators as train_object() checks them, each at its parameter's line.
     s.check([](const TrainOptions& o, OptionsCheck& c) {
       std::string which;
@@ -141,6 +149,19 @@ class TrainNode : public Node {
     ProgressBar bar("training " + options_.object);
     settings.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
     const knowledge::TrainingReport report = knowledge::train_object(settings);
+    if (options_.optimal_view &&
+        (report.rendered > 0 || !knowledge::read_knowledge_base(options_.knowledge).optimal_view)) {
+      ProgressBar views("optimal view of " + options_.object);
+      pose::OptimalViewSearch search;
+      search.povray = options_.povray;
+      search.progress = [&views](std::size_t done, std::size_t total) { views.update(done, total); };
+      const pose::OptimalViews chosen = pose::find_optimal_view(options_.knowledge, pose::pose_estimators(), search);
+      const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(options_.knowledge);
+      const knowledge::ViewLabel& label = base.views.at(chosen.overall.view).label;
+      spdlog::info("optimal view of {}: view {} (theta {:.1f} deg, phi {:.1f} deg) by {}, angular error {:.2f} deg",
+                   options_.object, chosen.overall.view, label.theta / kDegree, label.phi / kDegree,
+                   chosen.overall.estimator, chosen.overall.error / kDegree);
+    }
     kKnowledge.send(c, options_.knowledge.string());
     kViews.send(c, std::int64_t(report.views));
     kRendered.send(c, std::int64_t(report.rendered));

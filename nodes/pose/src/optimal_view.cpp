@@ -6,6 +6,9 @@
 
 #include "visatec/knowledge/knowledge_base.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
+#include "visatec/knowledge/render_views.hpp"
+#include "visatec/knowledge/training.hpp"
+#include "visatec/knowledge/view_grid.hpp"
 #include "visatec/pose/pose_errors.hpp"
 
 namespace visatec::pose {
@@ -51,6 +54,43 @@ OptimalViews choose_optimal_views(const std::vector<ViewTrial>& trials, OptimalV
   for (const auto& [name, c] : out.per_estimator)
     if (first || better(c, out.overall)) out.overall = c, first = false;
   return out;
+}
+
+OptimalViews find_optimal_view(const std::filesystem::path& folder, const knowledge::EstimatorCatalog& catalog,
+                               const OptimalViewSearch& search) {
+  const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(folder);
+  std::vector<std::unique_ptr<knowledge::TrainableEstimator>> estimators;
+  for (const knowledge::TrainedEstimator& trained : base.estimators) {
+    auto estimator = knowledge::load_estimator(folder, trained.name, catalog);
+    if (!estimator->in_plane_only()) estimators.push_back(std::move(estimator));
+  }
+  if (estimators.empty())
+    throw knowledge::KnowledgeError("knowledge base '" + folder.string() +
+                                    "' has no trained 3D estimator to choose its optimal view with");
+  std::vector<Pose> poses;
+  std::vector<TestView> tests;
+  for (std::size_t i = 0; i < base.views.size(); ++i) {
+    knowledge::ViewLabel beside = base.views[i].label;
+    beside.theta += search.offset;
+    beside.phi += search.offset;
+    const Pose wMc = base.wMo * knowledge::half_sphere_view(beside);
+    poses.push_back(wMc);
+    tests.push_back({i, cv::Mat(), wMc.inverse() * base.wMo});
+  }
+  sim::RenderOptions render;
+  render.povray = search.povray;
+  render.declarations = base.render.declarations;
+  render.antialias_depth = base.render.antialias;
+  render.light_a.on = base.render.light_a;
+  render.light_b.on = base.render.light_b;
+  const std::vector<cv::Mat> images =
+      knowledge::render_training_views(base.render.scene, base.camera, poses, render, search.progress);
+  for (std::size_t i = 0; i < tests.size(); ++i) tests[i].image = images[i];
+  std::vector<const knowledge::TrainableEstimator*> pointers;
+  for (const auto& e : estimators) pointers.push_back(e.get());
+  OptimalViews chosen = choose_optimal_views(run_view_trials(pointers, tests, base.camera), search.criterion);
+  record_optimal_view(folder, chosen.overall.view);
+  return chosen;
 }
 
 void record_optimal_view(const std::filesystem::path& folder, std::size_t view) {

@@ -58,6 +58,7 @@ std::string check_supervisor_options(const SupervisorOptions& o, std::string* wh
   if (!(o.tolerance_pixels >= 0)) return fail("tolerance_pixels", "must not be negative");
   if (!finite_positive(o.tolerance_angle)) return fail("tolerance_angle", "must be positive");
   if (!finite_positive(o.max_view_step)) return fail("max_view_step", "must be positive");
+  if (!finite_positive(o.max_rotation_step)) return fail("max_rotation_step", "must be positive");
   if (o.lost_limit < 1) return fail("lost_limit", "must be at least 1");
   return "";
 }
@@ -96,6 +97,7 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
   status.iteration = iteration_++;
   status.wMt = robot.wMt;
   status.wMc = *camera.wMc;
+  status.command_rejected = robot.last_command_rejected;
   const Pose& wMc = status.wMc;
 
   const ObjectHypothesis* best = nullptr;
@@ -201,10 +203,13 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
       // A step along the great circle from the current viewing direction to the
       // optimal one, at the estimated distance, looking at the object; the
       // camera's orientation turns by the same fraction.
-      const double fraction = fixed > 0 ? 1.0 / double(fixed - in_state_)
-                                        : std::min(1.0, options_.max_view_step / std::max(status.view_error, 1e-12));
-      ++in_state_;
       const Pose oMc = status.wMo.inverse() * wMc, oMc_target = status.wMo.inverse() * target_wMc;
+      const double turn = rotation_distance(oMc, oMc_target);
+      const double fraction =
+          fixed > 0 ? 1.0 / double(fixed - in_state_)
+                    : std::min({1.0, options_.max_view_step / std::max(status.view_error, 1e-12),
+                                options_.max_rotation_step / std::max(turn, 1e-12)});
+      ++in_state_;
       const double distance = oMc_target.translation.norm();
       const Eigen::Vector3d n_now = oMc.translation.normalized(), n_target = oMc_target.translation.normalized();
       const Eigen::Vector3d n_step =
@@ -235,7 +240,8 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
     // Move in the camera's own x-y plane to put the reference point on the
     // optical axis, and turn about that axis onto the optimal view's roll.
     const Eigen::Vector3d& p = best->cMo.translation;
-    const double roll = twist_about_z(wMc.rotation_matrix().transpose() * target_wMc.rotation_matrix());
+    const double full_roll = twist_about_z(wMc.rotation_matrix().transpose() * target_wMc.rotation_matrix());
+    const double roll = std::clamp(full_roll, -options_.max_rotation_step, options_.max_rotation_step);
     Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
     move.linear() = Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     move.translation() = Eigen::Vector3d(p.x(), p.y(), 0.0);

@@ -80,6 +80,7 @@ class SupervisorLogNode : public Node {
                   degrees(s.truth_angular_error), degrees(s.truth_roll_error), millimetres(s.estimate_position_error),
                   degrees(s.estimate_angular_error));
     csv_ << row << std::flush;  // a failure later loses nothing written so far
+    if (s.command_rejected) spdlog::warn("supervisor iteration {}: the robot refused the last move", s.iteration);
     const double x = double(s.iteration);
     if (s.truth_angular_error >= 0) {
       angular_.x.push_back(x);

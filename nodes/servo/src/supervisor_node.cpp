@@ -26,7 +26,7 @@ struct SupervisorNodeOptions {
   std::array<double, 4> search_area{-0.3, 0.3, -0.3, 0.3};
   int cells = 4;
   std::int64_t seed = 1;
-  double confidence_threshold = 0.3;
+  double confidence_threshold = 0.15;
   std::filesystem::path knowledge;
   std::array<double, 3> optimal_view_deg{0, 0, 0};
   double optimal_distance = 0;
@@ -34,6 +34,7 @@ struct SupervisorNodeOptions {
   double tolerance_pixels = 1.0;
   double tolerance_deg = 0.2;
   double max_view_step_deg = 15;
+  double max_rotation_step_deg = 30;
   bool keep_distance = false;
   int lost_limit = 1;
   std::vector<double> true_object_pose;
@@ -63,6 +64,7 @@ struct SupervisorNodeOptions {
     s.tolerance_pixels = tolerance_pixels;
     s.tolerance_angle = tolerance_deg * kDegree;
     s.max_view_step = max_view_step_deg * kDegree;
+    s.max_rotation_step = max_rotation_step_deg * kDegree;
     s.keep_distance = keep_distance;
     s.lost_limit = lost_limit;
     if (true_object_pose.size() == 6)
@@ -97,6 +99,9 @@ struct SupervisorNodeOptions {
     s.field("tolerance_deg", &O::tolerance_deg, "state 3: at the goal view within this; state 4: roll within this")
         .range(1e-6, 90);
     s.field("max_view_step_deg", &O::max_view_step_deg, "state 3: largest step on the half-sphere").range(0.1, 90);
+    s.field("max_rotation_step_deg", &O::max_rotation_step_deg,
+            "states 3 and 4: largest turn of the camera in one move (keep it under the robot's max_step_rotation)")
+        .range(0.1, 180);
     s.field("keep_distance", &O::keep_distance,
             "state 3 on the sphere at the estimated distance (seed); false: at the goal view's distance");
     s.field("lost_limit", &O::lost_limit, "iterations without an object before the search starts again")

@@ -18,9 +18,13 @@
 //
 // Confidence. A fused hypothesis's confidence is its mode's confidence (the
 // kernel-weighted sum of the confidences times the cue weights of its members,
-// cluster/mean_shift.hpp) divided by the summed weight of all cues: 1 when
-// every cue put a hypothesis of confidence 1 exactly there; a cue that failed
-// lowers it by its share. Clamped to [0, 1].
+// cluster/mean_shift.hpp) divided by a reference weight: by default the summed
+// weight of all cues, so 1 when every cue put a hypothesis of confidence 1
+// exactly there and a cue that failed (no hypothesis, or one elsewhere) lowers
+// it by its share. Over views (pose_history.hpp) the reference is the weight
+// of the current view's cues alone: past views that agree raise the
+// confidence, past views that saw nothing do not hold a newly seen object
+// down. Clamped to [0, 1].
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -54,10 +58,11 @@ std::string check_multi_cue_options(const MultiCueOptions& options, std::string*
 // The fused hypotheses, best first: algorithm kMultiCueAlgorithm, cMo the
 // mode, the view labels (theta, phi, alpha, u, v) recomputed from that cMo with
 // `camera` (knowledge/view_coordinates.hpp), scale the members' weighted mean.
-// Throws std::invalid_argument for options check_multi_cue_options refuses or a
-// negative or non-finite cue weight.
+// `reference_weight`: what a confidence of 1 weighs; 0: the sum of the cues'
+// weights. Throws std::invalid_argument for options check_multi_cue_options
+// refuses or a negative or non-finite weight.
 ObjectHypotheses integrate_cues(const std::vector<Cue>& cues, const CameraModel& camera,
-                                const MultiCueOptions& options = {});
+                                const MultiCueOptions& options = {}, double reference_weight = 0.0);
 
 // State 4 (seed 4.5.2): the 2D algorithm measures only the rotation in the
 // image plane and the image position; they are extended to six dimensions with

@@ -47,6 +47,9 @@ class PoseHistory {
   // The cues of the kept views, moved to the camera of the newest view and
   // weighted by f^(age in steps): the newest view's weigh 1.
   std::vector<Cue> cues() const;
+  // The summed weight of the newest view's cues (its estimate count): the
+  // reference weight of integrate_cues over these cues.
+  double current_weight() const;
   // The weight of an estimate `age` steps old: forget_factor^age.
   double weight(std::int64_t age) const;
   std::size_t size() const { return views_.size(); }

@@ -38,6 +38,10 @@ class TrainableEstimator {
   virtual std::string name() const = 0;
   // The version of its database file; a file of another version is refused.
   virtual std::uint32_t database_version() const = 0;
+  // An algorithm that measures only the rotation in the image plane and the
+  // position (seed 6.2's 2D algorithm): trained on the optimal view, not a
+  // candidate for choosing it.
+  virtual bool in_plane_only() const { return false; }
   // The database's file name inside the knowledge base's folder.
   std::string database_file() const { return name() + ".db"; }
 

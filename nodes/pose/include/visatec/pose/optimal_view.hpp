@@ -8,6 +8,7 @@
 // base (KnowledgeBase::optimal_view).
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 
 #include "visatec/engine/formats/camera_model.hpp"
 #include "visatec/engine/formats/pose.hpp"
+#include "visatec/knowledge/estimator_catalog.hpp"
 #include "visatec/knowledge/trainable_estimator.hpp"
 
 namespace visatec::pose {
@@ -61,6 +63,23 @@ std::vector<ViewTrial> run_view_trials(const std::vector<const knowledge::Traina
 // Throws std::invalid_argument when there are no trials.
 OptimalViews choose_optimal_views(const std::vector<ViewTrial>& trials,
                                   OptimalViewCriterion criterion = OptimalViewCriterion::error);
+
+struct OptimalViewSearch {
+  // Each test view lies this far beside its training view in theta and in phi
+  // (the training view's own image would be a trivial best).
+  double offset = 3.0 * 3.14159265358979323846 / 180.0;
+  OptimalViewCriterion criterion = OptimalViewCriterion::error;
+  std::filesystem::path povray = "povray";
+  std::function<void(std::size_t done, std::size_t total)> progress;
+};
+
+// The whole of 6.1.2 on a trained knowledge base: renders a test view beside
+// every training view as the base's views were rendered, runs every trained
+// estimator that is not in-plane only (made by `catalog`) on them, chooses the
+// optimal view and records it. Throws KnowledgeError (the base) or
+// sim::SimError (rendering).
+OptimalViews find_optimal_view(const std::filesystem::path& knowledge, const knowledge::EstimatorCatalog& catalog,
+                               const OptimalViewSearch& search = {});
 
 // Sets optimal_view in the knowledge base's knowledge.yaml. Throws
 // KnowledgeError for a base that cannot be read or a view it does not hold.

@@ -86,6 +86,7 @@ class TwoDEstimator : public knowledge::TrainableEstimator {
   explicit TwoDEstimator(std::string object, TwoDEstimatorOptions options = {});
 
   std::string name() const override { return kName; }
+  bool in_plane_only() const override { return true; }
   std::uint32_t database_version() const override { return kVersion; }
   void train(const std::vector<knowledge::LabelledView>& views) override;
   // 1 once trained: it keeps a single view.

@@ -52,12 +52,13 @@ struct SupervisorOptions {
   std::array<double, 4> search_area{-0.3, 0.3, -0.3, 0.3};  // x_min, x_max, y_min, y_max, metres
   int cells = 4;                                          // strata of the semi-random search
   std::uint64_t seed = 1;
-  double confidence_threshold = 0.3;  // a fused hypothesis above it is an object found
+  double confidence_threshold = 0.15;  // a fused hypothesis above it is an object found
   TargetView optimal_view;
   int iterations_per_state = 0;       // 0: until the moves are small; 7: the seed's experiments
   double tolerance_pixels = 1.0;      // states 2 and 4: centred
   double tolerance_angle = 0.2 * M_PI / 180.0;  // state 3: at the optimal view; state 4: roll aligned
   double max_view_step = 15.0 * M_PI / 180.0;   // state 3: largest step on the sphere (operation)
+  double max_rotation_step = 30.0 * M_PI / 180.0;  // states 3 and 4: largest turn of the camera a move
   // State 3 on the sphere of the estimated distance (the seed's reading) or of
   // the optimal view's distance (default: it ends at the training pose).
   bool keep_distance = false;
@@ -91,6 +92,7 @@ struct SupervisorStatus {
   double truth_roll_error = -1;      // radians, about the optical axis
   double estimate_angular_error = -1;  // radians, estimated wMo to the true one (when found)
   double estimate_position_error = -1; // metres
+  bool command_rejected = false;     // the robot refused the last move (its message in the log)
 };
 
 struct SupervisorDecision {
