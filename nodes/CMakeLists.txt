@@ -15,13 +15,14 @@ add_subdirectory(pose)
 add_subdirectory(silhouette)
 add_subdirectory(fusion)
 add_subdirectory(servo)
+add_subdirectory(demonstrator)
 add_subdirectory(classify)
 add_subdirectory(sample_plugin)
 
 visatec_library(visatec_builtin_nodes SOURCES builtin_nodes.cpp
   PUBLIC_DEPS visatec_engine
   PRIVATE_DEPS visatec_image_nodes visatec_features_nodes visatec_camera_nodes visatec_calib_nodes visatec_robot_nodes
-    visatec_pose_nodes visatec_fusion_nodes visatec_servo_nodes visatec_classify_nodes visatec_knowledge_nodes visatec_silhouette_nodes)
+    visatec_pose_nodes visatec_fusion_nodes visatec_servo_nodes visatec_demonstrator_nodes visatec_classify_nodes visatec_knowledge_nodes visatec_silhouette_nodes)
 target_include_directories(visatec_builtin_nodes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(FILES include/visatec/nodes/builtin_nodes.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/visatec/nodes)
@@ -37,6 +38,7 @@ visatec_add_module(robot)
 visatec_add_module(pose)
 visatec_add_module(fusion)
 visatec_add_module(servo)
+visatec_add_module(demonstrator)
 visatec_add_module(classify)
 visatec_add_module(knowledge)
 visatec_add_module(silhouette)

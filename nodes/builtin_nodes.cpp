@@ -1,6 +1,7 @@
 #include "visatec/nodes/builtin_nodes.hpp"
 
 #include "visatec/classify/classify_nodes.hpp"
+#include "visatec/demonstrator/demonstrator_nodes.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/features/features_nodes.hpp"
 #include "visatec/fusion/fusion_nodes.hpp"
@@ -24,6 +25,7 @@ void register_builtin_nodes(Registry& registry) {
   register_pose_nodes(registry);
   register_fusion_nodes(registry);
   register_servo_nodes(registry);
+  register_demonstrator_nodes(registry);
   register_classify_nodes(registry);
   register_knowledge_nodes(registry);
   register_silhouette_nodes(registry);

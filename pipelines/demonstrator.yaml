@@ -79,7 +79,7 @@ nodes:
       estimates_2: log_polar.hypotheses
       in_plane: two_d.hypotheses
   supervisor:
-    type: servo.Supervisor
+    type: demonstrator.Supervisor
     params:
       knowledge: "${knowledge}/${object}"
       reference_height: 0.45
@@ -91,6 +91,6 @@ nodes:
       true_object_pose: ["${object_x}", "${object_y}", 0, 0, 0, "${object_yaw}"]
     inputs: {state: robot.state, hypotheses: fused.hypotheses, camera: camera.camera}
   log:
-    type: servo.SupervisorLog
+    type: demonstrator.Log
     params: {path: "${output}/demonstrator.csv", plot: "${output}/demonstrator_errors.png"}
     inputs: {status: supervisor.status}

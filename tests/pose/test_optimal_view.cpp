@@ -7,6 +7,7 @@
 #include "visatec/knowledge/knowledge_error.hpp"
 #include "visatec/pose/optimal_view.hpp"
 #include "visatec/pose/pose_estimators.hpp"
+#include "visatec/knowledge/training.hpp"
 
 using namespace visatec;
 using namespace visatec::pose;
@@ -71,5 +72,9 @@ TEST_CASE("find_optimal_view renders a test view beside every training view and 
   CHECK(chosen.per_estimator.count("ncc_nearest_view") == 1);
   // The choice has the lowest mean error of its estimator.
   CHECK(chosen.overall.error <= chosen.per_estimator.at(chosen.overall.estimator).error);
+  // The in-plane estimator was trained again, on the optimal view.
+  CHECK(knowledge::load_estimator(base, "two_d", pose_estimators())->trained_views() == 1);
+  CHECK_THROWS_WITH(knowledge::retrain_estimators(base, {"magic"}, pose_estimators()),
+                    Catch::Contains("no database of estimator 'magic'"));
   CHECK_THROWS_AS(find_optimal_view(dir / "missing", pose_estimators()), knowledge::KnowledgeError);
 }

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgcodecs.hpp>
@@ -57,6 +58,7 @@ LabelledView labelled(const KnowledgeBase& base, const KnowledgeView& v, cv::Mat
   l.camera.wMc = v.wMc;
   l.cMo = v.cMo;
   l.label = v.label;
+  l.optimal = base.optimal_view && *base.optimal_view == v.id;
   return l;
 }
 
@@ -100,6 +102,28 @@ std::unique_ptr<TrainableEstimator> load_estimator(const std::filesystem::path& 
   auto estimator = catalog.make(name, base.object);
   estimator->load(folder / trained->database);
   return estimator;
+}
+
+void retrain_estimators(const std::filesystem::path& folder, const std::vector<std::string>& names,
+                        const EstimatorCatalog& catalog) {
+  KnowledgeBase base = read_knowledge_base(folder);
+  std::vector<LabelledView> views;
+  for (const KnowledgeView& v : base.views) views.push_back(labelled(base, v, read_png(view_image_file(folder, v.id))));
+  for (const std::string& name : names) {
+    auto found = std::find_if(base.estimators.begin(), base.estimators.end(),
+                              [&name](const TrainedEstimator& e) { return e.name == name; });
+    if (found == base.estimators.end())
+      throw KnowledgeError("knowledge base '" + folder.string() + "' has no database of estimator '" + name + "'");
+    auto estimator = catalog.make(name, base.object);
+    estimator->train(views);
+    const std::filesystem::path file = folder / estimator->database_file();
+    const std::filesystem::path partial = folder / (estimator->database_file() + ".partial");
+    estimator->save(partial);
+    std::filesystem::rename(partial, file);
+    found->version = estimator->database_version();
+    found->database = estimator->database_file();
+  }
+  write_knowledge_files(folder, base);
 }
 
 TrainingReport train_object(const TrainingSettings& s) {

@@ -90,6 +90,11 @@ OptimalViews find_optimal_view(const std::filesystem::path& folder, const knowle
   for (const auto& e : estimators) pointers.push_back(e.get());
   OptimalViews chosen = choose_optimal_views(run_view_trials(pointers, tests, base.camera), search.criterion);
   record_optimal_view(folder, chosen.overall.view);
+  // The in-plane estimators are trained on the optimal view (seed 6.1.2).
+  std::vector<std::string> in_plane;
+  for (const knowledge::TrainedEstimator& trained : base.estimators)
+    if (catalog.make(trained.name, base.object)->in_plane_only()) in_plane.push_back(trained.name);
+  if (!in_plane.empty()) knowledge::retrain_estimators(folder, in_plane, catalog);
   return chosen;
 }
 

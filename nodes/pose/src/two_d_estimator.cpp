@@ -99,6 +99,10 @@ TwoDEstimator::TwoDEstimator(std::string object, TwoDEstimatorOptions options)
 void TwoDEstimator::train(const std::vector<knowledge::LabelledView>& views) {
   const knowledge::LabelledView* chosen = nullptr;
   for (const knowledge::LabelledView& v : views) {
+    if (v.optimal && !options_.view_id) {  // the base's optimal view wins (seed 6.2: trained there)
+      chosen = &v;
+      break;
+    }
     if (options_.view_id) {
       if (v.id == *options_.view_id) chosen = &v;
       continue;

@@ -1,7 +1,6 @@
 #include "visatec/engine/registry.hpp"
 #include "visatec/servo/search_and_center.hpp"
 #include "visatec/servo/servo_nodes.hpp"
-#include "visatec/servo/supervisor.hpp"
 
 #include "servo_nodes.hpp"
 
@@ -11,10 +10,7 @@ void register_servo_nodes(Registry& registry) {
   registry.add_type<servo::ServoStatus>("one servo iteration: state, tool pose, estimate, image error");
   add_search_and_center_node(registry);
   add_log_node(registry);
-  registry.add_type<servo::SupervisorStatus>(
-      "one supervisor iteration: state, poses, best hypothesis, estimated and (in the sim) true errors");
-  add_supervisor_node(registry);
-  add_supervisor_log_node(registry);
+
 }
 
 }  // namespace visatec

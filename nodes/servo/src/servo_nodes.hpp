@@ -4,6 +4,4 @@ namespace visatec {
 class Registry;
 void add_search_and_center_node(Registry& registry);
 void add_log_node(Registry& registry);
-void add_supervisor_node(Registry& registry);
-void add_supervisor_log_node(Registry& registry);
 }  // namespace visatec

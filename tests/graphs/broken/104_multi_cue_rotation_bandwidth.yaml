@@ -9,6 +9,6 @@ nodes:
     params: {rotation_bandwidth_deg: 40}
     inputs: {camera: camera.camera, estimates_1: estimate.hypotheses}
   supervisor:
-    type: servo.Supervisor
+    type: demonstrator.Supervisor
     params: {optimal_distance: 0.4}
     inputs: {state: robot.state, hypotheses: fused.hypotheses, camera: camera.camera}

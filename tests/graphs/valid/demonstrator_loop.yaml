@@ -1,7 +1,7 @@
 # The demonstrator's loop at toy size: the reference estimator of the tiny
 # committed knowledge base (data/knowledge), fused over views by
-# fusion.MultiCue, drives servo.Supervisor through states 1-4;
-# servo.SupervisorLog writes its CSV beside the build's other outputs.
+# fusion.MultiCue, drives demonstrator.Supervisor through states 1-4;
+# demonstrator.Log writes its CSV beside the build's other outputs.
 graph: demonstrator_loop
 nodes:
   robot:
@@ -22,10 +22,10 @@ nodes:
     params: {history_views: 3}
     inputs: {camera: camera.camera, estimates_1: estimate.hypotheses, in_plane: estimate.hypotheses}
   supervisor:
-    type: servo.Supervisor
+    type: demonstrator.Supervisor
     params: {optimal_view_deg: [10, 0, 0], optimal_distance: 0.4, iterations_per_state: 2, max_iterations: 12}
     inputs: {state: robot.state, hypotheses: fused.hypotheses, camera: camera.camera}
   log:
-    type: servo.SupervisorLog
+    type: demonstrator.Log
     params: {path: ../../../build/output/valid_graphs/demonstrator_loop.csv}
     inputs: {status: supervisor.status}

@@ -29,6 +29,7 @@ struct LabelledView {
   CameraModel camera;   // intrinsics and wMc
   Pose cMo;             // the object in the camera
   ViewLabel label;      // theta, phi, roll, distance
+  bool optimal = false; // the knowledge base's optimal view (seed 6.1.2), once chosen
 };
 
 class TrainableEstimator {

@@ -54,6 +54,13 @@ std::string check_training_settings(const TrainingSettings& settings, std::strin
 // sim::SimError (rendering); the existing base is then unchanged.
 TrainingReport train_object(const TrainingSettings& settings);
 
+// Trains the estimators `names` of the base in `folder` again, from all its
+// views (each database is replaced atomically, the manifest updated): after
+// the optimal view was chosen, the in-plane estimators learn it. Throws
+// KnowledgeError for a base, view image or name it cannot use.
+void retrain_estimators(const std::filesystem::path& folder, const std::vector<std::string>& names,
+                        const EstimatorCatalog& catalog);
+
 // The estimator of `name`, made by `catalog` and loaded from the knowledge
 // base in `folder`.
 std::unique_ptr<TrainableEstimator> load_estimator(const std::filesystem::path& folder, const std::string& name,

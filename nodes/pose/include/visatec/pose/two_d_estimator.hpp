@@ -6,7 +6,10 @@
 // query gives only the in-plane rotation alpha and the image position of the
 // object's reference point, with a fit value (table 6.1: roll, x, y).
 //
-// Which view: the one of id `options.view_id` when set; otherwise the view
+// Which view: the one of id `options.view_id` when set; otherwise the
+// knowledge base's optimal view when the views hold it (LabelledView::optimal,
+// set once the optimal view is chosen: pose::find_optimal_view trains this
+// estimator again then); otherwise the view
 // nearest theta = 0 among all views it was trained with (smallest theta, then
 // smallest phi, then smallest id: the same choice whether the views came in one
 // training run or several). The knowledge base's optimal view (seed 6.1.2,

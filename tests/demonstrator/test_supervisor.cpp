@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "visatec/knowledge/view_coordinates.hpp"
-#include "visatec/servo/supervisor.hpp"
+#include "visatec/demonstrator/supervisor.hpp"
 
 using namespace visatec;
-using namespace visatec::servo;
+using namespace visatec::demonstrator;
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "visatec/servo/supervisor.hpp"
+#include "visatec/demonstrator/supervisor.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "visatec/knowledge/view_grid.hpp"
 
-namespace visatec::servo {
+namespace visatec::demonstrator {
 
 namespace {
 
@@ -56,7 +56,9 @@ std::string check_supervisor_options(const SupervisorOptions& o, std::string* wh
   if (!finite_positive(o.optimal_view.distance)) return fail("optimal_view", "distance must be positive");
   if (o.iterations_per_state < 0) return fail("iterations_per_state", "must be 0 (until converged) or more");
   if (!(o.tolerance_pixels >= 0)) return fail("tolerance_pixels", "must not be negative");
-  if (!finite_positive(o.tolerance_angle)) return fail("tolerance_angle", "must be positive");
+  if (!finite_positive(o.view_tolerance)) return fail("view_tolerance", "must be positive");
+  if (!finite_positive(o.roll_tolerance)) return fail("roll_tolerance", "must be positive");
+  if (o.max_state_iterations < 1) return fail("max_state_iterations", "must be at least 1");
   if (!finite_positive(o.max_view_step)) return fail("max_view_step", "must be positive");
   if (!finite_positive(o.max_rotation_step)) return fail("max_rotation_step", "must be positive");
   if (o.lost_limit < 1) return fail("lost_limit", "must be at least 1");
@@ -176,7 +178,7 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
 
   if (state_ == SupervisorState::Center) {
     const bool centred = status.image_error <= options_.tolerance_pixels;
-    if ((fixed > 0 && in_state_ >= fixed) || (fixed == 0 && centred)) {
+    if ((fixed > 0 && in_state_ >= fixed) || (fixed == 0 && (centred || in_state_ >= options_.max_state_iterations))) {
       enter(SupervisorState::HalfSphere);
     } else {
       status.state = SupervisorState::Center;
@@ -195,8 +197,8 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
   }
 
   if (state_ == SupervisorState::HalfSphere) {
-    const bool arrived = status.view_error <= options_.tolerance_angle && status.roll_error <= options_.tolerance_angle;
-    if ((fixed > 0 && in_state_ >= fixed) || (fixed == 0 && arrived)) {
+    const bool arrived = status.view_error <= options_.view_tolerance && status.roll_error <= options_.view_tolerance;
+    if ((fixed > 0 && in_state_ >= fixed) || (fixed == 0 && (arrived || in_state_ >= options_.max_state_iterations))) {
       enter(SupervisorState::TangentPlane);
     } else {
       status.state = SupervisorState::HalfSphere;
@@ -227,8 +229,8 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
   }
 
   if (state_ == SupervisorState::TangentPlane) {
-    const bool done = status.image_error <= options_.tolerance_pixels && status.roll_error <= options_.tolerance_angle;
-    if ((fixed > 0 && in_state_ >= fixed) || (fixed == 0 && done)) {
+    const bool done = status.image_error <= options_.tolerance_pixels && status.roll_error <= options_.roll_tolerance;
+    if ((fixed > 0 && in_state_ >= fixed) || (fixed == 0 && (done || in_state_ >= options_.max_state_iterations))) {
       enter(SupervisorState::Done);
       status.state = SupervisorState::Done;
       status.converged = true;
@@ -253,4 +255,4 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
   return decision;
 }
 
-}  // namespace visatec::servo
+}  // namespace visatec::demonstrator

@@ -1,4 +1,4 @@
-// servo.SupervisorLog: a CSV row per supervisor iteration, plots of the errors
+// demonstrator.Log: a CSV row per supervisor iteration, plots of the errors
 // against the iteration (seed fig. 6.18) and the final errors in the log.
 #include <algorithm>
 #include <cmath>
@@ -10,11 +10,11 @@
 
 #include <spdlog/spdlog.h>
 
-#include "servo_nodes.hpp"
+#include "demonstrator_nodes.hpp"
 #include "visatec/engine/node.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/plot/plot.hpp"
-#include "visatec/servo/supervisor.hpp"
+#include "visatec/demonstrator/supervisor.hpp"
 
 namespace visatec {
 
@@ -43,10 +43,10 @@ double millimetres(double metres) { return metres < 0 ? -1.0 : metres * 1000.0; 
 
 class SupervisorLogNode : public Node {
  public:
-  static constexpr Input<servo::SupervisorStatus> kStatus{"status", "from servo.Supervisor"};
+  static constexpr Input<demonstrator::SupervisorStatus> kStatus{"status", "from demonstrator.Supervisor"};
 
   static NodeSpec spec() {
-    return NodeSpec("servo.SupervisorLog",
+    return NodeSpec("demonstrator.Log",
                     "Writes one CSV row per supervisor iteration (flushed as it goes) and, at the end, a plot of the "
                     "angular and roll errors against the iteration, and the final errors to the log.")
         .ports(kStatus)
@@ -73,7 +73,7 @@ class SupervisorLogNode : public Node {
     std::snprintf(row, sizeof row,
                   "%lld,%s,%d,%s,%.4f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
                   "%.9g,%.9g,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n",
-                  static_cast<long long>(s.iteration), servo::to_string(s.state), int(s.found),
+                  static_cast<long long>(s.iteration), demonstrator::to_string(s.state), int(s.found),
                   s.found ? s.best.algorithm.c_str() : "", s.found ? s.best.confidence : 0.0, t[0], t[1], t[2], t[3],
                   t[4], t[5], m[0], m[1], m[2], m[3], m[4], m[5], o[0], o[1], o[2], o[3], o[4], o[5], s.image_error,
                   degrees(s.view_error), degrees(s.roll_error), millimetres(s.truth_position_error),
@@ -99,7 +99,7 @@ class SupervisorLogNode : public Node {
       return;
     }
     spdlog::info("supervisor log: {} ({} iterations, final state {})", csv_path_.string(), rows_,
-                 servo::to_string(last_.state));
+                 demonstrator::to_string(last_.state));
     if (last_.truth_angular_error >= 0)
       spdlog::info("final errors against the true optimal view: position {:.2f} mm, angular {:.3f} deg, roll {:.3f} deg",
                    millimetres(last_.truth_position_error), degrees(last_.truth_angular_error),
@@ -124,12 +124,12 @@ class SupervisorLogNode : public Node {
   std::filesystem::path csv_path_, plot_path_;
   std::ofstream csv_;
   plot::Series angular_, roll_;
-  servo::SupervisorStatus last_;
+  demonstrator::SupervisorStatus last_;
   std::int64_t rows_ = 0;
 };
 
 }  // namespace
 
-void add_supervisor_log_node(Registry& registry) { registry.add<SupervisorLogNode>(); }
+void add_demonstrator_log_node(Registry& registry) { registry.add<SupervisorLogNode>(); }
 
 }  // namespace visatec

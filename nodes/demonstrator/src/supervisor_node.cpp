@@ -1,4 +1,4 @@
-// servo.Supervisor: the demonstrator's states 1-4 over servo::Supervisor.
+// demonstrator.Supervisor: the demonstrator's states 1-4 over demonstrator::Supervisor.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "servo_nodes.hpp"
+#include "demonstrator_nodes.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/node.hpp"
 #include "visatec/engine/registry.hpp"
 #include "visatec/knowledge/knowledge_base.hpp"
-#include "visatec/servo/supervisor.hpp"
+#include "visatec/demonstrator/supervisor.hpp"
 
 namespace visatec {
 
@@ -32,7 +32,9 @@ struct SupervisorNodeOptions {
   double optimal_distance = 0;
   int iterations_per_state = 0;
   double tolerance_pixels = 1.0;
-  double tolerance_deg = 0.2;
+  double view_tolerance_deg = 1.0;
+  double roll_tolerance_deg = 0.1;
+  int max_state_iterations = 12;
   double max_view_step_deg = 15;
   double max_rotation_step_deg = 30;
   bool keep_distance = false;
@@ -43,8 +45,8 @@ struct SupervisorNodeOptions {
 
   // The optimal view: the knowledge base's, or optimal_view_deg and
   // optimal_distance where they are given (a distance of 0 keeps the base's).
-  servo::SupervisorOptions supervisor() const {
-    servo::SupervisorOptions s;
+  demonstrator::SupervisorOptions supervisor() const {
+    demonstrator::SupervisorOptions s;
     s.reference_height = reference_height;
     s.down_rotation = down_rotation;
     s.search_area = search_area;
@@ -62,7 +64,9 @@ struct SupervisorNodeOptions {
     if (optimal_distance > 0) s.optimal_view.distance = optimal_distance;
     s.iterations_per_state = iterations_per_state;
     s.tolerance_pixels = tolerance_pixels;
-    s.tolerance_angle = tolerance_deg * kDegree;
+    s.view_tolerance = view_tolerance_deg * kDegree;
+    s.roll_tolerance = roll_tolerance_deg * kDegree;
+    s.max_state_iterations = max_state_iterations;
     s.max_view_step = max_view_step_deg * kDegree;
     s.max_rotation_step = max_rotation_step_deg * kDegree;
     s.keep_distance = keep_distance;
@@ -96,8 +100,12 @@ struct SupervisorNodeOptions {
             "moves per state 2-4; 0: until they are small (the seed's experiments: 7)")
         .range(0, 1000);
     s.field("tolerance_pixels", &O::tolerance_pixels, "states 2 and 4: centred within this").range(0, 1000);
-    s.field("tolerance_deg", &O::tolerance_deg, "state 3: at the goal view within this; state 4: roll within this")
+    s.field("view_tolerance_deg", &O::view_tolerance_deg, "state 3: at the goal view (direction and roll) within this")
         .range(1e-6, 90);
+    s.field("roll_tolerance_deg", &O::roll_tolerance_deg, "state 4: the roll aligned within this").range(1e-6, 90);
+    s.field("max_state_iterations", &O::max_state_iterations,
+            "without iterations_per_state: a state ends after this many moves even if not converged")
+        .range(1, 1000);
     s.field("max_view_step_deg", &O::max_view_step_deg, "state 3: largest step on the half-sphere").range(0.1, 90);
     s.field("max_rotation_step_deg", &O::max_rotation_step_deg,
             "states 3 and 4: largest turn of the camera in one move (keep it under the robot's max_step_rotation)")
@@ -144,10 +152,10 @@ class SupervisorNode : public Node {
   static constexpr Input<ObjectHypotheses> kHypotheses{"hypotheses", "the fused hypotheses of the image taken there"};
   static constexpr Input<CameraModel> kCamera{"camera", "intrinsics and camera pose wMc (robot and hand-eye) of that image"};
   static constexpr Output<RobotCommand> kCommand{"command", "the next move (feed it back to robot.Robot)"};
-  static constexpr Output<servo::SupervisorStatus> kStatus{"status", "iteration, state, poses, best hypothesis, errors"};
+  static constexpr Output<demonstrator::SupervisorStatus> kStatus{"status", "iteration, state, poses, best hypothesis, errors"};
 
   static NodeSpec spec() {
-    return NodeSpec("servo.Supervisor",
+    return NodeSpec("demonstrator.Supervisor",
                     "The demonstrator's supervisor (seed 6.1.3, 6.2.1): search the reference plane, centre the "
                     "object, move on the half-sphere to its optimal view, centre again in the tangent plane.")
         .ports(kState, kHypotheses, kCamera, kCommand, kStatus)
@@ -162,7 +170,7 @@ class SupervisorNode : public Node {
   }
 
   void process(ProcessContext& c) override {
-    servo::SupervisorDecision d = supervisor_->step(kState(c), kHypotheses(c), kCamera(c));
+    demonstrator::SupervisorDecision d = supervisor_->step(kState(c), kHypotheses(c), kCamera(c));
     const bool done = d.status.converged;
     kCommand.send(c, d.command);
     kStatus.send(c, std::move(d.status));
@@ -170,13 +178,13 @@ class SupervisorNode : public Node {
   }
 
  private:
-  std::optional<servo::Supervisor> supervisor_;
+  std::optional<demonstrator::Supervisor> supervisor_;
   std::int64_t max_iterations_ = 0;
   bool stop_when_done_ = true;
 };
 
 }  // namespace
 
-void add_supervisor_node(Registry& registry) { registry.add<SupervisorNode>(); }
+void add_demonstrator_supervisor_node(Registry& registry) { registry.add<SupervisorNode>(); }
 
 }  // namespace visatec

@@ -14,7 +14,8 @@
 //      axis to align the roll with the optimal view's;
 //   then done. A run that loses the object for `lost_limit` iterations in
 //   states 2-4 goes back to state 1.
-// Each state ends when its moves are small (operation), or after a fixed
+// Each state ends when its moves are small (operation; at most
+// `max_state_iterations` moves, as estimates jitter), or after a fixed
 // number of iterations (`iterations_per_state`, the seed's experiments, 6.2.4:
 // 7 each); in state 3 the fixed count splits the way into equal steps.
 // The camera pose comes from the robot and the hand-eye transform (the camera
@@ -31,7 +32,7 @@
 #include "visatec/engine/formats/robot_state.hpp"
 #include "visatec/servo/semi_random_search.hpp"
 
-namespace visatec::servo {
+namespace visatec::demonstrator {
 
 enum class SupervisorState { Search = 1, Center = 2, HalfSphere = 3, TangentPlane = 4, Done = 5 };
 const char* to_string(SupervisorState state);
@@ -56,7 +57,9 @@ struct SupervisorOptions {
   TargetView optimal_view;
   int iterations_per_state = 0;       // 0: until the moves are small; 7: the seed's experiments
   double tolerance_pixels = 1.0;      // states 2 and 4: centred
-  double tolerance_angle = 0.2 * M_PI / 180.0;  // state 3: at the optimal view; state 4: roll aligned
+  double view_tolerance = 1.0 * M_PI / 180.0;   // state 3: at the optimal view (direction and roll)
+  double roll_tolerance = 0.1 * M_PI / 180.0;   // state 4: roll aligned
+  int max_state_iterations = 12;  // operation: a state that has not converged after this many moves ends
   double max_view_step = 15.0 * M_PI / 180.0;   // state 3: largest step on the sphere (operation)
   double max_rotation_step = 30.0 * M_PI / 180.0;  // states 3 and 4: largest turn of the camera a move
   // State 3 on the sphere of the estimated distance (the seed's reading) or of
@@ -67,7 +70,7 @@ struct SupervisorOptions {
   // it never steers.
   std::optional<Pose> true_wMo;
 
-  SearchArea area() const { return {search_area[0], search_area[1], search_area[2], search_area[3]}; }
+  servo::SearchArea area() const { return {search_area[0], search_area[1], search_area[2], search_area[3]}; }
 };
 
 // Why the options cannot run ("" when they can); `which` receives the field.
@@ -119,13 +122,13 @@ class Supervisor {
   RobotCommand tool_move(const Pose& wMc_target, const RobotState& robot, const CameraModel& camera) const;
 
   SupervisorOptions options_;
-  SemiRandomSearch search_;
+  servo::SemiRandomSearch search_;
   SupervisorState state_ = SupervisorState::Search;
   std::int64_t iteration_ = 0;
   int in_state_ = 0;  // iterations made in the current state
   int lost_ = 0;
 };
 
-}  // namespace visatec::servo
+}  // namespace visatec::demonstrator
 
-VISATEC_VALUE_TYPE(visatec::servo::SupervisorStatus, "supervisor_status")
+VISATEC_VALUE_TYPE(visatec::demonstrator::SupervisorStatus, "supervisor_status")

@@ -1,0 +1,1 @@
+visatec_test(visatec_demonstrator_tests SOURCES test_supervisor.cpp LIBS visatec_demonstrator visatec_knowledge)
