@@ -216,3 +216,15 @@ TEST_CASE("training settings are checked before anything is rendered") {
     CHECK(check_training_settings(s).empty());
   }
 }
+
+TEST_CASE("knowledge.yaml keeps the scene relative to the base, so a base moves with its checkout") {
+  const fs::path dir = test::scratch_folder("knowledge/relative_scene");
+  const fs::path source = fs::path(VISATEC_SOURCE_DIR) / "tests/graphs/valid/data/knowledge/power_socket";
+  KnowledgeBase base = read_knowledge_base(source);
+  CHECK(base.render.scene.is_absolute());
+  CHECK(fs::equivalent(base.render.scene, fs::path(VISATEC_SOURCE_DIR) / "sim/scenes/workplace.pov"));
+  fs::create_directories(dir / "a" / "b");
+  base.render.scene = dir / "scene.pov";
+  write_knowledge_files(dir / "a" / "b", base);
+  CHECK(test::read_file(dir / "a" / "b" / "knowledge.yaml").find("scene: ../../scene.pov") != std::string::npos);
+}

@@ -60,6 +60,11 @@ TEST_CASE("find_optimal_view renders a test view beside every training view and 
   const fs::path base = dir / "power_socket";
   fs::copy(fs::path(VISATEC_SOURCE_DIR) / "tests/graphs/valid/data/knowledge/power_socket", base,
            fs::copy_options::recursive);
+  {  // the copy's scene, relative to the base, must lead to the checkout's again
+    knowledge::KnowledgeBase copied = knowledge::read_knowledge_base(base);
+    copied.render.scene = fs::path(VISATEC_SOURCE_DIR) / "sim/scenes/workplace.pov";
+    knowledge::write_knowledge_files(base, copied);
+  }
   std::size_t renders = 0;
   OptimalViewSearch search;
   search.progress = [&renders](std::size_t done, std::size_t) { renders = done; };

@@ -203,8 +203,14 @@ void write_knowledge_files(const std::filesystem::path& folder, const KnowledgeB
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k) y << base.camera.camera_matrix(i, k);
   y << YAML::EndSeq << YAML::EndMap;
+  // The scene relative to the base's folder, so that a base moves with its
+  // checkout (a committed test base, a copied project).
+  const std::filesystem::path scene =
+      base.render.scene.is_absolute()
+          ? base.render.scene.lexically_relative(std::filesystem::absolute(folder).lexically_normal())
+          : base.render.scene;
   y << YAML::Key << "render" << YAML::Value << YAML::BeginMap << YAML::Key << "scene" << YAML::Value
-    << base.render.scene.string() << YAML::Key << "declarations" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    << (scene.empty() ? base.render.scene : scene).string() << YAML::Key << "declarations" << YAML::Value << YAML::Flow << YAML::BeginMap;
   for (const auto& [name, value] : base.render.declarations) y << YAML::Key << name << YAML::Value << value;
   y << YAML::EndMap << YAML::Key << "antialias" << YAML::Value << base.render.antialias << YAML::Key << "light_a"
     << YAML::Value << base.render.light_a << YAML::Key << "light_b" << YAML::Value << base.render.light_b
@@ -271,6 +277,8 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
   base.camera.camera_matrix = cv::Matx33d(K[0], K[1], K[2], K[3], K[4], K[5], K[6], K[7], K[8]);
   const YAML::Node render = yaml_child(root, "render", source, "");
   base.render.scene = yaml_value<std::string>(render["scene"], source, "render.scene");
+  if (base.render.scene.is_relative())
+    base.render.scene = (std::filesystem::absolute(folder) / base.render.scene).lexically_normal();
   base.render.declarations =
       yaml_value<std::map<std::string, double>>(render["declarations"], source, "render.declarations");
   base.render.antialias = yaml_value<int>(render["antialias"], source, "render.antialias");

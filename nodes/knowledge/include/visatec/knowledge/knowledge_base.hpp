@@ -45,7 +45,7 @@ struct TrainedEstimator {
 
 // How the views were rendered; a later training run must match it.
 struct RenderSettings {
-  std::filesystem::path scene;                 // absolute
+  std::filesystem::path scene;  // absolute in memory; knowledge.yaml holds it relative to the base's folder
   std::map<std::string, double> declarations;  // Object, Background, ...
   int antialias = 0;
   bool light_a = true;

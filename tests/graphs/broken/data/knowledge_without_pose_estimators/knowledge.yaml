@@ -10,7 +10,7 @@ camera:
   height: 30
   camera_matrix: [54.949548389092449, 0, 19.5, 0, 54.949548389092449, 14.5, 0, 0, 1]
 render:
-  scene: /work/wt-review/sim/scenes/workplace.pov
+  scene: ../../../../../sim/scenes/workplace.pov
   declarations: {Background: 1, Clutter: 0, Object: 1, ObjectX: 0, ObjectY: 0, ObjectYaw: 0}
   antialias: 0
   light_a: true
