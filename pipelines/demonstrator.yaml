@@ -78,6 +78,10 @@ nodes:
       estimates_1: tensor.hypotheses
       estimates_2: log_polar.hypotheses
       in_plane: two_d.hypotheses
+  refined:
+    type: silhouette.Pose
+    params: {object: "${object}", hypotheses: 2}
+    inputs: {image: camera.image, camera: camera.camera, initial: fused.hypotheses}
   supervisor:
     type: demonstrator.Supervisor
     params:
@@ -89,7 +93,7 @@ nodes:
       iterations_per_state: "${iterations_per_state}"
       max_iterations: "${max_iterations}"
       true_object_pose: ["${object_x}", "${object_y}", 0, 0, 0, "${object_yaw}"]
-    inputs: {state: robot.state, hypotheses: fused.hypotheses, camera: camera.camera}
+    inputs: {state: robot.state, hypotheses: refined.hypotheses, camera: camera.camera}
   log:
     type: demonstrator.Log
     params: {path: "${output}/demonstrator.csv", plot: "${output}/demonstrator_errors.png"}
