@@ -201,11 +201,12 @@ int main(int argc, char** argv) {
       std::cout << row << std::flush;
     }
     // 5 cm is some 60 pixels at 0.4 m: the outline is searched that far too.
-    for (const double radius : {40.0, 100.0}) {
+    for (const auto& [radius, align] : {std::pair{40.0, false}, std::pair{100.0, false}, std::pair{40.0, true}}) {
       int ok = 0, total = 0;
       double sum = 0;
       SilhouettePoseOptions options;
       options.search_radius = radius;
+      options.align_centroid = align;
       for (std::size_t i = 0; i < frames.size(); i += 12) {
         const Pose truth = frames[i].wMc.inverse();
         const Eigen::Vector3d shift = 0.05 * random_axis();
@@ -214,7 +215,8 @@ int main(int argc, char** argv) {
         ++total;
         if (converged(r, truth)) ++ok, sum += rotation_distance(r.cMo, truth) / kDegree;
       }
-      md += "| 20 deg and 5 cm, search radius " + fixed(radius, 0) + " px | " + std::to_string(total) + " | " +
+      md += "| 20 deg and 5 cm, search radius " + fixed(radius, 0) + " px" + (align ? ", centroids aligned" : "") +
+            " | " + std::to_string(total) + " | " +
             fixed(100.0 * ok / total, 0) + " % | " + fixed(ok ? sum / ok : 0.0, 2) + " |\n";
     }
     md += "\n| scene (pitch 30 deg, yaw every 30 deg, start 10 deg away) | frames | converged | mean rotation error (deg) |\n|---|---|---|---|\n";

@@ -20,6 +20,7 @@ struct SilhouettePoseNodeOptions {
   double search_radius = 40;
   double threshold = 0;
   std::string outline = "brightness";
+  bool align_centroid = false;
   std::array<double, 6> initial_pose{0, 0, 0, 0, 0, 0};
   int hypotheses = 5;
 
@@ -41,6 +42,9 @@ struct SilhouettePoseNodeOptions {
             "the channel thresholded for the outline: brightness (lit object, dark background) or chroma "
             "(coloured object, grey background)")
         .choices({"brightness", "chroma"});
+    s.field("align_centroid", &SilhouettePoseNodeOptions::align_centroid,
+            "first move each start across the line of sight onto the centroid of the image region around it "
+            "(starts centimetres off; clutter beside the object misleads it)");
     s.field("initial_pose", &SilhouettePoseNodeOptions::initial_pose,
             "the object in the world (wMo) [x, y, z, rx, ry, rz], the start when no `initial` hypotheses come "
             "in; needs the camera's wMc");
@@ -93,6 +97,7 @@ class SilhouettePoseNode : public Node {
     estimate_.iterations = o.iterations;
     estimate_.search_radius = o.search_radius;
     estimate_.threshold = o.threshold;
+    estimate_.align_centroid = o.align_centroid;
     estimate_.channel = o.outline == "chroma" ? silhouette::OutlineChannel::chroma : silhouette::OutlineChannel::brightness;
   }
 

@@ -95,6 +95,27 @@ double region_overlap(const cv::Mat& model, const cv::Mat& image, double margin)
   return either > 0 ? both / either : 0.0;
 }
 
+// The start moved across the line of sight so that the model's region and the
+// image's region near it have one centroid (twice: the window moves with it).
+Pose centroid_aligned(const Surfaces& surfaces, const cv::Mat& image_mask, const CameraModel& camera, Pose cMo) {
+  for (int round = 0; round < 2; ++round) {
+    const cv::Mat model = extract_silhouette(surfaces, camera, cMo).mask;
+    const cv::Rect box = cv::boundingRect(model);
+    if (box.area() == 0 || cMo.translation.z() <= 0.0) break;
+    const int m = std::max(box.width, box.height) / 2;
+    const cv::Rect window =
+        (box + cv::Point(-m, -m) + cv::Size(2 * m, 2 * m)) & cv::Rect(0, 0, image_mask.cols, image_mask.rows);
+    const cv::Moments image_moments = cv::moments(image_mask(window), true);
+    const cv::Moments model_moments = cv::moments(model(window), true);
+    if (image_moments.m00 < 0.3 * model_moments.m00 || model_moments.m00 <= 0.0) break;
+    const double du = image_moments.m10 / image_moments.m00 - model_moments.m10 / model_moments.m00;
+    const double dv = image_moments.m01 / image_moments.m00 - model_moments.m01 / model_moments.m00;
+    cMo.translation.x() += du / camera.fx() * cMo.translation.z();
+    cMo.translation.y() += dv / camera.fy() * cMo.translation.z();
+  }
+  return cMo;
+}
+
 }  // namespace
 
 ImageOutline image_outline(const cv::Mat& image, const CameraModel& camera, double threshold,
@@ -174,7 +195,9 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
   }
 
   // The outline points near the start's silhouette, thinned evenly.
-  const ModelSilhouette start = extract_silhouette(levels.front(), camera, cMo_start);
+  Pose cMo = cMo_start;
+  if (options.align_centroid) cMo = centroid_aligned(levels.front(), outline.mask, camera, cMo);
+  const ModelSilhouette start = extract_silhouette(levels.front(), camera, cMo);
   cv::Mat not_edge = 255 - outline_band(start.mask, 1), distance;
   if (cv::countNonZero(start.mask) == 0) return result;
   cv::distanceTransform(not_edge, distance, cv::DIST_L2, 3);
@@ -203,7 +226,6 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
   result.rays = rays.size();
   if (rays.size() < 6) return result;
 
-  Pose cMo = cMo_start;
   std::vector<double> distances(rays.size());
   std::vector<std::size_t> nearest(rays.size());
   for (const Surfaces& grid : levels) {

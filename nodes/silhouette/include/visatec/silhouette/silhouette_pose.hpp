@@ -54,6 +54,12 @@ struct SilhouettePoseOptions {
   // Count only the point-line distances' component across the image outline
   // (RayPointPair::across); false: the whole distance, as the seed.
   bool across_outline = true;
+  // Before anything else, move the start across the line of sight so that the
+  // model's region and the image's region around it share their centroid: for
+  // starts several centimetres off, whose outlines are too far apart for
+  // nearest points to match. Off by default: clutter beside the object pulls
+  // the centroid.
+  bool align_centroid = false;
 };
 
 struct SilhouettePoseResult {
