@@ -28,10 +28,24 @@ params:
   max_iterations: 60
   width: 320
   height: 240
+  train_theta_to: 40       # the training grid (seed 4.2.3: theta 0-40, phi 0-180, 10 deg steps)
+  train_phi_from: 0
+  train_phi_to: 180
+  train_step: 10
 prepare:
   - graph: train_object.yaml
     unless_exists: "${knowledge}/${object}/knowledge.yaml"
-    set: {object: "${object}", knowledge: "${knowledge}", width: "${width}", height: "${height}", optimal_view: true}
+    set:
+      object: "${object}"
+      knowledge: "${knowledge}"
+      width: "${width}"
+      height: "${height}"
+      theta_to: "${train_theta_to}"
+      theta_step: "${train_step}"
+      phi_from: "${train_phi_from}"
+      phi_to: "${train_phi_to}"
+      phi_step: "${train_step}"
+      optimal_view: true
 run:
   max_in_flight: 1
 nodes:
