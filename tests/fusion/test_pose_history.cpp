@@ -25,12 +25,7 @@ ObjectHypotheses one(const Pose& cMo, double confidence, const CameraModel& came
   h.object = "power_socket";
   h.algorithm = "tensor";
   h.cMo = cMo;
-  const auto view = knowledge::view_from_cMo(cMo, camera);
-  h.theta = view.theta;
-  h.phi = view.phi;
-  h.alpha = view.alpha;
-  h.u = view.u;
-  h.v = view.v;
+  knowledge::set_view_labels(h, camera);
   h.confidence = confidence;
   ObjectHypotheses out;
   out.ranked.push_back(h);

@@ -77,3 +77,25 @@ TEST_CASE("at the pole phi and alpha are one rotation: phi 0 carries none of it"
   CHECK(out.phi == 0.0);
   CHECK(rotation_distance(cMo_from_view(out, kCamera), cMo) < 1e-7);
 }
+
+TEST_CASE("set_view_labels writes a hypothesis's labels from its cMo and keeps the rest") {
+  ViewCoordinates in;
+  in.theta = 25 * kDegree;
+  in.phi = 60 * kDegree;
+  in.alpha = -20 * kDegree;
+  in.u = 100;
+  in.v = 70;
+  in.depth = 0.35;
+  ObjectHypothesis h;
+  h.cMo = cMo_from_view(in, kCamera);
+  h.scale = 1.3;
+  h.confidence = 0.6;
+  set_view_labels(h, kCamera);
+  CHECK(h.theta == Approx(in.theta));
+  CHECK(h.phi == Approx(in.phi));
+  CHECK(h.alpha == Approx(in.alpha));
+  CHECK(h.u == Approx(100));
+  CHECK(h.v == Approx(70));
+  CHECK(h.scale == 1.3);
+  CHECK(h.confidence == 0.6);
+}

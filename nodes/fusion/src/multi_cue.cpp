@@ -112,12 +112,7 @@ ObjectHypotheses integrate_cues(const std::vector<Cue>& cues, const CameraModel&
       h.object = object;
       h.algorithm = kMultiCueAlgorithm;
       h.cMo = Pose::from_isometry(cMo);
-      const knowledge::ViewCoordinates view = knowledge::view_from_cMo(h.cMo, camera);
-      h.theta = view.theta;
-      h.phi = view.phi;
-      h.alpha = view.alpha;
-      h.u = view.u;
-      h.v = view.v;
+      knowledge::set_view_labels(h, camera);
       double scale = 0.0;
       for (std::size_t vote : mode.votes) scale += members[vote].weight * members[vote].hypothesis->scale;
       h.scale = mode.weight > 0.0 ? scale / mode.weight : 1.0;
@@ -150,12 +145,7 @@ ObjectHypothesis extend_in_plane(const ObjectHypothesis& in_plane, const ObjectH
   ObjectHypothesis out = best_3d;
   out.algorithm = in_plane.algorithm;
   out.cMo = Pose::from_isometry(cMo);
-  const knowledge::ViewCoordinates view = knowledge::view_from_cMo(out.cMo, camera);
-  out.theta = view.theta;
-  out.phi = view.phi;
-  out.alpha = view.alpha;
-  out.u = view.u;
-  out.v = view.v;
+  knowledge::set_view_labels(out, camera);
   out.confidence = in_plane.confidence;
   return out;
 }

@@ -18,12 +18,7 @@ ObjectHypotheses transfer_to_camera(const ObjectHypotheses& hypotheses, const Po
       h.confidence = 0.0;  // behind the camera now: no cue
       continue;
     }
-    const knowledge::ViewCoordinates view = knowledge::view_from_cMo(h.cMo, camera2);
-    h.theta = view.theta;
-    h.phi = view.phi;
-    h.alpha = view.alpha;
-    h.u = view.u;
-    h.v = view.v;
+    knowledge::set_view_labels(h, camera2);
   }
   return moved;
 }

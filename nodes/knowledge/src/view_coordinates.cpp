@@ -52,4 +52,13 @@ ViewCoordinates view_from_cMo(const Pose& cMo, const CameraModel& camera) {
   return view;
 }
 
+void set_view_labels(ObjectHypothesis& h, const CameraModel& camera) {
+  const ViewCoordinates view = view_from_cMo(h.cMo, camera);
+  h.theta = view.theta;
+  h.phi = view.phi;
+  h.alpha = view.alpha;
+  h.u = view.u;
+  h.v = view.v;
+}
+
 }  // namespace visatec::knowledge

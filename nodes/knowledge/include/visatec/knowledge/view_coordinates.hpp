@@ -14,6 +14,7 @@
 // alpha turn the same way; view_from_cMo then returns phi = 0 and puts the
 // whole in-plane rotation into alpha.
 #include "visatec/engine/formats/camera_model.hpp"
+#include "visatec/engine/formats/object_hypotheses.hpp"
 #include "visatec/engine/formats/pose.hpp"
 
 namespace visatec::knowledge {
@@ -30,6 +31,10 @@ struct ViewCoordinates {
 Pose cMo_from_view(const ViewCoordinates& view, const CameraModel& camera);
 // The inverse of cMo_from_view; the object must be in front of the camera.
 ViewCoordinates view_from_cMo(const Pose& cMo, const CameraModel& camera);
+
+// A hypothesis's view labels (theta, phi, alpha, u, v) recomputed from its cMo
+// (after it was moved or fused); its scale and confidence stay.
+void set_view_labels(ObjectHypothesis& hypothesis, const CameraModel& camera);
 
 // The shortest rotation taking the optical axis (z) to `direction`.
 Eigen::Matrix3d rotation_onto(const Eigen::Vector3d& direction);
