@@ -1,5 +1,7 @@
 #include "visatec/pose/pose_votes.hpp"
 
+#include "visatec/knowledge/view_coordinates.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -91,16 +93,15 @@ std::vector<PoseVoteMode> cluster_pose_votes(const std::vector<PoseVote>& votes,
 
 Pose object_in_camera(const knowledge::ViewLabel& label, double alpha, double u, double v, double scale,
                       const CameraModel& camera, const VoteView& view) {
-  const Eigen::Matrix3d trained = knowledge::half_sphere_view(label).inverse().rotation_matrix();
-  const Eigen::Vector3d ray((u - camera.cx()) / camera.fx(), (v - camera.cy()) / camera.fy(), 1.0);
-  const Eigen::Matrix3d onto_ray =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), ray.normalized()).toRotationMatrix();
-  const Eigen::Matrix3d rotation = onto_ray * Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitZ()).toRotationMatrix() * trained;
-  const double depth = view.depth * (camera.fx() / view.focal) / std::max(scale, 1e-9);
-  Eigen::Isometry3d cMo = Eigen::Isometry3d::Identity();
-  cMo.linear() = rotation;
-  cMo.translation() = depth * ray;
-  return Pose::from_isometry(cMo);
+  // alpha is against the (possibly rolled) training view.
+  knowledge::ViewCoordinates coordinates;
+  coordinates.theta = label.theta;
+  coordinates.phi = label.phi;
+  coordinates.alpha = alpha - label.roll;
+  coordinates.u = u;
+  coordinates.v = v;
+  coordinates.depth = view.depth * (camera.fx() / view.focal) / std::max(scale, 1e-9);
+  return knowledge::cMo_from_view(coordinates, camera);
 }
 
 ObjectHypothesis mode_hypothesis(const PoseVoteMode& mode, const std::vector<VoteView>& views,
