@@ -6,7 +6,7 @@ visatec_library(visatec_features
 visatec_library(visatec_features_nodes
   SOURCES ${NODES}
   PUBLIC_DEPS visatec_engine visatec_features
-  PRIVATE_DEPS spdlog::spdlog nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS visatec_image spdlog::spdlog nlohmann_json::nlohmann_json)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The scene tensor's per-lane square roots vectorise only without errno (nothing
 # here reads errno after a math call).

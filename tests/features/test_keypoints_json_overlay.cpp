@@ -36,16 +36,11 @@ Keypoints sample_keypoints() {
 }
 }  // namespace
 
-TEST_CASE("keypoints JSON path pattern replaces every {tick}") {
-  CHECK(keypoints_json_path("out/{tick}/k_{tick}.json", 42).string() == "out/42/k_42.json");
-  CHECK(keypoints_json_path("plain.json", 3).string() == "plain.json");
-}
-
 TEST_CASE("features.KeypointsWriteJson writes one parsable file per tick with every attribute") {
   Registry registry;
   register_features_nodes(registry);
   const auto folder = fresh_folder("write_json");
-  testing::NodeHarness writer(registry, "features.KeypointsWriteJson", {{"path", std::string("nested/{tick}/keypoints.json")}},
+  testing::NodeHarness writer(registry, "features.KeypointsWriteJson", {{"path", std::string("nested/{tick:02}/keypoints.json")}},
                               folder);
   writer.set_input("keypoints", sample_keypoints());
   writer.process();
@@ -53,7 +48,7 @@ TEST_CASE("features.KeypointsWriteJson writes one parsable file per tick with ev
   writer.process();
   writer.close();
 
-  std::ifstream in(folder / "nested/0/keypoints.json");
+  std::ifstream in(folder / "nested/00/keypoints.json");
   REQUIRE(in);
   const nlohmann::json document = nlohmann::json::parse(in);
   CHECK(document["tick"] == 0);
@@ -68,10 +63,10 @@ TEST_CASE("features.KeypointsWriteJson writes one parsable file per tick with ev
   CHECK(document["keypoints"][1].size() == 3);
 
   std::int64_t tick = -1;
-  const Keypoints back = read_keypoints_json(folder / "nested/1/keypoints.json", &tick);
+  const Keypoints back = read_keypoints_json(folder / "nested/01/keypoints.json", &tick);
   CHECK(tick == 1);
   CHECK(back.empty());
-  const Keypoints round = read_keypoints_json(folder / "nested/0/keypoints.json");
+  const Keypoints round = read_keypoints_json(folder / "nested/00/keypoints.json");
   REQUIRE(round.size() == 2);
   CHECK(round[0].attribute("c2") == 0.75);
   CHECK(std::isnan(round[0].attribute("undefined")));

@@ -21,14 +21,6 @@ double read_number(const nlohmann::ordered_json& value, const std::string& where
 }
 }  // namespace
 
-std::filesystem::path keypoints_json_path(const std::string& pattern, std::int64_t tick) {
-  std::string path = pattern;
-  const std::string key = "{tick}", value = std::to_string(tick);
-  for (std::size_t at = path.find(key); at != std::string::npos; at = path.find(key, at + value.size()))
-    path.replace(at, key.size(), value);
-  return path;
-}
-
 std::string keypoints_to_json(std::int64_t tick, const Keypoints& keypoints) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const Keypoint& k : keypoints) {

@@ -6,6 +6,7 @@
 #include "features_nodes.hpp"
 #include "visatec/engine/formats/keypoints.hpp"
 #include "visatec/engine/registry.hpp"
+#include "visatec/image/image_paths.hpp"
 #include "visatec/features/keypoint_json.hpp"
 
 namespace visatec {
@@ -17,10 +18,11 @@ struct KeypointsWriteJsonOptions {
   template <class Schema>
   static void describe(Schema& s) {
     using O = KeypointsWriteJsonOptions;
-    s.field("path", &O::path, "file pattern with {tick}, relative to the graph's folder; folders are created")
+    s.field("path", &O::path,
+            "file pattern with {tick} or {tick:06}, relative to the graph's folder; folders are created")
         .required();
     s.rule("path", [](const O& o) -> std::string {
-      if (o.path.string().find("{tick}") != std::string::npos) return {};
+      if (o.path.string().find("{tick") != std::string::npos) return {};
       return "'" + o.path.string() + "' has no {tick}: every tick would overwrite it";
     });
   }
@@ -39,7 +41,7 @@ class WriteJsonNode : public Node {
   }
   void open(const OpenContext& c) override { pattern_ = c.options<KeypointsWriteJsonOptions>().path.string(); }
   void process(ProcessContext& c) override {
-    const auto path = features::keypoints_json_path(pattern_, c.tick());
+    const std::filesystem::path path = format_tick_path(pattern_, c.tick());
     features::write_keypoints_json(path, c.tick(), kKeypoints(c));
     spdlog::debug("features.KeypointsWriteJson: wrote {}", path.string());
   }

@@ -10,9 +10,6 @@
 
 namespace visatec::features {
 
-// `pattern` with every "{tick}" replaced by the tick number.
-std::filesystem::path keypoints_json_path(const std::string& pattern, std::int64_t tick);
-
 std::string keypoints_to_json(std::int64_t tick, const Keypoints& keypoints);
 
 // Writes the file, creating its directories. Throws std::runtime_error naming the
