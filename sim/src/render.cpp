@@ -13,6 +13,7 @@
 #include "visatec/engine/process.hpp"
 #include "visatec/sim/ppm_image.hpp"
 #include "povray_batch.hpp"
+#include "povray_invocation.hpp"
 #include "visatec/sim/scene_coordinates.hpp"
 #include "visatec/sim/sim_error.hpp"
 #include "visatec/sim/temporary_directory.hpp"
@@ -33,32 +34,12 @@ std::string vector_sdl(const Eigen::Vector3d& v) {
   return sdl;
 }
 
-// POV-Ray strings treat backslash as an escape and end at a quote.
-std::string sdl_path(const std::filesystem::path& path) {
-  const std::string text = path.string();
-  if (text.find_first_of("\"\\\n") != std::string::npos)
-    throw SimError("path " + text + ": quotes, backslashes and newlines are not allowed in a POV-Ray path");
-  return text;
-}
-
-void write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out) throw SimError("cannot write " + file.string());
-}
-
 std::string light_sdl(const char* name, const Light& light) {
   std::ostringstream out;
   out << "#declare " << name << " = " << (light.on ? 1 : 0) << ";\n";
   out << "#if (" << name << ")\n  light_source { " << vector_sdl(world_to_scene(light.position)) << " color rgb "
       << number(light.intensity) << " }\n#end\n";
   return out.str();
-}
-
-void check_camera(const CameraModel& camera) {
-  if (camera.width <= 0 || camera.height <= 0 || camera.width > 20000 || camera.height > 20000)
-    throw SimError("render: image size " + std::to_string(camera.width) + "x" + std::to_string(camera.height) +
-                   " is out of range");
 }
 
 }  // namespace
@@ -161,7 +142,7 @@ namespace detail {
 
 std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const CameraModel& camera,
                                   const std::vector<Pose>& wMc, const RenderOptions& options, BatchControl& control) {
-  check_camera(camera);
+  check_render_request(camera, options);
   if (has_distortion(camera)) {
     const CameraModel ideal = ideal_camera_for(camera);
     auto images = render_batch(scene, ideal, wMc, options, control);
@@ -169,12 +150,7 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
     return images;
   }
   if (wMc.empty()) return {};
-  std::error_code error;
-  const auto scene_file = std::filesystem::absolute(scene, error);
-  if (error || !std::filesystem::is_regular_file(scene_file))
-    throw SimError("render: scene file " + scene.string() + " does not exist");
-  if (options.antialias_depth < 0 || options.antialias_depth > 9)
-    throw SimError("render: antialias_depth must be 0..9");
+  const auto scene_file = checked_scene(scene);
 
   TemporaryDirectory folder;
   if (options.keep_temporary_files) {
@@ -182,38 +158,13 @@ std::vector<cv::Mat> render_batch(const std::filesystem::path& scene, const Came
     spdlog::info("sim: render folder {} is kept", folder.path().string());
   }
   const auto& dir = folder.path();
-  const auto scene_dir = scene_file.parent_path();
-  // POV-Ray's file I/O security reads a user povray.conf under $HOME: permit
-  // the scene's folder (its includes and image maps) and this folder.
-  std::filesystem::create_directories(dir / ".povray/3.7");
-  write_text(dir / ".povray/3.7/povray.conf",
-             "[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n[Permitted Paths]\nread* = " +
-                 sdl_path(scene_dir) + "\nread+write* = " + sdl_path(dir) + "\n");
+  write_povray_config(dir, scene_file);
   write_text(dir / "view.inc", view_include(camera, wMc, options));
   write_text(dir / "main.pov", "#version 3.7;\n#include \"view.inc\"\n#include \"" + sdl_path(scene_file) + "\"\n");
   std::filesystem::create_directories(dir / "frames");
 
-  std::vector<std::string> argv = {options.povray.string(),
-                                   "+I" + (dir / "main.pov").string(),
-                                   "+O" + (dir / "frames" / "view.ppm").string(),
-                                   "+W" + std::to_string(camera.width),
-                                   "+H" + std::to_string(camera.height),
-                                   "+FP8",  // PPM: read without OpenCV imgcodecs (ppm_image.hpp)
-                                   "File_Gamma=1.0",  // linear output: pixel value proportional to light
-                                   "-D",
-                                   "-P",
-                                   "-J",  // no jitter: identical renders
-                                   "+L" + sdl_path(scene_dir)};
-  if (options.antialias_depth > 0) {
-    char threshold[32];  // povray rejects "+A0": always give a decimal point
-    std::snprintf(threshold, sizeof threshold, "+A%.6f", options.antialias_threshold);
-    argv.push_back(threshold);
-    argv.push_back("+AM1");
-    argv.push_back("+R" + std::to_string(options.antialias_depth));
-  } else {
-    argv.push_back("-A");
-  }
-  if (options.threads > 0) argv.push_back("+WT" + std::to_string(options.threads));
+  std::vector<std::string> argv =
+      povray_arguments(dir / "main.pov", dir / "frames" / "view.ppm", scene_file, camera, options);
   if (wMc.size() > 1) {
     argv.push_back("+KFI1");
     argv.push_back("+KFF" + std::to_string(wMc.size()));

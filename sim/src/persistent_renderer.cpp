@@ -1,0 +1,232 @@
+#include "visatec/sim/persistent_renderer.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "povray_invocation.hpp"
+#include "visatec/engine/process.hpp"
+#include "visatec/sim/ppm_image.hpp"
+#include "visatec/sim/render.hpp"
+#include "visatec/sim/sim_error.hpp"
+#include "visatec/sim/temporary_directory.hpp"
+
+extern char** environ;
+
+namespace visatec::sim {
+namespace {
+
+// The animation's last frame; a process that gets there is replaced. Six
+// digits, so POV-Ray names frame N view<N, 6 digits>.ppm.
+constexpr std::int64_t kLastFrame = 999999;
+
+// The scene POV-Ray runs: frame N waits for frame_N.inc, then renders it with
+// the user scene. The wait is bounded, so that a povray whose parent died
+// while it was running (not stopped) ends instead of spinning for ever; a
+// view normally arrives before povray is let go (SIGCONT), so the loop runs
+// a few times at most.
+std::string wrapper_scene(const std::filesystem::path& folder, const std::filesystem::path& scene_file) {
+  return "#version 3.7;\n"
+         "#declare VisatecViewFile = concat(\"" + detail::sdl_path(folder) +
+         "/frame_\", str(frame_number, 0, 0), \".inc\");\n"
+         "#declare VisatecWait = 0;\n"
+         "#while (!file_exists(VisatecViewFile))\n"
+         "  #declare VisatecWait = VisatecWait + 1;\n"
+         "  #if (VisatecWait > 20000000) #error \"visatec: no view came (the program that started povray is gone)\" #end\n"
+         "#end\n"
+         "#undef VisatecWait\n"
+         "#include VisatecViewFile\n"
+         "#undef VisatecViewFile\n"
+         "#include \"" + detail::sdl_path(scene_file) + "\"\n";
+}
+
+std::string exit_text(int status) {
+  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    return "was killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
+  }
+  return "ended (wait status " + std::to_string(status) + ")";
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+std::string frame_image_name(std::int64_t frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "view%06lld.ppm", static_cast<long long>(frame));
+  return name;
+}
+
+}  // namespace
+
+PersistentRenderer::PersistentRenderer(const std::filesystem::path& scene, const RenderOptions& options)
+    : scene_file_(detail::checked_scene(scene)), options_(options) {
+  detail::sdl_path(scene_file_);
+}
+
+PersistentRenderer::~PersistentRenderer() { stop(); }
+
+void PersistentRenderer::start(const CameraModel& ideal_camera) {
+  folder_ = std::make_unique<TemporaryDirectory>("visatec-sim-persistent-");
+  if (options_.keep_temporary_files) {
+    folder_->keep();
+    spdlog::info("sim: persistent render folder {} is kept", folder_->path().string());
+  }
+  const auto& dir = folder_->path();
+  detail::write_povray_config(dir, scene_file_);
+  detail::write_text(dir / "main.pov", wrapper_scene(dir, scene_file_));
+  std::vector<std::string> argv =
+      detail::povray_arguments(dir / "main.pov", dir / "view.ppm", scene_file_, ideal_camera, options_);
+  // clock stays 0 in every frame, as in a single render.
+  for (const char* a : {"+KFI0", "+KFF999999", "+KI0", "+KF0"}) argv.push_back(a);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string log = (dir / "povray.log").string();
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0600);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  const std::string directory = dir.string();
+  posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
+  // Its own process group: should this process die while povray is stopped,
+  // the orphaned group gets SIGHUP and SIGCONT from the kernel and ends.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t no_signals, defaults;
+  sigemptyset(&no_signals);
+  sigemptyset(&defaults);
+  for (int sig : {SIGPIPE, SIGINT, SIGTERM, SIGQUIT, SIGHUP, SIGCHLD}) sigaddset(&defaults, sig);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  posix_spawnattr_setpgroup(&attributes, 0);
+  posix_spawnattr_setsigmask(&attributes, &no_signals);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+
+  std::vector<std::string> environment;
+  for (char** entry = environ; entry && *entry; ++entry)
+    if (std::strncmp(*entry, "HOME=", 5) != 0) environment.emplace_back(*entry);
+  environment.push_back("HOME=" + directory);  // its povray.conf
+  std::vector<char*> args, env;
+  for (auto& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  for (auto& e : environment) env.push_back(e.data());
+  env.push_back(nullptr);
+
+  const std::string program = options_.povray.string();
+  const bool in_path = program.find('/') == std::string::npos;
+  pid_t pid = -1;
+  const int spawned = in_path ? posix_spawnp(&pid, program.c_str(), &actions, &attributes, args.data(), env.data())
+                              : posix_spawn(&pid, program.c_str(), &actions, &attributes, args.data(), env.data());
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
+  if (spawned != 0) {
+    folder_.reset();
+    throw SimError("cannot start '" + program + "': " +
+                   (spawned == ENOENT && in_path ? std::string("not found in PATH") : std::strerror(spawned)));
+  }
+  pid_ = pid;
+  width_ = ideal_camera.width;
+  height_ = ideal_camera.height;
+  frame_ = 0;
+  spdlog::debug("sim: persistent povray {} for {} in {}", pid_, scene_file_.string(), directory);
+}
+
+void PersistentRenderer::stop() {
+  if (pid_ > 0) {
+    ::kill(-pid_, SIGTERM);  // its process group: anything it started, too
+    ::kill(-pid_, SIGCONT);  // a stopped process acts on SIGTERM only when it runs
+    int status = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    pid_t done = 0;
+    while ((done = ::waitpid(pid_, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (done == 0) {
+      ::kill(-pid_, SIGKILL);
+      while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+    pid_ = -1;
+  }
+  frame_ = 0;
+  folder_.reset();
+}
+
+void PersistentRenderer::fail(const std::string& why) {
+  std::string log;
+  if (folder_) log = output_tail(read_text(folder_->path() / "povray.log"));
+  stop();
+  throw SimError("povray (" + options_.povray.string() + ") on " + scene_file_.string() + " " + why +
+                 (log.empty() ? "" : ":\n" + log));
+}
+
+cv::Mat PersistentRenderer::render(const CameraModel& camera, const Pose& wMc) {
+  detail::check_render_request(camera, options_);
+  const CameraModel ideal = ideal_camera_for(camera);
+  return apply_distortion(render_ideal(ideal, wMc), ideal, camera);
+}
+
+cv::Mat PersistentRenderer::render_ideal(const CameraModel& ideal_camera, const Pose& wMc) {
+  if (pid_ > 0 && (ideal_camera.width != width_ || ideal_camera.height != height_ || frame_ > kLastFrame)) stop();
+  if (pid_ <= 0) start(ideal_camera);
+  const auto& dir = folder_->path();
+  const std::int64_t frame = frame_;
+  const auto view_file = dir / ("frame_" + std::to_string(frame) + ".inc");
+  const auto image_file = dir / frame_image_name(frame);
+  // Written under another name and renamed, so that povray never includes half a file.
+  const auto partial = dir / ("frame_" + std::to_string(frame) + ".partial");
+  detail::write_text(partial, view_include(ideal_camera, {wMc}, options_));
+  std::filesystem::rename(partial, view_file);
+  ::kill(-pid_, SIGCONT);
+
+  const std::uintmax_t raster_bytes = std::uintmax_t(ideal_camera.width) * ideal_camera.height * 3;
+  const auto deadline = std::chrono::steady_clock::now() + options_.timeout;
+  cv::Mat image;
+  for (;;) {
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      fail(exit_text(status) + " at view " + std::to_string(frame));
+    }
+    std::error_code error;
+    const auto size = std::filesystem::file_size(image_file, error);
+    // POV-Ray writes the file after the frame; it is complete once the
+    // raster is all there (header plus width x height x 3 bytes).
+    if (!error && size > raster_bytes) {
+      try {
+        image = read_ppm(image_file);
+        if (image.type() == CV_8UC3 && image.cols == ideal_camera.width && image.rows == ideal_camera.height) break;
+      } catch (const SimError&) {
+        // still being written
+      }
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(-pid_, SIGKILL);
+      fail("gave no image for view " + std::to_string(frame) + " within " +
+           std::to_string(options_.timeout.count()) + " s (killed)");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  // Until the next view: povray would spin in the wrapper's wait loop.
+  ::kill(-pid_, SIGSTOP);
+  std::error_code ignored;
+  std::filesystem::remove(view_file, ignored);
+  std::filesystem::remove(image_file, ignored);
+  std::filesystem::resize_file(dir / "povray.log", 0, ignored);  // it holds one view's output at most
+  ++frame_;
+  return image;
+}
+
+}  // namespace visatec::sim
