@@ -1,4 +1,5 @@
-#include <array>
+#include <functional>
+#include <stdexcept>
 
 #include "robot_nodes.hpp"
 #include "visatec/engine/builtin_types.hpp"
@@ -11,18 +12,13 @@ namespace visatec {
 
 namespace {
 
-Pose pose_literal(const Literal& literal) {
-  if (literal.as_list().size() != 6) throw LiteralError("a pose needs 6 numbers [x, y, z, rx, ry, rz]");
-  const auto v = literal.as_doubles();
-  return Pose::from_array({v[0], v[1], v[2], v[3], v[4], v[5]});
-}
-
 // A robot command as a graph file writes a feedback seed: hold, or
-// {move_to: [x, y, z, rx, ry, rz]} (wMt) / {move_by: [...]} (tMt').
-Value robot_command_from_literal(const Literal& literal) {
+// {move_to: [x, y, z, rx, ry, rz]} (wMt) / {move_by: [...]} (tMt'); the poses
+// are read as the engine reads a `pose` literal.
+Value robot_command_from_literal(const std::function<Value(const Literal&)>& pose, const Literal& literal) {
   if (literal.is_scalar() && literal.as_string() == "hold") return Value::make(RobotCommand::hold());
-  if (const Literal* to = literal.find("move_to")) return Value::make(RobotCommand::move_to(pose_literal(*to)));
-  if (const Literal* by = literal.find("move_by")) return Value::make(RobotCommand::move_by(pose_literal(*by)));
+  if (const Literal* to = literal.find("move_to")) return Value::make(RobotCommand::move_to(pose(*to).get<Pose>()));
+  if (const Literal* by = literal.find("move_by")) return Value::make(RobotCommand::move_by(pose(*by).get<Pose>()));
   throw LiteralError("a robot command is 'hold', {move_to: [6 numbers]} or {move_by: [6 numbers]}");
 }
 
@@ -30,7 +26,11 @@ Value robot_command_from_literal(const Literal& literal) {
 
 void register_robot_nodes(Registry& registry) {
   // The engine registers RobotCommand; its YAML form is the robot area's.
-  registry.add_type<RobotCommand>("a robot motion: hold, move_to wMt or move_by tMt'", robot_command_from_literal);
+  const TypeInfo* pose_type = registry.find_type(TypeName<Pose>::value);
+  std::function<Value(const Literal&)> pose = pose_type ? pose_type->from_literal : nullptr;
+  if (!pose) throw std::logic_error("register_robot_nodes: the registry has no 'pose' literal parser");
+  registry.add_type<RobotCommand>("a robot motion: hold, move_to wMt or move_by tMt'",
+                                  [pose](const Literal& literal) { return robot_command_from_literal(pose, literal); });
   add_robot_node(registry);
 }
 
