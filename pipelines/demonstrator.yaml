@@ -6,6 +6,7 @@
 #
 #   visatec run pipelines/demonstrator.yaml
 #   visatec run pipelines/demonstrator.yaml --set object_x=-0.05 --set seed=3
+#   visatec run pipelines/demonstrator.yaml --set ignore_cues=in_plane --set history_views=1
 #
 # Writes OUTPUT/demonstrator.csv (one row per iteration: state, poses,
 # estimate, and the errors against the true object's optimal view) and
@@ -25,6 +26,9 @@ params:
   object_yaw: 0.4
   iterations_per_state: 0
   history_views: 5
+  ignore_cues: ""          # fusion.MultiCue inputs left out, e.g. "estimates_2, in_plane" (tensor alone)
+  corrupt_cue: ""          # experiment aid: the fusion input made to fail on purpose from tick corrupt_from on
+  corrupt_from: 0
   max_iterations: 60
   width: 320
   height: 240
@@ -86,7 +90,12 @@ nodes:
     inputs: {image: camera.image, camera: camera.camera}
   fused:
     type: fusion.MultiCue
-    params: {history_views: "${history_views}", forget_factor: 0.7}
+    params:
+      history_views: "${history_views}"
+      forget_factor: 0.7
+      ignore: "${ignore_cues}"
+      corrupt: "${corrupt_cue}"
+      corrupt_from: "${corrupt_from}"
     inputs:
       camera: camera.camera
       estimates_1: tensor.hypotheses

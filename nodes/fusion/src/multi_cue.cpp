@@ -150,4 +150,17 @@ ObjectHypothesis extend_in_plane(const ObjectHypothesis& in_plane, const ObjectH
   return out;
 }
 
+std::vector<ObjectHypotheses> with_in_plane(std::vector<ObjectHypotheses> estimates, const ObjectHypotheses* in_plane,
+                                            const CameraModel& camera) {
+  if (!in_plane || in_plane->empty()) return estimates;
+  const ObjectHypothesis* best = nullptr;
+  for (const auto& e : estimates)
+    if (!e.empty() && (!best || e.ranked.front().confidence > best->confidence)) best = &e.ranked.front();
+  if (!best) return estimates;
+  ObjectHypotheses extended;
+  for (const auto& h : in_plane->ranked) extended.ranked.push_back(extend_in_plane(h, *best, camera));
+  estimates.push_back(std::move(extended));
+  return estimates;
+}
+
 }  // namespace visatec::fusion

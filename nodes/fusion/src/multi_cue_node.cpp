@@ -1,10 +1,16 @@
 // fusion.MultiCue: multi-cue integration between algorithms and over views.
 #include <cmath>
+#include <cstdint>
 #include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
 
 #include "fusion_nodes.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/registry.hpp"
+#include "visatec/fusion/corrupt_hypotheses.hpp"
+#include "visatec/fusion/cue_names.hpp"
 #include "visatec/fusion/multi_cue.hpp"
 #include "visatec/fusion/pose_history.hpp"
 
@@ -12,6 +18,7 @@ namespace visatec {
 namespace {
 
 constexpr double kDegree = M_PI / 180.0;
+const std::vector<std::string> kCueInputs = {"estimates_1", "estimates_2", "estimates_3", "estimates_4", "in_plane"};
 
 struct MultiCueNodeOptions {
   double position_bandwidth = 8.0;
@@ -21,6 +28,10 @@ struct MultiCueNodeOptions {
   int hypotheses = 5;
   int history_views = 5;
   double forget_factor = 0.7;
+  std::string ignore;
+  std::string corrupt;
+  std::int64_t corrupt_from = 0;
+  double corrupt_rotation_deg = 20.0;
 
   fusion::MultiCueOptions multi_cue() const {
     fusion::MultiCueOptions m;
@@ -53,6 +64,29 @@ struct MultiCueNodeOptions {
     s.field("forget_factor", &MultiCueNodeOptions::forget_factor,
             "weight of an estimate one step older, raised to the power of its age (seed 4.5.3: 0.7)")
         .range(1e-6, 1);
+    s.field("ignore", &MultiCueNodeOptions::ignore,
+            "comma-separated inputs left out of the integration, e.g. \"estimates_2, in_plane\" (the seed's "
+            "configurations, 6.4.4); \"\": none");
+    s.field("corrupt", &MultiCueNodeOptions::corrupt,
+            "EXPERIMENT AID (seed figs. 6.19-6.21 bottom): the input made to fail on purpose, its hypotheses turned "
+            "by corrupt_rotation_deg from tick corrupt_from on; \"\": none");
+    s.field("corrupt_from", &MultiCueNodeOptions::corrupt_from, "the first tick (from 0) the corrupt input is wrong")
+        .minimum(0);
+    s.field("corrupt_rotation_deg", &MultiCueNodeOptions::corrupt_rotation_deg,
+            "how far the corrupt input's rotations are turned, degrees (about the object's x + z axis)")
+        .range(0, 180);
+    s.check([](const MultiCueNodeOptions& o, OptionsCheck& c) {
+      try {
+        fusion::parse_cue_names(o.ignore, kCueInputs);
+      } catch (const std::invalid_argument& e) {
+        c.error("ignore", e.what());
+      }
+      try {
+        if (fusion::parse_cue_names(o.corrupt, kCueInputs).size() > 1) c.error("corrupt", "names one input at most");
+      } catch (const std::invalid_argument& e) {
+        c.error("corrupt", e.what());
+      }
+    });
   }
 };
 
@@ -78,22 +112,23 @@ class MultiCueNode : public Node {
     const auto& o = c.options<MultiCueNodeOptions>();
     options_ = o.multi_cue();
     history_.emplace(o.history());
+    const auto ignored = fusion::parse_cue_names(o.ignore, kCueInputs);
+    ignored_ = std::set<std::string>(ignored.begin(), ignored.end());
+    const auto corrupt = fusion::parse_cue_names(o.corrupt, kCueInputs);
+    corrupt_ = corrupt.empty() ? "" : corrupt.front();
+    corrupt_from_ = o.corrupt_from;
+    corrupt_angle_ = o.corrupt_rotation_deg * kDegree;
   }
   void process(ProcessContext& c) override {
     const CameraModel& camera = kCamera(c);
     std::vector<ObjectHypotheses> estimates;
     for (const auto* port : {&kEstimates1, &kEstimates2, &kEstimates3, &kEstimates4})
-      if (const ObjectHypotheses* h = port->get(c)) estimates.push_back(*h);
-    if (const ObjectHypotheses* in_plane = kInPlane.get(c); in_plane && !in_plane->empty()) {
-      const ObjectHypothesis* best = nullptr;
-      for (const auto& e : estimates)
-        if (!e.empty() && (!best || e.ranked.front().confidence > best->confidence)) best = &e.ranked.front();
-      if (best) {
-        ObjectHypotheses extended;
-        for (const auto& h : in_plane->ranked) extended.ranked.push_back(fusion::extend_in_plane(h, *best, camera));
-        estimates.push_back(std::move(extended));
-      }
-    }
+      if (const ObjectHypotheses* h = port->get(c); h && !ignored_.count(port->name))
+        estimates.push_back(corrupted(port->name, *h, camera, c.tick()));
+    std::optional<ObjectHypotheses> in_plane;
+    if (const ObjectHypotheses* given = kInPlane.get(c); given && !ignored_.count(kInPlane.name))
+      in_plane = corrupted(kInPlane.name, *given, camera, c.tick());
+    estimates = fusion::with_in_plane(std::move(estimates), in_plane ? &*in_plane : nullptr, camera);
     std::vector<fusion::Cue> cues;
     double reference = 0.0;  // the current view's cues
     if (camera.wMc) {
@@ -107,6 +142,16 @@ class MultiCueNode : public Node {
   }
 
  private:
+  ObjectHypotheses corrupted(const char* input, const ObjectHypotheses& h, const CameraModel& camera,
+                             std::int64_t tick) const {
+    if (corrupt_ != input || tick < corrupt_from_) return h;
+    return fusion::corrupt_hypotheses(h, corrupt_angle_, camera);
+  }
+
+  std::set<std::string> ignored_;
+  std::string corrupt_;
+  std::int64_t corrupt_from_ = 0;
+  double corrupt_angle_ = 0.0;
   fusion::MultiCueOptions options_;
   std::optional<fusion::PoseHistory> history_;
 };

@@ -71,4 +71,11 @@ ObjectHypotheses integrate_cues(const std::vector<Cue>& cues, const CameraModel&
 ObjectHypothesis extend_in_plane(const ObjectHypothesis& in_plane, const ObjectHypothesis& best_3d,
                                  const CameraModel& camera);
 
+// One view's estimates as cues are made of them: the 3D estimators'
+// hypotheses as given, then, when `in_plane` has hypotheses and some 3D
+// estimator has one, the 2D algorithm's extended (extend_in_plane) with the
+// most confident first 3D hypothesis.
+std::vector<ObjectHypotheses> with_in_plane(std::vector<ObjectHypotheses> estimates_3d, const ObjectHypotheses* in_plane,
+                                            const CameraModel& camera);
+
 }  // namespace visatec::fusion
