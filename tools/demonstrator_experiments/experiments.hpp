@@ -1,0 +1,60 @@
+#pragma once
+// The two experiments of visatec-demonstrator-experiments (main.cpp parses
+// the command line): `runs` (runs.cpp) and `noise` (noise.cpp).
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace visatec::experiments {
+
+inline constexpr double kDegree = M_PI / 180.0;
+
+struct RunsSettings {
+  std::filesystem::path output;
+  std::filesystem::path visatec;      // the visatec program
+  std::filesystem::path pipeline;     // pipelines/demonstrator.yaml
+  std::filesystem::path knowledge;    // the folder of the knowledge bases
+  std::vector<std::string> configurations;  // names of configurations(); empty: all
+  int runs = 10;
+  int single_runs = -1;  // runs of tensor, log_polar, two_d and all (no history); -1: runs
+  int jobs = 4;
+  std::uint64_t seed = 1;
+  int iterations_per_state = 7;
+  int max_iterations = 60;
+  std::int64_t corrupt_from = 10;
+  bool random_object = false;
+};
+
+struct NoiseSettings {
+  std::filesystem::path output;
+  std::filesystem::path knowledge;  // the power socket's knowledge base
+  int images = 40;
+  double sigma = 1.0;  // grey levels (variance sigma^2)
+  std::uint64_t seed = 1;
+  double offset_deg = 5.0;  // the camera's view beside the optimal view, theta and phi
+  double roll_deg = 10.0;
+};
+
+// A configuration of the demonstrator: which fusion inputs it leaves out,
+// history or not, and whether one estimator is made to fail.
+struct Configuration {
+  std::string name;
+  std::string title;
+  std::string ignore_cues;
+  int history_views = 5;
+  std::string corrupt_cue;
+};
+std::vector<Configuration> configurations();
+
+int run_demonstrator_experiments(const RunsSettings& settings);
+int run_noise_experiment(const NoiseSettings& settings);
+
+// Formatting and statistics shared by both.
+std::string fixed(double value, int digits);
+double mean(const std::vector<double>& values);
+double standard_deviation(const std::vector<double>& values);
+double maximum(const std::vector<double>& values);
+
+}  // namespace visatec::experiments
