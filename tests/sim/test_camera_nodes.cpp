@@ -67,6 +67,34 @@ TEST_CASE("camera.Sim renders through wMc = wMt * hand_eye and reports that pose
   CHECK(cv::norm(cv::Point2d(m.m10 / m.m00, m.m01 / m.m00) - expected) < 0.2);
 }
 
+TEST_CASE("camera.Sim renders the same views with and without its persistent povray", "[sim][nodes][persistent]") {
+  Registry registry;
+  register_camera_nodes(registry);
+  const auto harness = [&](bool persistent) {
+    return std::make_unique<testing::NodeHarness>(
+        registry, "camera.Sim",
+        std::map<std::string, ParamValue>{{"scene", scene_path("workplace.pov").string()},
+                                     {"width", std::int64_t(80)},
+                                     {"height", std::int64_t(60)},
+                                     {"antialias", std::int64_t(0)},
+                                     {"declarations", std::string("Object=2")},
+                                     {"persistent", persistent}});
+  };
+  auto persistent = harness(true), per_view = harness(false);
+  for (const Pose& wMc : {look_at({0.0, -0.3, 0.35}, {0, 0, 0.02}), look_at({0.2, 0.15, 0.3}, {0, 0, 0}, 0.4)}) {
+    RobotState state;
+    state.wMt = wMc;
+    persistent->set_input("state", state);
+    per_view->set_input("state", state);
+    persistent->process();
+    per_view->process();
+    const auto& a = persistent->output<cv::Mat>("image");
+    const auto& b = per_view->output<cv::Mat>("image");
+    REQUIRE(a.size() == b.size());
+    CHECK(cv::norm(a, b, cv::NORM_INF) == 0);
+  }
+}
+
 TEST_CASE("camera.Sim: visatec validate refuses what it cannot render, at the parameter's line", "[sim][nodes]") {
   Registry registry;
   register_camera_nodes(registry);

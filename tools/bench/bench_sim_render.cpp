@@ -25,6 +25,12 @@
 #include <sstream>
 #include <thread>
 
+#include <unistd.h>
+
+#include <chrono>
+#include <iterator>
+
+#include "visatec/sim/persistent_renderer.hpp"
 #include "visatec/sim/render.hpp"
 #include "visatec/sim/render_pool.hpp"
 
@@ -234,3 +240,63 @@ BENCHMARK(BM_SimRenderPool)
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);
+
+namespace {
+
+// The closed loop's frame (issue 11): the demonstrator's camera.Sim view,
+// 320x240, 40 deg, antialias 0 (pipelines/demonstrator.yaml), poses not known
+// in advance. One povray process per frame (sim::render, the baseline) against
+// sim::PersistentRenderer; the persistent process is started by one view
+// before the timing (a loop pays that once). Counters: s_per_frame of each,
+// speedup = baseline / persistent, persistent_cpu_s_per_frame (povray's
+// user + system time per view), and idle_cpu_share, the CPU the stopped
+// povray takes while the loop computes (0.3 s between two views; 1 would be
+// one core spinning in the wrapper's wait loop). Second argument: povray's
+// render threads (0: one per core, as camera.Sim).
+double process_cpu_seconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream fields(text.substr(text.rfind(')') + 2));
+  std::string field;
+  double ticks = 0;
+  for (int i = 3; i <= 15 && fields >> field; ++i)
+    if (i == 14 || i == 15) ticks += std::stod(field);  // utime, stime
+  return ticks / double(::sysconf(_SC_CLK_TCK));
+}
+
+void BM_SimLoopFrame(benchmark::State& state) {
+  const auto poses = views(int(state.range(0)));
+  const auto cam = visatec::CameraModel::from_fov(320, 240, 40.0 * M_PI / 180.0);
+  visatec::sim::RenderOptions o;
+  o.antialias_depth = 0;
+  o.threads = int(state.range(1));
+  o.declarations = {{"Object", 1}, {"ObjectX", 0.02}, {"ObjectY", -0.01}, {"ObjectYaw", 0.3}};
+  using Clock = std::chrono::steady_clock;
+  double baseline = 0, persistent = 0, persistent_cpu = 0, idle_cpu = 0, idle_wall = 0;
+  for (auto _ : state) {
+    auto t0 = Clock::now();
+    for (const auto& pose : poses) benchmark::DoNotOptimize(visatec::sim::render(workplace_scene(), cam, pose, o));
+    baseline += std::chrono::duration<double>(Clock::now() - t0).count();
+    visatec::sim::PersistentRenderer renderer(workplace_scene(), o);
+    renderer.render(cam, poses.back());
+    const double cpu_start = process_cpu_seconds(renderer.process_id());
+    t0 = Clock::now();
+    for (const auto& pose : poses) benchmark::DoNotOptimize(renderer.render(cam, pose));
+    persistent += std::chrono::duration<double>(Clock::now() - t0).count();
+    persistent_cpu += process_cpu_seconds(renderer.process_id()) - cpu_start;
+    const double cpu_before = process_cpu_seconds(renderer.process_id());
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    idle_cpu += process_cpu_seconds(renderer.process_id()) - cpu_before;
+    idle_wall += 0.3;
+  }
+  const double frames = double(poses.size()) * double(state.iterations());
+  state.counters["baseline_s_per_frame"] = baseline / frames;
+  state.counters["persistent_s_per_frame"] = persistent / frames;
+  state.counters["persistent_cpu_s_per_frame"] = persistent_cpu / frames;
+  state.counters["speedup"] = baseline / persistent;
+  state.counters["idle_cpu_share"] = idle_cpu / idle_wall;
+}
+
+}  // namespace
+
+BENCHMARK(BM_SimLoopFrame)->Args({12, 0})->Args({12, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);

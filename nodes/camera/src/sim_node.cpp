@@ -3,9 +3,12 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -15,6 +18,7 @@
 #include "visatec/engine/formats/robot_state.hpp"
 #include "visatec/engine/node.hpp"
 #include "visatec/engine/registry.hpp"
+#include "visatec/sim/persistent_renderer.hpp"
 #include "visatec/sim/render.hpp"
 #include "visatec/sim/render_options.hpp"
 
@@ -81,6 +85,7 @@ struct SimCameraOptions {
   std::string declarations;
   bool grayscale = false;
   std::string povray = "povray";
+  bool persistent = true;
 
   template <class Schema>
   static void describe(Schema& s) {
@@ -99,6 +104,9 @@ struct SimCameraOptions {
             "scene declarations \"Name=1, Other=2.5\" (e.g. Background=2, Object=1)");
     s.field("grayscale", &SimCameraOptions::grayscale, "output a single-channel grey image (seed 6.3.2)");
     s.field("povray", &SimCameraOptions::povray, "the povray program (a name is looked up in PATH)");
+    s.field("persistent", &SimCameraOptions::persistent,
+            "keep povray running between views (sim::PersistentRenderer, the same images, faster); "
+            "false: one povray process per view");
 
     s.rule("declarations", [](const SimCameraOptions& o) {
       std::string why;
@@ -170,7 +178,7 @@ class SimNode : public Node {
                     "wMc = state.wMt * hand_eye with pin-hole intrinsics (camera_file, or width/height/fov_deg).")
         .ports(kState, kImage, kCamera)
         .options<SimCameraOptions>()
-        .concurrent();  // each render runs in its own process and folder
+        .concurrent();  // each render runs in its own process (persistent: one per concurrent view)
   }
 
   void open(const OpenContext& context) override {
@@ -180,23 +188,51 @@ class SimNode : public Node {
     camera_ = o.intrinsics();
     render_ = o.render_options();
     grayscale_ = o.grayscale;
+    persistent_ = o.persistent;
   }
 
   void process(ProcessContext& context) override {
     CameraModel camera = camera_;
     camera.wMc = kState(context).wMt * tMc_;
-    cv::Mat image = sim::render(scene_, camera, *camera.wMc, render_);
+    cv::Mat image = persistent_ ? render_persistent(camera) : sim::render(scene_, camera, *camera.wMc, render_);
     if (grayscale_) cv::cvtColor(image, image, cv::COLOR_BGR2GRAY);
     kImage.send(context, std::move(image));
     kCamera.send(context, std::move(camera));
   }
 
  private:
+  // A running renderer per view in flight: taken from the idle ones (or a
+  // new one) and given back after the view, also when it failed (its next
+  // view starts a new povray).
+  cv::Mat render_persistent(const CameraModel& camera) {
+    std::unique_ptr<sim::PersistentRenderer> renderer;
+    {
+      std::lock_guard lock(idle_mutex_);
+      if (!idle_.empty()) {
+        renderer = std::move(idle_.back());
+        idle_.pop_back();
+      }
+    }
+    if (!renderer) renderer = std::make_unique<sim::PersistentRenderer>(scene_, render_);
+    struct GiveBack {
+      SimNode& node;
+      std::unique_ptr<sim::PersistentRenderer>& renderer;
+      ~GiveBack() {
+        std::lock_guard lock(node.idle_mutex_);
+        node.idle_.push_back(std::move(renderer));
+      }
+    } give_back{*this, renderer};
+    return renderer->render(camera, *camera.wMc);
+  }
+
   std::filesystem::path scene_;
   Pose tMc_;
   CameraModel camera_;
   sim::RenderOptions render_;
   bool grayscale_ = false;
+  bool persistent_ = true;
+  std::mutex idle_mutex_;
+  std::vector<std::unique_ptr<sim::PersistentRenderer>> idle_;
 };
 
 }  // namespace
