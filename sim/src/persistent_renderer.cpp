@@ -31,15 +31,18 @@ namespace {
 // digits, so POV-Ray names frame N view<N, 6 digits>.ppm.
 constexpr std::int64_t kLastFrame = 999999;
 
-// The scene POV-Ray runs: frame N waits for frame_N.inc, then renders it with
-// the user scene. The wait is bounded, so that a povray whose parent died
-// while it was running (not stopped) ends instead of spinning for ever; a
-// view normally arrives before povray is let go (SIGCONT), so the loop runs
-// a few times at most.
+// The scene POV-Ray runs: frame N says it is ready (ready_N: POV-Ray spends
+// most of its time between frames before this point, and does it while the
+// caller works on the last image), waits for frame_N.inc, then renders it
+// with the user scene. The wait is bounded, so that a povray whose parent
+// died while it was running (not stopped) ends instead of spinning for ever.
 std::string wrapper_scene(const std::filesystem::path& folder, const std::filesystem::path& scene_file) {
+  const std::string dir = detail::sdl_path(folder);
   return "#version 3.7;\n"
-         "#declare VisatecViewFile = concat(\"" + detail::sdl_path(folder) +
-         "/frame_\", str(frame_number, 0, 0), \".inc\");\n"
+         "#declare VisatecViewFile = concat(\"" + dir + "/ready_\", str(frame_number, 0, 0));\n"
+         "#fopen VisatecReady VisatecViewFile write\n"
+         "#fclose VisatecReady\n"
+         "#declare VisatecViewFile = concat(\"" + dir + "/frame_\", str(frame_number, 0, 0), \".inc\");\n"
          "#declare VisatecWait = 0;\n"
          "#while (!file_exists(VisatecViewFile))\n"
          "  #declare VisatecWait = VisatecWait + 1;\n"
@@ -144,7 +147,14 @@ void PersistentRenderer::start(const CameraModel& ideal_camera) {
   spdlog::debug("sim: persistent povray {} for {} in {}", pid_, scene_file_.string(), directory);
 }
 
+void PersistentRenderer::stop_watching() {
+  if (!watcher_.joinable()) return;
+  watcher_cancel_ = true;
+  watcher_.join();
+}
+
 void PersistentRenderer::stop() {
+  stop_watching();
   if (pid_ > 0) {
     ::kill(-pid_, SIGTERM);  // its process group: anything it started, too
     ::kill(-pid_, SIGCONT);  // a stopped process acts on SIGTERM only when it runs
@@ -187,9 +197,10 @@ cv::Mat PersistentRenderer::render_ideal(const CameraModel& ideal_camera, const 
   const auto image_file = dir / frame_image_name(frame);
   // Written under another name and renamed, so that povray never includes half a file.
   const auto partial = dir / ("frame_" + std::to_string(frame) + ".partial");
+  stop_watching();
   detail::write_text(partial, view_include(ideal_camera, {wMc}, options_));
   std::filesystem::rename(partial, view_file);
-  ::kill(-pid_, SIGCONT);
+  ::kill(-pid_, SIGCONT);  // when the watcher stopped it
 
   const std::uintmax_t raster_bytes = std::uintmax_t(ideal_camera.width) * ideal_camera.height * 3;
   const auto deadline = std::chrono::steady_clock::now() + options_.timeout;
@@ -219,11 +230,23 @@ cv::Mat PersistentRenderer::render_ideal(const CameraModel& ideal_camera, const 
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  // Until the next view: povray would spin in the wrapper's wait loop.
-  ::kill(-pid_, SIGSTOP);
   std::error_code ignored;
   std::filesystem::remove(view_file, ignored);
   std::filesystem::remove(image_file, ignored);
+  std::filesystem::remove(dir / ("ready_" + std::to_string(frame)), ignored);
+  // povray goes on to the next frame's wait loop; once there it would spin
+  // until the next view, so the watcher stops it (SIGSTOP) when it says it is ready.
+  watcher_cancel_ = false;
+  watcher_ = std::thread([this, ready = dir / ("ready_" + std::to_string(frame + 1)), pid = pid_] {
+    std::error_code error;
+    while (!watcher_cancel_) {
+      if (std::filesystem::exists(ready, error)) {
+        ::kill(-pid, SIGSTOP);
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  });
   std::filesystem::resize_file(dir / "povray.log", 0, ignored);  // it holds one view's output at most
   ++frame_;
   return image;

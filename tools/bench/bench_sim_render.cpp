@@ -251,8 +251,10 @@ namespace {
 // speedup = baseline / persistent, persistent_cpu_s_per_frame (povray's
 // user + system time per view), and idle_cpu_share, the CPU the stopped
 // povray takes while the loop computes (0.3 s between two views; 1 would be
-// one core spinning in the wrapper's wait loop). Second argument: povray's
-// render threads (0: one per core, as camera.Sim).
+// one core spinning in the wrapper's wait loop). Second argument: the loop's
+// computation between two views, ms (a sleep, not timed: the demonstrator's
+// critical path without the render is about 86 ms); povray does its own
+// between-frames work meanwhile. povray_cpu_s_per_frame counts that work too.
 double process_cpu_seconds(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -269,7 +271,6 @@ void BM_SimLoopFrame(benchmark::State& state) {
   const auto cam = visatec::CameraModel::from_fov(320, 240, 40.0 * M_PI / 180.0);
   visatec::sim::RenderOptions o;
   o.antialias_depth = 0;
-  o.threads = int(state.range(1));
   o.declarations = {{"Object", 1}, {"ObjectX", 0.02}, {"ObjectY", -0.01}, {"ObjectYaw", 0.3}};
   using Clock = std::chrono::steady_clock;
   double baseline = 0, persistent = 0, persistent_cpu = 0, idle_cpu = 0, idle_wall = 0;
@@ -280,9 +281,12 @@ void BM_SimLoopFrame(benchmark::State& state) {
     visatec::sim::PersistentRenderer renderer(workplace_scene(), o);
     renderer.render(cam, poses.back());
     const double cpu_start = process_cpu_seconds(renderer.process_id());
-    t0 = Clock::now();
-    for (const auto& pose : poses) benchmark::DoNotOptimize(renderer.render(cam, pose));
-    persistent += std::chrono::duration<double>(Clock::now() - t0).count();
+    for (const auto& pose : poses) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(state.range(1)));  // the loop's computation
+      t0 = Clock::now();
+      benchmark::DoNotOptimize(renderer.render(cam, pose));
+      persistent += std::chrono::duration<double>(Clock::now() - t0).count();
+    }
     persistent_cpu += process_cpu_seconds(renderer.process_id()) - cpu_start;
     const double cpu_before = process_cpu_seconds(renderer.process_id());
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -299,4 +303,4 @@ void BM_SimLoopFrame(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_SimLoopFrame)->Args({12, 0})->Args({12, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_SimLoopFrame)->Args({12, 0})->Args({12, 100})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);

@@ -5,8 +5,10 @@
 // 0.02 s CPU); its animation mode parses and renders the next frame in the
 // same process. The process runs a generated scene that, for frame N, waits
 // for the file frame_N.inc (camera, lights, declarations: view_include of
-// one pose), includes it and then the user scene. Between views the process
-// is stopped (SIGSTOP), so its wait does not burn a core.
+// one pose), includes it and then the user scene. After a view povray runs
+// on through its between-frames work (about 0.16 s of POV-Ray's own waiting)
+// while the caller works on the image, and is stopped (SIGSTOP) when it
+// reaches the wait for the next view, so that its wait loop burns no core.
 //
 //   sim::PersistentRenderer camera_sim("sim/scenes/workplace.pov", options);
 //   for (...) cv::Mat image = camera_sim.render(camera, wMc);
@@ -17,9 +19,11 @@
 // The scene, options and image size stay fixed for a process's life: a view
 // of another size starts a new process. Not thread-safe: one view at a time.
 #include <chrono>
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
 #include <sys/types.h>
 
@@ -57,6 +61,7 @@ class PersistentRenderer {
  private:
   void start(const CameraModel& ideal_camera);
   void stop();
+  void stop_watching();
   cv::Mat render_ideal(const CameraModel& ideal_camera, const Pose& wMc);
   [[noreturn]] void fail(const std::string& why);
 
@@ -66,6 +71,9 @@ class PersistentRenderer {
   pid_t pid_ = -1;
   int width_ = 0, height_ = 0;  // of the running process
   std::int64_t frame_ = 0;      // the next frame number
+  // Stops povray once it waits for the next view (between render calls).
+  std::thread watcher_;
+  std::atomic<bool> watcher_cancel_{false};
 };
 
 }  // namespace visatec::sim
