@@ -32,6 +32,7 @@ params:
   max_iterations: 60
   width: 320
   height: 240
+  persistent: true         # camera.Sim keeps one povray running (false: one povray process per frame)
   train_theta_to: 40       # the training grid (seed 4.2.3: theta 0-40, phi 0-180, 10 deg steps)
   train_phi_from: 0
   train_phi_to: 180
@@ -75,6 +76,7 @@ nodes:
       height: "${height}"
       fov_deg: 40
       antialias: 0
+      persistent: "${persistent}"
     inputs: {state: robot.state}
   tensor:
     type: pose.Tensor

@@ -159,7 +159,9 @@ void PersistentRenderer::stop() {
     ::kill(-pid_, SIGTERM);  // its process group: anything it started, too
     ::kill(-pid_, SIGCONT);  // a stopped process acts on SIGTERM only when it runs
     int status = 0;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    // POV-Ray takes up to ~1.5 s to act on SIGTERM in the wait loop; it has
+    // nothing to save, so it gets 0.25 s.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(250);
     pid_t done = 0;
     while ((done = ::waitpid(pid_, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(2));

@@ -41,7 +41,7 @@ class PersistentRenderer {
  public:
   // Checks the scene (SimError); povray starts with the first view.
   PersistentRenderer(const std::filesystem::path& scene, const RenderOptions& options = {});
-  // Stops povray (SIGTERM, then SIGKILL after 2 s), reaps it and removes the folder.
+  // Stops povray (SIGTERM, then SIGKILL after 0.25 s), reaps it and removes the folder.
   ~PersistentRenderer();
   PersistentRenderer(const PersistentRenderer&) = delete;
   PersistentRenderer& operator=(const PersistentRenderer&) = delete;
