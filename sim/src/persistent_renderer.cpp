@@ -35,7 +35,9 @@ constexpr std::int64_t kLastFrame = 999999;
 // most of its time between frames before this point, and does it while the
 // caller works on the last image), waits for frame_N.inc, then renders it
 // with the user scene. The wait is bounded, so that a povray whose parent
-// died while it was running (not stopped) ends instead of spinning for ever.
+// died while it was running (not stopped) ends instead of spinning for ever:
+// 1e6 rounds took 39 s at load 9 on 2 cores (file_exists is several stats),
+// while povray normally spins a millisecond before the watcher stops it.
 std::string wrapper_scene(const std::filesystem::path& folder, const std::filesystem::path& scene_file) {
   const std::string dir = detail::sdl_path(folder);
   return "#version 3.7;\n"
@@ -46,7 +48,7 @@ std::string wrapper_scene(const std::filesystem::path& folder, const std::filesy
          "#declare VisatecWait = 0;\n"
          "#while (!file_exists(VisatecViewFile))\n"
          "  #declare VisatecWait = VisatecWait + 1;\n"
-         "  #if (VisatecWait > 20000000) #error \"visatec: no view came (the program that started povray is gone)\" #end\n"
+         "  #if (VisatecWait > 1000000) #error \"visatec: no view came (the program that started povray is gone)\" #end\n"
          "#end\n"
          "#undef VisatecWait\n"
          "#include VisatecViewFile\n"
@@ -105,8 +107,10 @@ void PersistentRenderer::start(const CameraModel& ideal_camera) {
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   const std::string directory = dir.string();
   posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
-  // Its own process group: should this process die while povray is stopped,
-  // the orphaned group gets SIGHUP and SIGCONT from the kernel and ends.
+  // Its own process group, so that stop signals reach anything it started.
+  // (Should this process die while povray is stopped, an orphaned group gets
+  // SIGHUP and SIGCONT from the kernel; not where the new parent shares the
+  // session, see sim/README.md.)
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
   sigset_t no_signals, defaults;
