@@ -24,7 +24,12 @@ struct RunsSettings {
   int iterations_per_state = 7;
   int max_iterations = 60;
   std::int64_t corrupt_from = 10;
+  double corrupt_rotation_deg = 20.0;
   bool random_object = false;
+  // The robot's rotation limit per move (the graph's is 0.8 rad): the
+  // supervisor's first search move turns the tool to its standard orientation
+  // in one step, which a start turned further than the limit never gets.
+  double max_step_rotation = 3.15;
 };
 
 struct NoiseSettings {

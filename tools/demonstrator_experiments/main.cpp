@@ -74,6 +74,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 10000))->capture_default_str();
   r->add_option("--corrupt-from", runs.corrupt_from, "all_history_failing: the tick the tensor estimator turns wrong")
       ->check(CLI::Range(0, 10000))->capture_default_str();
+  r->add_option("--max-step-rotation", runs.max_step_rotation,
+                "robot.max_step_rotation, rad (the graph's 0.8 refuses the first search move of a start turned further)")
+      ->check(CLI::Range(0.01, 3.2))
+      ->capture_default_str();
+  r->add_option("--corrupt-rotation", runs.corrupt_rotation_deg,
+                "all_history_failing: how far the tensor estimator's rotations are turned, deg")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
   r->add_flag("--random-object", runs.random_object, "a random object placement per run (default: the graph's fixed one)");
 
   NoiseSettings noise;

@@ -175,10 +175,12 @@ void run_one(Run& run, const RunsSettings& s) {
   set("iterations_per_state", std::to_string(s.iterations_per_state));
   set("max_iterations", std::to_string(s.max_iterations));
   set("history_views", std::to_string(c.history_views));
+  set("robot.max_step_rotation", fixed(s.max_step_rotation, 4));
   if (!c.ignore_cues.empty()) set("ignore_cues", c.ignore_cues);
   if (!c.corrupt_cue.empty()) {
     set("corrupt_cue", c.corrupt_cue);
     set("corrupt_from", std::to_string(s.corrupt_from));
+    set("fused.corrupt_rotation_deg", fixed(s.corrupt_rotation_deg, 3));
   }
   ProcessOptions p;
   p.argv = argv;
@@ -189,7 +191,12 @@ void run_one(Run& run, const RunsSettings& s) {
   for (const auto& a : argv) command += (command.empty() ? "" : " ") + (a.find_first_of(" [,") == std::string::npos ? a : "'" + a + "'");
   std::ofstream(run.folder / "command.txt") << command << "\n";
   try {
-    const ProcessResult result = run_process(p);
+    ProcessResult result = run_process(p);
+    // A render that povray could not start on a loaded machine is tried once more.
+    if (result.exit_code != 0 && result.output.find("povray (") != std::string::npos) {
+      spdlog::warn("{} run {}: povray failed, running it again", c.name, run.index);
+      result = run_process(p);
+    }
     run.exit_code = result.exit_code;
     run.seconds = result.wall_seconds;
     std::ofstream(run.folder / "log.txt") << result.output;
@@ -348,8 +355,8 @@ int run_demonstrator_experiments(const RunsSettings& s) {
     for (const Run* r : full)
       if (r->index == f.index) series.push_back(per_iteration(*r, &Row::angular_deg, "angular error, none failing, deg"));
     plot_or_warn(s.output / "failing_run.png", series,
-                 {"run " + std::to_string(f.index) + ": the tensor estimator wrong from tick " +
-                      std::to_string(s.corrupt_from) + " (figs. 6.19-6.21 bottom)",
+                 {"run " + std::to_string(f.index) + ": the tensor estimator " + fixed(s.corrupt_rotation_deg, 0) +
+                      " deg wrong from tick " + std::to_string(s.corrupt_from) + " (figs. 6.19-6.21 bottom)",
                   "iteration", "error", true});
   }
 
@@ -358,7 +365,8 @@ int run_demonstrator_experiments(const RunsSettings& s) {
   md << "# Demonstrator experiments\n\n" << runs.size() << " runs (" << s.runs << " random starts, "
      << (s.single_runs >= 0 ? std::to_string(std::min(s.single_runs, s.runs)) : std::to_string(s.runs))
      << " for the comparisons without history; " << chosen.size() << " configurations), iterations_per_state " << s.iterations_per_state << ", max_iterations " << s.max_iterations
-     << ", start seed " << s.seed << ", " << s.jobs << " at once, " << fixed(wall / 60, 1) << " min.\n\n"
+     << ", start seed " << s.seed << ", failing: tensor turned " << fixed(s.corrupt_rotation_deg, 1) << " deg from tick "
+     << s.corrupt_from << ", robot.max_step_rotation " << fixed(s.max_step_rotation, 2) << " rad, " << s.jobs << " at once, " << fixed(wall / 60, 1) << " min.\n\n"
      << "Final errors against the true object's optimal view (mean / max over the runs that ended). At the optimal "
         "view: final angular error < "
      << kOptimalAngularDeg << " deg and position error < " << kOptimalPositionMm
