@@ -171,3 +171,26 @@ TEST_CASE("bad supervisor options and a camera without a pose are clear errors")
   CHECK_THROWS_WITH(supervisor.step(RobotState{}, ObjectHypotheses{}, CameraModel::from_fov(320, 240, 1.0)),
                     Catch::Contains("no pose wMc"));
 }
+
+TEST_CASE("a start turned far from looking down reaches the plane in turns within max_rotation_step") {
+  World world;
+  Supervisor supervisor(options());
+  RobotState robot;
+  // Looking down, but turned 170 deg about the vertical.
+  robot.wMt = Pose::from_isometry(Eigen::Isometry3d(Eigen::Translation3d(0.1, 0.1, 0.5) *
+                                                    Eigen::AngleAxisd(170 * kDegree, Eigen::Vector3d::UnitZ()) *
+                                                    Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())));
+  int moves = 0;
+  for (; moves < 20; ++moves) {
+    const CameraModel camera = world.camera(robot);
+    const auto d = supervisor.step(robot, ObjectHypotheses{}, camera);
+    REQUIRE(d.command.kind == RobotCommand::Kind::MoveAbsolute);
+    CHECK(rotation_distance(d.command.target, robot.wMt) <= 30 * kDegree + 1e-9);
+    const bool was_plane_move = d.command.target.translation.z() == Approx(0.45) &&
+                                std::abs(d.command.target.translation.x() - robot.wMt.translation.x()) < 1e-12;
+    robot.wMt = d.command.target;
+    if (!was_plane_move) break;  // a search move: the plane was reached
+  }
+  CHECK(moves >= 5);  // 170 deg in steps of at most 30
+  CHECK(moves <= 7);
+}

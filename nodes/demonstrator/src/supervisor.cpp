@@ -159,10 +159,17 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
     const bool in_plane = std::abs(robot.wMt.translation.z() - options_.reference_height) < 1e-4 &&
                           down_pose.rotation_matrix().isApprox(robot.wMt.rotation_matrix(), 1e-6);
     if (!in_plane) {
-      Pose target = robot.wMt;
-      target.translation.z() = options_.reference_height;
-      target.rotation = down;
-      decision.command = RobotCommand::move_to(target);
+      // Into the plane, turning towards looking down by at most
+      // max_rotation_step a move, so that the robot's step limit never
+      // refuses the way from a start turned far from it.
+      const Eigen::Quaterniond now(robot.wMt.rotation_matrix()), goal(down_pose.rotation_matrix());
+      const double turn = now.angularDistance(goal);
+      const double fraction = turn > options_.max_rotation_step ? options_.max_rotation_step / turn : 1.0;
+      Eigen::Isometry3d target = robot.wMt.to_isometry();
+      target.linear() = now.slerp(fraction, goal).toRotationMatrix();
+      target.translation().z() = options_.reference_height;
+      decision.command = RobotCommand::move_to(fraction < 1.0 ? Pose::from_isometry(target)
+                                                              : Pose{target.translation(), down});
       return decision;
     }
     if (!best) {
