@@ -2,14 +2,17 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <fstream>
+#include <future>
+#include <sstream>
 #include <iterator>
 #include <thread>
 
@@ -99,29 +102,8 @@ void PersistentRenderer::start(const CameraModel& ideal_camera) {
   // clock stays 0 in every frame, as in a single render.
   for (const char* a : {"+KFI0", "+KFF999999", "+KI0", "+KF0"}) argv.push_back(a);
 
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
   const std::string log = (dir / "povray.log").string();
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0600);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   const std::string directory = dir.string();
-  posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
-  // Its own process group, so that stop signals reach anything it started.
-  // (Should this process die while povray is stopped, an orphaned group gets
-  // SIGHUP and SIGCONT from the kernel; not where the new parent shares the
-  // session, see sim/README.md.)
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  sigset_t no_signals, defaults;
-  sigemptyset(&no_signals);
-  sigemptyset(&defaults);
-  for (int sig : {SIGPIPE, SIGINT, SIGTERM, SIGQUIT, SIGHUP, SIGCHLD}) sigaddset(&defaults, sig);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-  posix_spawnattr_setpgroup(&attributes, 0);
-  posix_spawnattr_setsigmask(&attributes, &no_signals);
-  posix_spawnattr_setsigdefault(&attributes, &defaults);
-
   std::vector<std::string> environment;
   for (char** entry = environ; entry && *entry; ++entry)
     if (std::strncmp(*entry, "HOME=", 5) != 0) environment.emplace_back(*entry);
@@ -131,18 +113,74 @@ void PersistentRenderer::start(const CameraModel& ideal_camera) {
   args.push_back(nullptr);
   for (auto& e : environment) env.push_back(e.data());
   env.push_back(nullptr);
-
   const std::string program = options_.povray.string();
-  const bool in_path = program.find('/') == std::string::npos;
-  pid_t pid = -1;
-  const int spawned = in_path ? posix_spawnp(&pid, program.c_str(), &actions, &attributes, args.data(), env.data())
-                              : posix_spawn(&pid, program.c_str(), &actions, &attributes, args.data(), env.data());
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
-  if (spawned != 0) {
+  std::string executable = program;
+  if (program.find('/') == std::string::npos) {
+    executable.clear();
+    const char* path = std::getenv("PATH");
+    std::stringstream dirs(path ? path : "/usr/bin:/bin");
+    for (std::string d; std::getline(dirs, d, ':') && executable.empty();) {
+      const std::string candidate = (d.empty() ? "." : d) + "/" + program;
+      if (::access(candidate.c_str(), X_OK) == 0) executable = candidate;
+    }
+    if (executable.empty()) {
+      folder_.reset();
+      throw SimError("cannot start '" + program + "': not found in PATH");
+    }
+  }
+
+  // povray is forked by a thread of its own that lives until povray is
+  // reaped: PR_SET_PDEATHSIG kills povray when that thread ends, so also when
+  // this program dies without its destructors (a stopped povray would
+  // otherwise stay). An exec failure comes back through a close-on-exec pipe.
+  int report[2];
+  if (::pipe2(report, O_CLOEXEC) != 0) throw SimError(std::string("cannot start povray: pipe: ") + std::strerror(errno));
+  std::promise<std::pair<pid_t, int>> forked;  // pid, or -1 and errno
+  auto forked_pid = forked.get_future();
+  owner_cancel_ = false;
+  const pid_t parent = ::getpid();
+  owner_ = std::thread([&, parent] {
+    const pid_t child = ::fork();
+    if (child == 0) {
+      // Only async-signal-safe calls until exec.
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) ::_exit(127);
+      ::setpgid(0, 0);  // its own process group, so that stop signals reach anything it started
+      sigset_t none;
+      sigemptyset(&none);
+      ::sigprocmask(SIG_SETMASK, &none, nullptr);
+      struct sigaction default_action {};
+      default_action.sa_handler = SIG_DFL;
+      for (int sig : {SIGPIPE, SIGINT, SIGTERM, SIGQUIT, SIGHUP, SIGCHLD}) ::sigaction(sig, &default_action, nullptr);
+      const int in = ::open("/dev/null", O_RDONLY);
+      const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0600);
+      if (in < 0 || out < 0 || ::dup2(in, STDIN_FILENO) < 0 || ::dup2(out, STDOUT_FILENO) < 0 ||
+          ::dup2(out, STDERR_FILENO) < 0 || ::chdir(directory.c_str()) != 0) {
+        const int e = errno;
+        (void)!::write(report[1], &e, sizeof e);
+        ::_exit(127);
+      }
+      ::execve(executable.c_str(), args.data(), env.data());
+      const int e = errno;
+      (void)!::write(report[1], &e, sizeof e);
+      ::_exit(127);
+    }
+    forked.set_value({child, errno});
+    while (!owner_cancel_) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  });
+  const auto [pid, fork_error] = forked_pid.get();
+  ::close(report[1]);
+  int exec_error = 0;
+  const ssize_t got = pid > 0 ? ::read(report[0], &exec_error, sizeof exec_error) : 0;
+  ::close(report[0]);
+  if (pid <= 0 || got > 0) {
+    if (pid > 0)
+      while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+      }
+    owner_cancel_ = true;
+    owner_.join();
     folder_.reset();
-    throw SimError("cannot start '" + program + "': " +
-                   (spawned == ENOENT && in_path ? std::string("not found in PATH") : std::strerror(spawned)));
+    throw SimError("cannot start '" + program + "': " + std::strerror(pid <= 0 ? fork_error : exec_error));
   }
   pid_ = pid;
   width_ = ideal_camera.width;
@@ -175,6 +213,10 @@ void PersistentRenderer::stop() {
       }
     }
     pid_ = -1;
+  }
+  if (owner_.joinable()) {
+    owner_cancel_ = true;
+    owner_.join();
   }
   frame_ = 0;
   folder_.reset();

@@ -3,11 +3,15 @@
 #include <catch2/catch.hpp>
 
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <thread>
 
 #include "sim_test_support.hpp"
 #include "visatec/sim/persistent_renderer.hpp"
@@ -111,4 +115,36 @@ TEST_CASE("the persistent renderer's destructor ends povray and removes its fold
   }
   CHECK_FALSE(process_exists(pid));
   CHECK_FALSE(std::filesystem::exists(folder));
+}
+
+TEST_CASE("a program that dies without its destructors takes its persistent povray along", "[sim][persistent]") {
+  int pid_pipe[2];
+  REQUIRE(::pipe(pid_pipe) == 0);
+  const pid_t program = ::fork();
+  REQUIRE(program >= 0);
+  if (program == 0) {
+    auto options = tiny_options();
+    options.antialias_depth = 0;
+    auto* renderer = new sim::PersistentRenderer(scene_path("workplace.pov"), options);
+    renderer->render(kTiny, look_at({0.0, -0.3, 0.35}, {0, 0, 0.02}));
+    const pid_t povray = renderer->process_id();
+    (void)!::write(pid_pipe[1], &povray, sizeof povray);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // povray waits for the next view, stopped
+    ::_exit(0);  // no destructors
+  }
+  ::close(pid_pipe[1]);
+  pid_t povray = -1;
+  REQUIRE(::read(pid_pipe[0], &povray, sizeof povray) == sizeof povray);
+  ::close(pid_pipe[0]);
+  REQUIRE(::waitpid(program, nullptr, 0) == program);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  // The povray is no child of this process: gone (or a zombie until init reaps it) is what counts.
+  const auto running = [&] {
+    std::ifstream stat("/proc/" + std::to_string(povray) + "/stat");
+    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    return !text.empty() && text.substr(text.rfind(')') + 2, 1) != "Z";
+  };
+  while (running() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  CHECK_FALSE(running());
 }

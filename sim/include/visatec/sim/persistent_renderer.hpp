@@ -71,6 +71,9 @@ class PersistentRenderer {
   pid_t pid_ = -1;
   int width_ = 0, height_ = 0;  // of the running process
   std::int64_t frame_ = 0;      // the next frame number
+  // Forked povray and lives until it is reaped (its PR_SET_PDEATHSIG).
+  std::thread owner_;
+  std::atomic<bool> owner_cancel_{false};
   // Stops povray once it waits for the next view (between render calls).
   std::thread watcher_;
   std::atomic<bool> watcher_cancel_{false};
