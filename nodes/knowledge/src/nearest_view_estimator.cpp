@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "visatec/knowledge/database_file.hpp"
+#include "visatec/knowledge/grey_image.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
 
 namespace visatec::knowledge {
@@ -15,19 +16,6 @@ namespace visatec::knowledge {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-cv::Mat to_grey(const cv::Mat& image) {
-  if (image.empty()) throw KnowledgeError("ncc_nearest_view: empty image");
-  cv::Mat grey;
-  if (image.channels() == 3)
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  else if (image.channels() == 4)
-    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
-  else
-    grey = image;
-  if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U);
-  return grey;
-}
 
 // The vertex of the parabola through (x0, y0), (x1, y1), (x2, y2), x1 the
 // peak, kept within half the gap to either neighbour (the peak was nearest).
@@ -104,7 +92,7 @@ void NearestViewEstimator::set_options(const NearestViewOptions& options) {
 
 void NearestViewEstimator::train(const std::vector<LabelledView>& views) {
   for (const LabelledView& v : views) {
-    const cv::Mat grey = to_grey(v.image);
+    const cv::Mat grey = grey_image(v.image, kName);
     View view;
     view.id = v.id;
     view.label = v.label;
@@ -189,7 +177,7 @@ ObjectHypotheses NearestViewEstimator::estimate(const cv::Mat& image, const Came
                                                 std::size_t count) const {
   ObjectHypotheses out;
   if (views_.empty()) return out;
-  const cv::Mat grey = to_grey(image);
+  const cv::Mat grey = grey_image(image, kName);
   const ObjectRegion region = find_object_region(grey, options_.threshold);
   if (!region.found) return out;
 

@@ -11,6 +11,7 @@
 
 #include "visatec/cluster/mean_shift.hpp"
 #include "visatec/knowledge/database_file.hpp"
+#include "visatec/knowledge/grey_image.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
 #include "visatec/pose/similarity_2d.hpp"
 
@@ -20,19 +21,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 using knowledge::KnowledgeError;
-
-cv::Mat to_grey(const cv::Mat& image) {
-  if (image.empty()) throw KnowledgeError("tensor: empty image");
-  cv::Mat grey;
-  if (image.channels() == 3)
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
-  else if (image.channels() == 4)
-    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
-  else
-    grey = image;
-  if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U);
-  return grey;
-}
 
 features::TensorDoublets image_doublets(const cv::Mat& grey, const TensorEstimatorOptions& options) {
   features::SceneTensorOptions feature_options = options.features;
@@ -145,25 +133,7 @@ std::vector<PoseVoteMode> cluster_tensor_votes(const std::vector<PoseVote>& vote
     weights(row) = v.weight;
   }
   for (const cluster::Mode& m : shift.cluster(points, weights)) {
-    PoseVoteMode mode;
-    mode.theta = m.position(0);
-    mode.phi = m.position(1);
-    mode.alpha = std::remainder(m.position(2) - mode.phi * std::cos(mode.theta), 2 * kPi);
-    mode.u = m.position(3);
-    mode.v = m.position(4);
-    mode.scale = std::exp(m.position(5));
-    mode.support = m.confidence;
-    mode.votes = m.votes;
-    std::set<std::size_t> features;
-    std::map<std::size_t, double> per_view;
-    for (std::size_t i : m.votes) {
-      features.insert(votes[i].feature);
-      per_view[votes[i].view] += votes[i].weight;
-    }
-    mode.features = features.size();
-    mode.dominant_view = std::max_element(per_view.begin(), per_view.end(), [](const auto& x, const auto& y) {
-                           return x.second < y.second;
-                         })->first;
+    PoseVoteMode mode = pose_vote_mode(m, m.position(0), m.position(1), votes);
     out.push_back(std::move(mode));
   }
   return out;
@@ -199,7 +169,7 @@ void TensorEstimator::train(const std::vector<knowledge::LabelledView>& views) {
     // A view without doublets (too small, edge-on) is kept: it votes for nothing.
     const std::uint32_t index = std::uint32_t(views_.size());
     views_.push_back(view);
-    const cv::Mat grey = to_grey(v.image);
+    const cv::Mat grey = knowledge::grey_image(v.image, kName);
     for (double factor : training_scales(options_)) {
       cv::Mat scaled = grey;
       if (factor != 1.0) cv::resize(grey, scaled, cv::Size(), factor, factor, cv::INTER_AREA);
@@ -303,7 +273,7 @@ void TensorEstimator::load(const std::filesystem::path& file) {
 std::vector<PoseVote> TensorEstimator::votes(const cv::Mat& image) const {
   std::vector<PoseVote> out;
   if (prototypes_.empty()) return out;
-  const cv::Mat grey = to_grey(image);
+  const cv::Mat grey = knowledge::grey_image(image, kName);
   const features::TensorDoublets doublets = image_doublets(grey, options_);
   const double min_log = std::log(options_.min_scale), max_log = std::log(options_.max_scale);
   std::vector<std::pair<std::size_t, float>> matches;
