@@ -17,6 +17,32 @@ namespace {
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 }
 
+PoseVoteMode pose_vote_mode(const cluster::Mode& m, double theta, double phi, const std::vector<PoseVote>& votes,
+                            std::map<std::size_t, double>* per_view_out) {
+  PoseVoteMode mode;
+  mode.theta = theta;
+  mode.phi = phi;
+  mode.alpha = std::remainder(m.position(2) - phi * std::cos(theta), kTwoPi);
+  mode.u = m.position(3);
+  mode.v = m.position(4);
+  mode.scale = std::exp(m.position(5));
+  mode.support = m.confidence;
+  mode.votes = m.votes;
+  std::set<std::size_t> features;
+  std::map<std::size_t, double> per_view;
+  for (std::size_t i : m.votes) {
+    features.insert(votes[i].feature);
+    per_view[votes[i].view] += votes[i].weight;
+  }
+  mode.features = features.size();
+  if (!per_view.empty())
+    mode.dominant_view = std::max_element(per_view.begin(), per_view.end(), [](const auto& a, const auto& c) {
+                           return a.second < c.second;
+                         })->first;
+  if (per_view_out) *per_view_out = std::move(per_view);
+  return mode;
+}
+
 std::vector<PoseVoteMode> cluster_pose_votes(const std::vector<PoseVote>& votes, const PoseVoteBandwidths& b,
                                              std::size_t max_modes, std::size_t min_votes, double view_power) {
   std::vector<PoseVoteMode> out;
@@ -47,22 +73,10 @@ std::vector<PoseVoteMode> cluster_pose_votes(const std::vector<PoseVote>& votes,
                                   {"log_scale", b.log_scale}},
                                  options);
   for (const cluster::Mode& m : shift.cluster(points, weights)) {
-    PoseVoteMode mode;
-    mode.theta = std::hypot(m.position(0), m.position(1));
-    mode.phi = mode.theta > 1e-12 ? std::atan2(m.position(1), m.position(0)) : 0.0;
-    mode.alpha = std::remainder(m.position(2) - mode.phi * std::cos(mode.theta), kTwoPi);
-    mode.u = m.position(3);
-    mode.v = m.position(4);
-    mode.scale = std::exp(m.position(5));
-    mode.support = m.confidence;
-    mode.votes = m.votes;
-    std::set<std::size_t> features;
+    const double theta = std::hypot(m.position(0), m.position(1));
     std::map<std::size_t, double> per_view;
-    for (std::size_t i : m.votes) {
-      features.insert(votes[i].feature);
-      per_view[votes[i].view] += votes[i].weight;
-    }
-    mode.features = features.size();
+    PoseVoteMode mode = pose_vote_mode(m, theta, theta > 1e-12 ? std::atan2(m.position(1), m.position(0)) : 0.0,
+                                       votes, &per_view);
     if (view_power > 0) {
       // The view direction refined between the training views that voted for
       // the mode: their centroid on the polar map, each weighted by its votes'
@@ -83,9 +97,6 @@ std::vector<PoseVoteMode> cluster_pose_votes(const std::vector<PoseVote>& votes,
       mode.phi = mode.theta > 1e-12 ? std::atan2(sy, sx) : 0.0;
       mode.alpha = std::remainder(consistent - mode.phi * std::cos(mode.theta), kTwoPi);
     }
-    mode.dominant_view = std::max_element(per_view.begin(), per_view.end(), [](const auto& a, const auto& c) {
-                           return a.second < c.second;
-                         })->first;
     out.push_back(std::move(mode));
   }
   return out;

@@ -18,10 +18,12 @@
 // for one pose agree in it. Without this, phi and alpha trade against each
 // other near theta = 0 and the votes of the pole's views scatter along a line.
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "visatec/engine/formats/camera_model.hpp"
+#include "visatec/cluster/mean_shift.hpp"
 #include "visatec/engine/formats/object_hypotheses.hpp"
 #include "visatec/engine/formats/pose.hpp"
 #include "visatec/knowledge/view_grid.hpp"
@@ -59,6 +61,13 @@ struct PoseVoteMode {
   std::size_t dominant_view = 0;  // the training view with the most vote weight in it
   std::vector<std::size_t> votes; // indices into the votes
 };
+
+// A mean-shift mode over axes 2-5 = (alpha + phi cos theta, u, v, log scale)
+// as a PoseVoteMode, its view direction given (each estimator's first two axes
+// differ): alpha, u, v, scale, support, votes, the distinct features and the
+// dominant view. `per_view` (optional) receives the votes' weight per view.
+PoseVoteMode pose_vote_mode(const cluster::Mode& mode, double theta, double phi, const std::vector<PoseVote>& votes,
+                            std::map<std::size_t, double>* per_view = nullptr);
 
 // The modes of `votes`, best (highest support) first, at most max_modes, each
 // with at least min_votes votes; phi in (-pi, pi], 0 for theta = 0. With
