@@ -64,17 +64,23 @@ std::string dot_id(const std::string& s) {
   return out + "\"";
 }
 
-// A graph's prepare steps that have to run, as the arguments to run them with.
-// None when its structure has errors: the full load then reports them all.
+// A graph's prepare steps that have to run, with the arguments to run them
+// with and where the graph names them. None when its structure has errors: the
+// full load then reports them all.
 constexpr int kMaxPrepareDepth = 8;
 
-std::optional<std::vector<GraphArguments>> pending_prepare_steps(const GraphArguments& args) {
+struct PendingStep {
+  GraphArguments arguments;
+  SourceLocation where;
+};
+
+std::vector<PendingStep> pending_prepare_steps(const GraphArguments& args) {
   Registry registry;
   auto graph = load(registry, args, /*structure_only=*/true, /*quiet=*/true);
-  std::vector<GraphArguments> steps;
+  std::vector<PendingStep> steps;
   if (!graph) return steps;
   for (const PrepareStep& step : graph->prepare())
-    if (step.pending()) steps.push_back({step.graph.string(), step.overrides, args.plugins});
+    if (step.pending()) steps.push_back({{step.graph.string(), step.overrides, args.plugins}, step.where});
   return steps;
 }
 
@@ -85,14 +91,12 @@ int run_file(const GraphArguments& args, const RunOptions& cli_options, const st
               << " (a graph that prepares itself?)\n";
     return 2;
   }
-  const auto steps = pending_prepare_steps(args);
-  if (!steps) return 2;
-  for (const GraphArguments& step : *steps) {
-    spdlog::info("{}: preparing with {}", args.file, step.file);
+  for (const PendingStep& step : pending_prepare_steps(args)) {
+    spdlog::info("{}: preparing with {}", args.file, step.arguments.file);
     RunOptions step_options;
     step_options.threads = cli_options.threads;
-    if (const int code = run_file(step, step_options, "", depth + 1); code != 0) {
-      std::cerr << "visatec: error: " << args.file << ": the prepare step " << step.file << " failed\n";
+    if (const int code = run_file(step.arguments, step_options, "", depth + 1); code != 0) {
+      std::cerr << to_string(step.where) << ": error: the prepare step " << step.arguments.file << " failed\n";
       return code;
     }
   }
@@ -133,16 +137,15 @@ int validate_file(const GraphArguments& args, int depth) {
     std::cerr << args.file << ": error: prepare steps nest deeper than " << kMaxPrepareDepth << "\n";
     return 2;
   }
-  const auto steps = pending_prepare_steps(args);
-  if (!steps) return 2;
-  for (const GraphArguments& step : *steps)
-    if (const int code = validate_file(step, depth + 1); code != 0) return code;
+  const std::vector<PendingStep> steps = pending_prepare_steps(args);
+  for (const PendingStep& step : steps)
+    if (const int code = validate_file(step.arguments, depth + 1); code != 0) return code;
   Registry registry;
-  auto graph = load(registry, args, /*structure_only=*/!steps->empty());
+  auto graph = load(registry, args, /*structure_only=*/!steps.empty());
   if (!graph) return 2;
   std::cout << args.file << ": ok (" << graph->nodes().size() << " nodes, " << graph->edges().size() << " edges)";
-  if (!steps->empty())
-    std::cout << "; its structure only: its options are checked once the prepare step" << (steps->size() > 1 ? "s have" : " has")
+  if (!steps.empty())
+    std::cout << "; its structure only: its options are checked once the prepare step" << (steps.size() > 1 ? "s have" : " has")
               << " run (visatec run does that first)";
   std::cout << "\n";
   return 0;
