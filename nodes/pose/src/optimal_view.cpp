@@ -60,9 +60,11 @@ OptimalViews find_optimal_view(const std::filesystem::path& folder, const knowle
                                const OptimalViewSearch& search) {
   const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(folder);
   std::vector<std::unique_ptr<knowledge::TrainableEstimator>> estimators;
+  std::vector<std::string> in_plane;  // trained on the optimal view once it is chosen
   for (const knowledge::TrainedEstimator& trained : base.estimators) {
     auto estimator = knowledge::load_estimator(folder, trained.name, catalog);
-    if (!estimator->in_plane_only()) estimators.push_back(std::move(estimator));
+    if (estimator->in_plane_only()) in_plane.push_back(trained.name);
+    else estimators.push_back(std::move(estimator));
   }
   if (estimators.empty())
     throw knowledge::KnowledgeError("knowledge base '" + folder.string() +
@@ -91,9 +93,6 @@ OptimalViews find_optimal_view(const std::filesystem::path& folder, const knowle
   OptimalViews chosen = choose_optimal_views(run_view_trials(pointers, tests, base.camera), search.criterion);
   record_optimal_view(folder, chosen.overall.view);
   // The in-plane estimators are trained on the optimal view (seed 6.1.2).
-  std::vector<std::string> in_plane;
-  for (const knowledge::TrainedEstimator& trained : base.estimators)
-    if (catalog.make(trained.name, base.object)->in_plane_only()) in_plane.push_back(trained.name);
   if (!in_plane.empty()) knowledge::retrain_estimators(folder, in_plane, catalog);
   return chosen;
 }
