@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libopencv-dev libfftw3-dev libyaml-cpp-dev libtbb-dev libspdlog-dev
   catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev
   povray opencv-doc chromium gnuplot-nox python3
+  clang libclang-rt-14-dev  # the fuzz targets (tools/fuzz): clang with libFuzzer and the sanitizers
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,53 @@
+// An ordinary program around a fuzz target, for ctest: feeds every input kept in
+// the target's regression folder (tests/fuzz/regressions/<target>/) to
+// LLVMFuzzerTestOneInput; while that folder is empty, the seed corpus's small
+// files instead, so that the test always runs the target. A finding aborts.
+//   replay REGRESSION_FOLDER SEED_LIST SOURCE_DIR
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "seed_corpus.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: %s REGRESSION_FOLDER SEED_LIST SOURCE_DIR\n", argv[0]);
+    return 2;
+  }
+  namespace fs = std::filesystem;
+  std::vector<fs::path> regressions;
+  std::error_code ec;
+  if (fs::is_directory(argv[1], ec))
+    for (const auto& entry : fs::directory_iterator(argv[1]))
+      if (entry.is_regular_file() && entry.path().filename().string()[0] != '.') regressions.push_back(entry.path());
+  std::sort(regressions.begin(), regressions.end());
+  auto run = [](const std::string& name, const std::string& bytes) {
+    std::printf("replaying %s (%zu bytes)\n", name.c_str(), bytes.size());
+    std::fflush(stdout);
+    LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+  };
+  for (const auto& file : regressions) {
+    std::ifstream in(file, std::ios::binary);
+    run(file.string(), std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+  }
+  if (!regressions.empty()) {
+    std::printf("%zu regression inputs replayed\n", regressions.size());
+    return 0;
+  }
+  constexpr std::size_t kSmall = 64 * 1024;
+  std::size_t replayed = 0;
+  for (const auto& seed : visatec::fuzz::read_seed_list(argv[2], argv[3]))
+    if (seed.bytes.size() <= kSmall) {
+      run(seed.name, seed.bytes);
+      ++replayed;
+    }
+  std::printf("no regression inputs; %zu seed inputs replayed\n", replayed);
+  return replayed > 0 ? 0 : 1;
+}
