@@ -1,5 +1,8 @@
 # Catch2 tests, one executable per area. Each links tests/main.cpp.
 include(Catch)
+# Seconds a test case may take; the sanitizer presets raise it (ThreadSanitizer
+# runs 5-15 times slower).
+set(VISATEC_TEST_TIMEOUT 300 CACHE STRING "Timeout of one Catch2 test case in seconds")
 add_library(visatec_test_main STATIC main.cpp)
 target_link_libraries(visatec_test_main PUBLIC Catch2::Catch2)
 
@@ -11,7 +14,7 @@ function(visatec_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_compile_definitions(${name} PRIVATE
     VISATEC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" VISATEC_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  catch_discover_tests(${name} PROPERTIES TIMEOUT 300)
+  catch_discover_tests(${name} PROPERTIES TIMEOUT ${VISATEC_TEST_TIMEOUT})
 endfunction()
 
 add_subdirectory(headers)
