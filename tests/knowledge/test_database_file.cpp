@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <sys/resource.h>
+
+#include <climits>
 #include <fstream>
 
 #include "support/scratch_files.hpp"
@@ -83,4 +86,40 @@ TEST_CASE("truncated, corrupt, foreign and version-mismatched databases are one 
   CHECK_THAT(error_of(dir / "good.db", "other_kind", 3),
              Catch::Contains("good.db") && Catch::Contains("holds a 'test_kind' database, not 'other_kind'"));
   CHECK_THAT(error_of(dir / "missing.db"), Catch::Contains("missing.db") && Catch::Contains("cannot be opened"));
+}
+
+// Found by the knowledge_files fuzz target: a matrix header is believed only
+// as far as the payload holds its bytes, so a corrupt size is an error naming
+// the file, not an allocation of what the header claims.
+TEST_CASE("a matrix header larger than its payload is refused before anything is allocated") {
+  const auto dir = test::scratch_folder("knowledge/database_matrix_header");
+  // 2^34 three-channel floats would be 206 GB; 64 GB of address space is far more
+  // than the test needs and far less than the header claims.
+  rlimit previous{};
+  ::getrlimit(RLIMIT_AS, &previous);
+  rlimit limited = previous;
+  limited.rlim_cur = std::min<rlim_t>(previous.rlim_max, rlim_t(64) << 30);
+  ::setrlimit(RLIMIT_AS, &limited);
+  const auto read_matrix = [&](std::uint32_t rows, std::uint32_t cols, std::uint32_t type) -> std::string {
+    DatabaseWriter w;
+    w.u32(rows);
+    w.u32(cols);
+    w.u32(type);
+    w.f64(1.0);  // far fewer bytes than the header claims
+    write_database(dir / "m.db", "test_kind", 3, w);
+    DatabaseReader r = read_database(dir / "m.db", "test_kind", 3);
+    try {
+      r.matrix();
+    } catch (const KnowledgeError& e) {
+      return e.what();
+    } catch (const std::exception& e) {
+      return std::string("not a KnowledgeError: ") + e.what();
+    }
+    return "";
+  };
+  const std::string huge = read_matrix(1u << 17, 1u << 17, CV_32FC3);
+  const std::string negative = read_matrix(std::uint32_t(INT_MAX) + 1, 0, CV_8U);
+  ::setrlimit(RLIMIT_AS, &previous);
+  CHECK_THAT(huge, Catch::Contains("m.db") && Catch::Contains("ends early"));
+  CHECK_THAT(negative, Catch::Contains("m.db") && Catch::Contains("a matrix of 2147483648x0"));
 }

@@ -3,6 +3,8 @@
 // LLVMFuzzerTestOneInput; while that folder is empty, the seed corpus's small
 // files instead, so that the test always runs the target. A finding aborts.
 //   replay REGRESSION_FOLDER SEED_LIST SOURCE_DIR
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -21,6 +23,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s REGRESSION_FOLDER SEED_LIST SOURCE_DIR\n", argv[0]);
     return 2;
   }
+  // As libFuzzer's memory limit does: an input that makes a reader allocate
+  // what a corrupt header claims fails here too, overcommitting or not.
+  rlimit memory{};
+  ::getrlimit(RLIMIT_AS, &memory);
+  memory.rlim_cur = std::min<rlim_t>(memory.rlim_max, rlim_t(32) << 30);
+  ::setrlimit(RLIMIT_AS, &memory);
   namespace fs = std::filesystem;
   std::vector<fs::path> regressions;
   std::error_code ec;

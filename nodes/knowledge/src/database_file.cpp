@@ -1,5 +1,6 @@
 #include "visatec/knowledge/database_file.hpp"
 
+#include <climits>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -88,7 +89,12 @@ cv::Mat DatabaseReader::matrix() {
   const std::uint32_t rows = u32(), cols = u32(), type = u32();
   if (type != CV_32F && type != CV_8U && type != CV_32FC3 && type != CV_8UC3)
     fail("a matrix of unknown type " + std::to_string(type));
-  if (std::uint64_t(rows) * cols > kLargest) fail("a matrix of " + std::to_string(rows) + "x" + std::to_string(cols));
+  if (std::uint64_t(rows) * cols > kLargest || rows > std::uint32_t(INT_MAX) || cols > std::uint32_t(INT_MAX))
+    fail("a matrix of " + std::to_string(rows) + "x" + std::to_string(cols));
+  // The header is believed only as far as the payload holds its bytes: a
+  // corrupt size must not allocate what it claims.
+  if (std::uint64_t(rows) * cols * CV_ELEM_SIZE(type) > bytes_.size() - offset_)
+    fail("ends early (truncated or corrupt payload)");
   cv::Mat m(static_cast<int>(rows), static_cast<int>(cols), static_cast<int>(type));
   take(m.data, m.total() * m.elemSize());
   return m;

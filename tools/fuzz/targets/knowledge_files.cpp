@@ -52,8 +52,10 @@ const Originals& originals() {
   return o;
 }
 
+// database_file.cpp's checksum, with its offset basis (not FNV's published
+// 14695981039346656037, a digit short: the files on disk are made with this one).
 std::uint64_t fnv1a(std::string_view bytes) {
-  std::uint64_t hash = 14695981039346656037ull;
+  std::uint64_t hash = 1469598103934665603ull;
   for (char c : bytes) hash = (hash ^ std::uint8_t(c)) * 1099511628211ull;
   return hash;
 }
