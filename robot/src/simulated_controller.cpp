@@ -33,9 +33,14 @@ Clock::duration seconds(double s) {
 }  // namespace
 
 SimulatedController::SimulatedController(ControllerOptions options)
-    : options_(std::move(options)), robot_(options_.start, options_.limits) {
+    : options_(std::move(options)),
+      faults_(options_.faults),
+      fault_random_(options_.faults.seed),
+      robot_(options_.start, options_.limits) {
   if (!(options_.heartbeat_interval_s > 0))
     throw RobotError(ErrorCode::Config, "controller: heartbeat interval must be positive");
+  if (!(options_.faults.probability >= 0 && options_.faults.probability <= 1))
+    throw RobotError(ErrorCode::Config, "controller: fault probability must lie in 0..1");
 }
 
 SimulatedController::~SimulatedController() { stop(); }
@@ -123,6 +128,33 @@ bool SimulatedController::faults_armed() const {
   return session_ && session_messages_ > options_.faults.after_messages;
 }
 
+void SimulatedController::draw_faults(const Message& message) {
+  const ControllerFaults& configured = options_.faults;
+  if (configured.probability >= 1) return;  // faults_ stays the configured set
+  faults_ = ControllerFaults{};
+  faults_.after_messages = configured.after_messages;
+  if (message.verb == "HELLO" || !faults_armed()) return;
+  // Both numbers are drawn whether or not a fault comes, so a seed gives the
+  // same faults to the same request sequence.
+  const double chance = std::uniform_real_distribution<double>(0, 1)(fault_random_);
+  const std::size_t pick = std::uniform_int_distribution<std::size_t>(0, 1000)(fault_random_);
+  std::vector<std::string> kinds;
+  if (configured.drop_link) kinds.emplace_back("drop");
+  if (configured.split_frames) kinds.emplace_back("split");
+  if (configured.garbage) kinds.emplace_back("garbage");
+  if (configured.slow_reply_s > 0) kinds.emplace_back("slow");
+  if (configured.miss_heartbeat) kinds.emplace_back("miss-heartbeat");
+  if (kinds.empty() || chance >= configured.probability) return;
+  const std::string& kind = kinds[pick % kinds.size()];
+  faults_.drop_link = kind == "drop";
+  faults_.split_frames = kind == "split";
+  faults_.garbage = kind == "garbage";
+  faults_.slow_reply_s = kind == "slow" ? configured.slow_reply_s : 0;
+  faults_.miss_heartbeat = kind == "miss-heartbeat";
+  ++injected_;
+  spdlog::info("controller: fault injection: {} on {} {}", kind, message.verb, message.id);
+}
+
 void SimulatedController::begin_session() {
   set_motion(nullptr);
   session_ = true;
@@ -200,7 +232,8 @@ bool SimulatedController::handle_input(Clock::time_point now) {
     deaf_until_hello_ = false;
     last_received_ = now;
     if (session_) ++session_messages_;
-    if (faults_armed() && options_.faults.drop_link && message.verb != "HELLO") {
+    draw_faults(message);
+    if (faults_armed() && faults_.drop_link && message.verb != "HELLO") {
       spdlog::info("controller: fault injection: dropping the link on {} {}", message.verb, message.id);
       end_session("fault injection: link dropped");
       if (!listen_fd_.valid()) deaf_until_hello_ = true;  // a pty cannot hang up: go silent instead
@@ -233,7 +266,7 @@ bool SimulatedController::handle_message(const Message& message) {
   }
   if (!session_) return reply_error(id, ErrorCode::LinkLost, "no session: send HELLO first");
   if (message.verb == "PING") {
-    if (faults_armed() && options_.faults.miss_heartbeat) return true;
+    if (faults_armed() && faults_.miss_heartbeat) return true;
     return reply({"PONG", id, {}});
   }
   if (message.verb == "STATE") {
@@ -309,7 +342,7 @@ bool SimulatedController::advance_motion(Clock::time_point now) {
   }
   if (now >= motion_->next_beat) {
     motion_->next_beat = now + seconds(options_.heartbeat_interval_s);
-    if (!(faults_armed() && options_.faults.miss_heartbeat)) return reply({"BEAT", motion_->id, {}});
+    if (!(faults_armed() && faults_.miss_heartbeat)) return reply({"BEAT", motion_->id, {}});
   }
   return true;
 }
@@ -325,7 +358,7 @@ bool SimulatedController::reply(const Message& message) {
   // Slow and garbage faults hit the first reply to each request (its ACK, say),
   // so a request is delayed or corrupted once, not once per BEAT.
   const bool first_reply = std::exchange(first_reply_pending_, false);
-  const auto& faults = options_.faults;
+  const auto& faults = faults_;
   try {
     if (armed && first_reply && faults.slow_reply_s > 0) {
       // Sleep in slices so stop() stays prompt.

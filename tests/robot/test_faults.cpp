@@ -201,3 +201,57 @@ TEST_CASE("faults: with every fault on at once no motion outside the limits ever
   CHECK(failed > 0);
   require_log_within_limits(served.controller.executed_motions(), test_limits());
 }
+
+TEST_CASE("random faults: a seed draws one fault for some requests; every call ends done or in a clear error",
+          "[robot][faults][random]") {
+  const Link link = GENERATE(Link::Tcp, Link::Pty);
+  INFO("link " << to_string(link));
+  ControllerFaults faults;
+  faults.drop_link = true;
+  faults.split_frames = true;
+  faults.garbage = true;
+  faults.slow_reply_s = 0.05;  // within the reply timeout: transparent
+  faults.miss_heartbeat = true;
+  faults.probability = 0.3;
+  faults.seed = 7;
+  auto options = with_faults(faults);
+  options.faults.after_messages = 2;
+  options.motion_duration_s = 0.05;
+  ServedController served(link, options);
+  auto robot = served.client(test_limits(), recovery_timeouts());
+  int done = 0, failed = 0;
+  for (int i = 0; i < 20; ++i) {
+    const auto begin = std::chrono::steady_clock::now();
+    try {
+      robot->move_by(step_x(i % 2 ? 0.01 : -0.01));
+      ++done;
+    } catch (const RobotError& e) {
+      ++failed;
+      INFO(e.what());
+      CHECK((e.code() == ErrorCode::LinkLost || e.code() == ErrorCode::Timeout || e.code() == ErrorCode::Protocol));
+      CHECK_THAT(e.what(), Catch::Contains(served.connection));
+    }
+    // Within the client's timeouts: connect, a reply, a heartbeat and the motion at most.
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() < 3.0);
+  }
+  INFO("done " << done << " failed " << failed << " injected " << served.controller.injected_faults());
+  CHECK(done > 0);
+  CHECK(failed > 0);
+  CHECK(served.controller.injected_faults() > 0);
+  CHECK(served.controller.injected_faults() < 20);
+  require_log_within_limits(served.controller.executed_motions(), test_limits());
+}
+
+TEST_CASE("random faults: probability 0 injects none; a probability outside 0..1 is refused", "[robot][faults][random]") {
+  ControllerFaults faults;
+  faults.drop_link = true;
+  faults.probability = 0;
+  ServedController served(Link::Tcp, with_faults(faults));
+  auto robot = served.client();
+  for (int i = 1; i <= 8; ++i) REQUIRE(robot->move_by(step_x(0.01)).sequence == i);
+  REQUIRE(served.controller.injected_faults() == 0);
+  REQUIRE(robot->sessions_opened() == 1);
+  auto options = ServedController::default_options();
+  options.faults.probability = 1.5;
+  REQUIRE_THROWS_WITH(SimulatedController(options), Catch::Contains("fault probability must lie in 0..1"));
+}

@@ -31,6 +31,8 @@ struct RobotdOptions {
   std::vector<std::string> faults;
   int fault_after = 0;
   double slow_reply = 0.5;
+  double fault_probability = 1;
+  std::uint64_t fault_seed = 1;
   bool quiet = false;
 };
 
@@ -47,6 +49,8 @@ int run_robotd(const RobotdOptions& o) {
   options.heartbeat_interval_s = o.heartbeat;
   options.watchdog_s = o.watchdog;
   options.faults.after_messages = o.fault_after;
+  options.faults.probability = o.fault_probability;
+  options.faults.seed = o.fault_seed;
   for (const auto& fault : o.faults) {
     if (fault == "drop") options.faults.drop_link = true;
     if (fault == "split") options.faults.split_frames = true;
@@ -125,6 +129,11 @@ void add_robot_commands(CLI::App& app, CommandResult& result) {
       ->check(CLI::NonNegativeNumber);
   robotd->add_option("--slow-reply", options->slow_reply, "seconds of delay for --fault slow")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  robotd->add_option("--fault-probability", options->fault_probability,
+                     "below 1: each request gets one of the --fault kinds, picked at random, with this probability")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  robotd->add_option("--fault-seed", options->fault_seed, "seed of the random faults (--fault-probability)")
+      ->capture_default_str();
   robotd->add_flag("--quiet", options->quiet, "do not print executed motions");
   robotd->callback([options, &result] { result.exit_code = run_robotd(*options); });
 }

@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -33,6 +34,11 @@ struct ControllerFaults {
   bool garbage = false;          // send a garbage line before the first reply to each request
   double slow_reply_s = 0;       // wait this long before the first reply to each request
   bool miss_heartbeat = false;   // stop sending BEAT and PONG
+  // Below 1: each request (HELLO excepted) gets, with this probability, one of
+  // the faults above picked at random, drawn from `seed` (a soak's faults are
+  // repeatable). 1: every request gets every fault above.
+  double probability = 1;
+  std::uint64_t seed = 1;
   bool any() const { return drop_link || split_frames || garbage || slow_reply_s > 0 || miss_heartbeat; }
 };
 
@@ -68,6 +74,7 @@ class SimulatedController {
   RobotState state() const;
   int sessions() const { return sessions_.load(); }
   int garbled_messages() const { return garbled_.load(); }
+  int injected_faults() const { return injected_.load(); }
 
  private:
   struct Motion;
@@ -80,12 +87,16 @@ class SimulatedController {
   bool reply(const protocol::Message& message);
   bool reply_error(std::uint64_t id, ErrorCode code, const std::string& text);
   bool faults_armed() const;
+  // The faults in force for `message`: all configured ones, or one drawn at random.
+  void draw_faults(const protocol::Message& message);
   void begin_session();
   void end_session(const char* why);
   RobotState state_locked() const;
   void set_motion(std::unique_ptr<Motion> motion);
 
   ControllerOptions options_;
+  ControllerFaults faults_;  // for the request being served
+  std::mt19937_64 fault_random_;
   mutable std::mutex mutex_;  // guards robot_ (read by tests while serving)
   VirtualRobot robot_;
   UniqueFd listen_fd_;
@@ -104,6 +115,7 @@ class SimulatedController {
   std::atomic<bool> stop_requested_{false};
   std::atomic<int> sessions_{0};
   std::atomic<int> garbled_{0};
+  std::atomic<int> injected_{0};
   std::thread thread_;
 };
 
