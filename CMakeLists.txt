@@ -38,6 +38,7 @@ add_subdirectory(engine)
 add_subdirectory(robot)
 add_subdirectory(sim)
 add_subdirectory(nodes)
+add_subdirectory(python)
 add_subdirectory(tools)
 
 if(VISATEC_BUILD_TESTS)

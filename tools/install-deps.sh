@@ -8,6 +8,7 @@ packages=(
   catch2 libcli11-dev nlohmann-json3-dev libbenchmark-dev
   povray opencv-doc chromium gnuplot-nox python3
   clang libclang-rt-14-dev  # the fuzz targets (tools/fuzz): clang with libFuzzer and the sanitizers
+  pybind11-dev python3-dev python3-numpy python3-opencv python3-matplotlib  # the Python module (python/)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -22,7 +22,7 @@ namespace {
 
 using namespace detail;
 
-const std::vector<std::string> kTopLevelKeys{"graph", "description", "params", "prepare", "plugins", "nodes", "run"};
+const std::vector<std::string> kTopLevelKeys{"graph", "description", "params", "prepare", "plugins", "python", "nodes", "run"};
 const std::vector<std::string> kPrepareKeys{"graph", "unless_exists", "set"};
 const std::vector<std::string> kRunKeys{"max_ticks", "threads", "max_in_flight"};
 // Bounds for the run settings: beyond them `2 x threads` and the in-flight
@@ -97,6 +97,7 @@ class Loader {
     params_.apply_overrides(options_.overrides, command_line_location(), reporter());
     for (auto& plugin : load_plugins(doc_, root_, options_.plugins, params_, base_, registry_, reporter()))
       builder_.plugin(std::move(plugin));
+    load_python_files(doc_, root_, params_, base_, registry_, reporter());
     read_prepare(root_["prepare"]);
     read_run(root_["run"]);
     nodes_.read(root_);

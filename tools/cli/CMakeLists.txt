@@ -22,4 +22,4 @@ target_compile_options(visatec_sim_render PRIVATE -Wall -Wextra)
 install(TARGETS visatec_sim_render LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/visatec)
 
 # Building the program builds what it loads.
-add_dependencies(visatec visatec_modules visatec_sim_render)
+add_dependencies(visatec visatec_modules visatec_sim_render visatec_python)

@@ -1,11 +1,12 @@
-// visatec nodes [TYPE] [--json] [--plugin LIB]: every node type with its ports
-// and parameters, like gst-inspect.
+// visatec nodes [TYPE] [--json] [--plugin LIB] [--python FILE]: every node
+// type with its ports and parameters, like gst-inspect.
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
 #include "registry_setup.hpp"
 #include "visatec/engine/module_manifest.hpp"
+#include "visatec/engine/python_nodes.hpp"
 
 namespace visatec::cli {
 
@@ -49,17 +50,28 @@ void add_nodes_command(CLI::App& app, CommandResult& result) {
   auto type = std::make_shared<std::string>();
   auto json_output = std::make_shared<bool>(false);
   auto plugins = std::make_shared<std::vector<std::string>>();
+  auto python_files = std::make_shared<std::vector<std::string>>();
   CLI::App* nodes = app.add_subcommand("nodes", "list node types, or describe one, with ports and parameters");
   nodes->add_option("type", *type, "a node type, e.g. image.GaussianBlur");
   nodes->add_flag("--json", *json_output,
                   "print a JSON array of {type, doc, kind, concurrent, options_checks, inputs:[{name,type,doc,optional}], "
                   "outputs, params:[{name,type,default,required,doc,...}], module}, as the modules' manifests hold them");
   nodes->add_option("--plugin", *plugins, "load a plugin library first (repeatable)")->take_all();
-  nodes->callback([&result, type, json_output, plugins] {
+  nodes->add_option("--python", *python_files, "load the node classes of a Python file first (repeatable)")->take_all();
+  nodes->callback([&result, type, json_output, plugins, python_files] {
     Registry registry;
     if (!setup_registry(registry, *plugins)) {
       result.exit_code = 2;
       return;
+    }
+    for (const auto& file : *python_files) {
+      try {
+        load_python_nodes(registry, file);
+      } catch (const RegistryError& e) {
+        std::cerr << file << ":1:1: error: " << e.what() << "\n";
+        result.exit_code = 2;
+        return;
+      }
     }
     std::vector<const NodeSpec*> specs;
     if (!type->empty()) {

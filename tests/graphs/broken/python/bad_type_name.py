@@ -1,0 +1,9 @@
+import visatec
+
+
+class Blur(visatec.Node):
+    type = "Blur"
+    outputs = [visatec.Output("image", "image")]
+
+    def process(self, context):
+        return None

@@ -1,0 +1,4 @@
+import visatec
+
+class Broken(visatec.Node)
+    type = "py.Broken"
