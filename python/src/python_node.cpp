@@ -124,6 +124,18 @@ std::string traceback_text(py::error_already_set& error) {
   }
 }
 
+// Gives this thread a Python thread state it keeps, so that taking the GIL
+// for a node call only takes the lock: pybind11's gil_scoped_acquire would
+// otherwise make and delete a thread state on every call of an engine worker
+// (several microseconds each). The engine's workers live as long as the pool.
+void keep_thread_state() {
+  thread_local bool kept = false;
+  if (kept) return;
+  PyGILState_Ensure();  // never released: the state stays with the thread
+  PyEval_SaveThread();
+  kept = true;
+}
+
 // What a Python node sees of a tick; valid only during its process() call.
 class TickContext {
  public:
@@ -194,6 +206,7 @@ class PythonNode final : public Node {
   }
 
   void process(ProcessContext& c) override {
+    keep_thread_state();
     py::gil_scoped_acquire gil;
     TickContext tick(&c, spec_);
     try {
