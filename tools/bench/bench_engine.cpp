@@ -1,6 +1,9 @@
 // Engine overhead and parallelism, each beside its baseline in the same run:
 //   BM_EngineChain/10 vs BM_TbbChain/10: ten trivial serial nodes in a chain,
 //     through the engine and hand-written on the oneTBB flow graph (per message).
+//   BM_PythonChain/10 beside BM_EngineChain/10: the same chain of ten trivial
+//     nodes written in Python (bench_python_nodes.py; the interpreter starts
+//     in-process): the difference per message / 10 is the cost of a Python hop.
 //   BM_TwoBranches/1 vs /2: two independent CPU-heavy branches on 1 and 2 threads.
 #include <benchmark/benchmark.h>
 
@@ -93,21 +96,24 @@ Registry& registry() {
   return *r;
 }
 
-GraphDefinition chain_graph(int length, int messages) {
-  std::string yaml = "nodes:\n  source: {type: bench.Count, params: {count: " + std::to_string(messages) + "}}\n";
+// `python`: the hops are py.Increment nodes of bench_python_nodes.py.
+GraphDefinition chain_graph(int length, int messages, bool python = false) {
+  std::string yaml = python ? "python: [bench_python_nodes.py]\n" : "";
+  yaml += "nodes:\n  source: {type: bench.Count, params: {count: " + std::to_string(messages) + "}}\n";
   std::string previous = "source";
   for (int i = 0; i < length; ++i) {
     const std::string id = "n" + std::to_string(i);
-    yaml += "  " + id + ": {type: bench.Increment, inputs: {value: " + previous + ".value}}\n";
+    yaml += "  " + id + ": {type: " + (python ? "py.Increment" : "bench.Increment") + ", inputs: {value: " +
+            previous + ".value}}\n";
     previous = id;
   }
-  LoadResult r = load_graph_text(yaml, "chain.yaml", registry());
+  LoadResult r = load_graph_text(yaml, "chain.yaml", registry(), {}, VISATEC_BENCH_DIR);
   if (!r.ok()) throw std::runtime_error(format_diagnostics(r.diagnostics));
   return std::move(*r.graph);
 }
 
-void BM_EngineChain(benchmark::State& state) {
-  const GraphDefinition graph = chain_graph(int(state.range(0)), kMessages);
+void run_chain(benchmark::State& state, bool python) {
+  const GraphDefinition graph = chain_graph(int(state.range(0)), kMessages, python);
   RunOptions options;
   options.threads = kThreads;
   options.max_in_flight = kInFlight;
@@ -119,7 +125,10 @@ void BM_EngineChain(benchmark::State& state) {
   state.counters["us_per_message"] =
       benchmark::Counter(double(kMessages), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+void BM_EngineChain(benchmark::State& state) { run_chain(state, false); }
 BENCHMARK(BM_EngineChain)->Arg(10)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_PythonChain(benchmark::State& state) { run_chain(state, true); }
+BENCHMARK(BM_PythonChain)->Arg(10)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same chain written directly on the flow graph: a source, a limiter for
 // the same in-flight bound, ten serial function nodes passing a shared value.
