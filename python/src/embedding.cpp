@@ -28,6 +28,7 @@ extern "C" __attribute__((visibility("default"))) int visatec_python_entry(int a
   if (abi_version != VISATEC_PLUGIN_ABI_VERSION) return VISATEC_PLUGIN_ABI_VERSION;
   if (!Py_IsInitialized()) {
     Py_InitializeEx(0);  // no signal handlers: Ctrl-C stays the program's
+    PyRun_SimpleString("import sys\nsys.argv = ['visatec']\n");  // libraries that read it expect one
     PyEval_SaveThread();  // the engine's threads take the lock when they call Python
     std::atexit(flush_python_output);
   }

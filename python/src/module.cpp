@@ -11,7 +11,12 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "python_module.hpp"
 #include "visatec/engine/executor.hpp"
@@ -154,11 +159,46 @@ RunReport run(const PyGraph& graph, int threads, int max_in_flight, std::int64_t
   options.max_ticks = max_ticks;
   options = merge_run_settings(graph.graph(), options);
   if (trace) options.trace_file = *trace;
+  // The run goes on a thread of its own while this one, the GIL released for
+  // the Python nodes on the engine's threads, looks for Ctrl-C every 50 ms:
+  // a KeyboardInterrupt stops the ticks as `visatec run` does on SIGINT and
+  // is raised once the run has ended (its trace written).
+  std::atomic<bool> interrupt{false};
+  options.interrupt = &interrupt;
   RunReport report;
+  std::exception_ptr failure;
+  bool keyboard_interrupt = false;
   {
-    py::gil_scoped_release unlocked;  // Python nodes take the lock on the engine's threads
-    report = run_graph(graph.graph(), options);
+    py::gil_scoped_release unlocked;
+    std::mutex mutex;
+    std::condition_variable ended;
+    bool done = false;
+    std::thread runner([&] {
+      try {
+        report = run_graph(graph.graph(), options);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      done = true;
+      ended.notify_all();
+    });
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!ended.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; })) {
+      if (keyboard_interrupt) continue;
+      lock.unlock();
+      {
+        py::gil_scoped_acquire gil;
+        if (PyErr_CheckSignals() != 0) keyboard_interrupt = true;  // the error stays set until raised below
+      }
+      if (keyboard_interrupt) interrupt.store(true);
+      lock.lock();
+    }
+    lock.unlock();
+    runner.join();
   }
+  if (keyboard_interrupt) throw py::error_already_set();
+  if (failure) std::rethrow_exception(failure);
   if (check && !report.ok) {
     py::object error = error_class("RunError")(report.error, py::cast(report));
     PyErr_SetObject(error.get_type().ptr(), error.ptr());
@@ -285,7 +325,8 @@ void define_module(py::module_& m) {
       .def("run", &run, py::arg("threads") = 0, py::arg("max_in_flight") = 0, py::arg("max_ticks") = -1,
            py::arg("trace") = py::none(), py::arg("check") = true,
            "runs the graph to its end (the graph's `run:` settings under these); raises RunError on a node failure "
-           "unless check=False; trace: a Chrome trace-event file to write")
+           "unless check=False; trace: a Chrome trace-event file to write. Ctrl-C stops the ticks, lets those in "
+           "flight finish and raises KeyboardInterrupt")
       .def("__repr__", [](const PyGraph& g) {
         return "<visatec.Graph '" + g.graph().name() + "', " + std::to_string(g.graph().nodes().size()) + " nodes>";
       });

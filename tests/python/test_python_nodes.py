@@ -145,6 +145,19 @@ class ThreadsAndLifetimes(unittest.TestCase):
             self.assertEqual(sorted(tn.seen[f"{branch}_out"]), [float(i) for i in range(40)])
         self.assertGreaterEqual(len(tn.seen["left"] | tn.seen["right"]), 2)  # both threads ran Python
 
+    def test_ctrl_c_stops_a_run_from_python(self):
+        import signal
+        import time
+        graph = chain(("slow", tn.SlowThread), count=1000000)
+        timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+        started = time.monotonic()
+        timer.start()
+        with self.assertRaises(KeyboardInterrupt):
+            graph.run(threads=2)
+        self.assertLess(time.monotonic() - started, 10)
+        self.assertGreater(len(tn.seen["collect"]), 0)
+        self.assertIn("collect", tn.closed)
+
     def test_a_cycle_between_a_python_node_and_its_graph_is_freed(self):
         def make_cycle():
             class Holder(visatec.Node):
