@@ -1,9 +1,9 @@
 // Fuzz target: a graph file through the path `visatec validate` takes - its
 // structure first, then the full check with every option (the full check is
 // structure only while prepare steps are pending, as in validate) - with the
-// built-in node types registered in-process and plugins off (an input that
-// could name a shared library is skipped). Every diagnostic must be
-// FILE:LINE:COL with a message; nothing may throw.
+// built-in node types registered in-process and plugins and Python nodes off
+// (an input that could name a shared library or a Python file is skipped).
+// Every diagnostic must be FILE:LINE:COL with a message; nothing may throw.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -64,7 +64,8 @@ void check_diagnostics(const LoadResult& result) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  if (text.find(".so") != std::string::npos) return 0;  // plugins off
+  // Plugins and Python node files off: an input naming a system's .so or .py would run its code.
+  if (text.find(".so") != std::string::npos || text.find(".py") != std::string::npos) return 0;
   const fs::path& base = base_folder();
   LoadOptions structure;
   structure.structure_only = true;
