@@ -15,12 +15,12 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include "python_module.hpp"
 #include "visatec/engine/executor.hpp"
 #include "visatec/engine/graph_loader.hpp"
+#include "visatec/engine/module_directories.hpp"
 #include "visatec/engine/module_manifest.hpp"
 #include "visatec/engine/python_nodes.hpp"
 #include "visatec/engine/trace.hpp"
@@ -49,22 +49,12 @@ class RunError(Exception):
 
 // The folders of the node modules' manifests: $VISATEC_MODULE_PATH, else
 // lib/visatec/modules beside the engine's library (build tree and install).
-std::vector<std::filesystem::path> module_directories() {
-  std::vector<std::filesystem::path> out;
-  if (const char* path = std::getenv("VISATEC_MODULE_PATH")) {
-    std::stringstream in(path);
-    std::string folder;
-    while (std::getline(in, folder, ':'))
-      if (!folder.empty()) out.emplace_back(folder);
-    return out;
-  }
+std::vector<std::filesystem::path> installed_module_directories() {
+  std::vector<std::filesystem::path> installed;
   Dl_info info{};
-  if (::dladdr(reinterpret_cast<void*>(&load_graph_file), &info) != 0 && info.dli_fname) {
-    auto folder = std::filesystem::path(info.dli_fname).parent_path() / "visatec" / "modules";
-    std::error_code ec;
-    if (std::filesystem::is_directory(folder, ec)) out.push_back(folder);
-  }
-  return out;
+  if (::dladdr(reinterpret_cast<void*>(&load_graph_file), &info) != 0 && info.dli_fname)
+    installed.push_back(std::filesystem::path(info.dli_fname).parent_path() / "visatec" / "modules");
+  return module_directories(installed);
 }
 
 // What keeps Python node classes alive for a C++ object, seen by the GC.
@@ -80,7 +70,7 @@ struct PyRegistry {
   std::shared_ptr<Registry> registry = std::make_shared<Registry>();
   PythonReferences references;
   PyRegistry() {
-    for (const auto& folder : module_directories()) registry->add_module_directory(folder);
+    for (const auto& folder : installed_module_directories()) registry->add_module_directory(folder);
   }
 };
 

@@ -3,11 +3,12 @@ failures, threads and the garbage collector."""
 import gc
 import json
 import os
+import subprocess
 import threading
 import unittest
 import weakref
 
-from helpers import HERE, SOURCE, cli
+from helpers import CLI, HERE, SOURCE, cli
 import visatec
 import nodes_for_tests as tn
 
@@ -53,6 +54,17 @@ class PythonNodesInGraphs(unittest.TestCase):
         registry = visatec.Registry()
         registry.load_python(NODES)
         self.assertEqual(visatec.nodes("test.Numbers", registry=registry), json.loads(out))
+
+    def test_only_graphs_with_python_files_load_the_interpreter(self):
+        def loaded(graph):
+            done = subprocess.run([CLI, "validate", graph], capture_output=True, text=True, timeout=60,
+                                  env=dict(os.environ, LD_DEBUG="files"))
+            self.assertEqual(done.returncode, 0, done.stderr[-2000:])
+            return done.stderr
+        without = loaded(os.path.join(SOURCE, "pipelines/servo_center.yaml"))
+        self.assertNotIn("libpython", without)
+        self.assertNotIn("visatec_python.so", without)
+        self.assertIn("visatec_python.so", loaded(GRAPH))
 
     def test_python_node_parameters_are_checked_at_their_line(self):
         broken = os.path.join(SOURCE, "tests/graphs/broken/127_python_node_param_out_of_range.yaml")

@@ -3,9 +3,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <iostream>
-#include <sstream>
+
+#include "visatec/engine/module_directories.hpp"
 
 namespace visatec::cli {
 
@@ -31,18 +31,9 @@ std::vector<std::filesystem::path> library_folders() {
 }  // namespace
 
 std::vector<std::filesystem::path> module_directories() {
-  std::vector<std::filesystem::path> out;
-  if (const char* path = std::getenv("VISATEC_MODULE_PATH")) {
-    std::stringstream in(path);
-    std::string folder;
-    while (std::getline(in, folder, ':'))
-      if (!folder.empty()) out.emplace_back(folder);
-    return out;
-  }
-  std::error_code ec;
-  for (const auto& folder : library_folders())
-    if (std::filesystem::is_directory(folder / "modules", ec)) out.push_back(folder / "modules");
-  return out;
+  std::vector<std::filesystem::path> installed;
+  for (const auto& folder : library_folders()) installed.push_back(folder / "modules");
+  return visatec::module_directories(installed);
 }
 
 std::filesystem::path helper_library(const std::string& name) {
