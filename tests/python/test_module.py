@@ -128,6 +128,43 @@ class BuilderAndImages(unittest.TestCase):
         self.assertEqual(image.dtype, np.uint8)
         self.assertGreater(int(image.max()), 0)
 
+    def test_formats_cross_as_documented(self):
+        class Formats(visatec.Node):
+            type = "test.Formats"
+            outputs = [visatec.Output("pose", "pose"), visatec.Output("camera", "camera"),
+                       visatec.Output("keypoints", "keypoints"), visatec.Output("hypotheses", "object_hypotheses")]
+
+            def process(self, context):
+                context.end_of_stream()
+                context.send("pose", [0.1, 0.2, 0.3, 0.0, 0.0, 1.5])
+                camera = visatec.CameraModel.from_fov(80, 60, 1.0)
+                camera.wMc = np.array([0, 0, 0.5, 3.14, 0, 0])
+                context.send("camera", camera)
+                k = visatec.Keypoint()
+                k.position, k.response, k.attributes = (3.5, 4.0), 0.25, [("scale", 2.0)]
+                context.send("keypoints", [k])
+                h = visatec.ObjectHypothesis()
+                h.object, h.algorithm, h.cMo, h.confidence = "socket", "tensor", [0, 0, 0.4, 0, 0, 0.1], 0.9
+                context.send("hypotheses", [h])
+
+        b = visatec.GraphBuilder()
+        b.add_node("formats", Formats)
+        for port in ("pose", "camera", "keypoints", "hypotheses"):
+            b.add_node(port, tn.Collect)
+            b.connect(f"formats.{port}", f"{port}.value")
+        b.build().run()
+        pose = tn.seen["pose"][0]
+        self.assertEqual((pose.shape, pose.dtype), ((6,), np.float64))
+        np.testing.assert_allclose(pose, [0.1, 0.2, 0.3, 0.0, 0.0, 1.5])
+        camera = tn.seen["camera"][0]
+        self.assertEqual((camera.width, camera.height), (80, 60))
+        np.testing.assert_allclose(camera.wMc, [0, 0, 0.5, 3.14, 0, 0])
+        keypoint = tn.seen["keypoints"][0][0]
+        self.assertEqual((keypoint.position, keypoint.response, keypoint.attributes), ((3.5, 4.0), 0.25, [("scale", 2.0)]))
+        hypothesis = tn.seen["hypotheses"][0][0]
+        self.assertEqual((hypothesis.object, hypothesis.algorithm, hypothesis.confidence), ("socket", "tensor", 0.9))
+        np.testing.assert_allclose(hypothesis.cMo, [0, 0, 0.4, 0, 0, 0.1])
+
     def test_value_objects(self):
         camera = visatec.CameraModel.from_fov(80, 60, 1.0)
         self.assertEqual((camera.width, camera.height), (80, 60))
