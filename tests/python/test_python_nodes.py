@@ -66,21 +66,21 @@ class PythonNodesInGraphs(unittest.TestCase):
         self.assertNotIn("visatec_python.so", without)
         self.assertIn("visatec_python.so", loaded(GRAPH))
 
-    def test_python_node_parameters_are_checked_at_their_line(self):
-        broken = os.path.join(SOURCE, "tests/graphs/broken/127_python_node_param_out_of_range.yaml")
+    def first_diagnostic(self, broken_graph):
         with self.assertRaises(visatec.GraphError) as caught:
-            visatec.load(broken)
+            visatec.load(os.path.join(SOURCE, "tests/graphs/broken", broken_graph))
         d = caught.exception.diagnostics[0]
-        self.assertEqual((d.line, d.column), (8, 22))
-        self.assertIn("outside its range [0, 10]", d.message)
+        return d.line, d.column, d.message
+
+    def test_python_node_parameters_are_checked_at_their_line(self):
+        line, column, message = self.first_diagnostic("127_python_node_param_out_of_range.yaml")
+        self.assertEqual((line, column), (8, 22))
+        self.assertIn("outside its range [0, 10]", message)
 
     def test_a_broken_contract_is_a_located_error(self):
-        broken = os.path.join(SOURCE, "tests/graphs/broken/123_python_unknown_port_type.yaml")
-        with self.assertRaises(visatec.GraphError) as caught:
-            visatec.load(broken)
-        d = caught.exception.diagnostics[0]
-        self.assertEqual((d.line, d.column), (3, 10))
-        self.assertIn("unknown_port_type.py:4: class Blur: input 'image': unknown value type 'imgae'", d.message)
+        line, column, message = self.first_diagnostic("123_python_unknown_port_type.yaml")
+        self.assertEqual((line, column), (3, 10))
+        self.assertIn("unknown_port_type.py:4: class Blur: input 'image': unknown value type 'imgae'", message)
 
         class NoProcess(visatec.Node):
             type = "test.NoProcess"
