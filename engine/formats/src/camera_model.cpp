@@ -29,11 +29,20 @@ CameraModel CameraModel::read(const std::filesystem::path& file) {
   if (!fs.isOpened()) throw std::runtime_error(file.string() + ": cannot open camera file");
   CameraModel m;
   cv::Mat K, D;
-  fs["camera_matrix"] >> K;
-  fs["distortion_coefficients"] >> D;
-  fs["image_width"] >> m.width;
-  fs["image_height"] >> m.height;
-  if (K.rows != 3 || K.cols != 3) throw std::runtime_error(file.string() + ": camera_matrix must be 3x3");
+  // A node of another shape than the reader expects (a list where a matrix
+  // belongs, a matrix with fewer numbers than its size) is an OpenCV assertion.
+  try {
+    fs["camera_matrix"] >> K;
+    fs["distortion_coefficients"] >> D;
+    fs["image_width"] >> m.width;
+    fs["image_height"] >> m.height;
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(file.string() + ": not an OpenCV calibration file: " + e.what());
+  }
+  if (K.rows != 3 || K.cols != 3 || K.channels() != 1)
+    throw std::runtime_error(file.string() + ": camera_matrix must be 3x3");
+  if (!D.empty() && (D.channels() != 1 || (D.rows != 1 && D.cols != 1)))
+    throw std::runtime_error(file.string() + ": distortion_coefficients must be one row or column of numbers");
   if (m.width <= 0 || m.height <= 0)
     throw std::runtime_error(file.string() + ": image_width and image_height must be positive");
   K.convertTo(K, CV_64F);

@@ -1,0 +1,50 @@
+// CameraModel::read on files of the wrong shape. Found by the calibration_yaml
+// fuzz target's seeds: each is one error naming the file, never an OpenCV
+// assertion or numbers read from the wrong place.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support/scratch_files.hpp"
+#include "visatec/engine/formats/camera_model.hpp"
+
+using namespace visatec;
+
+namespace {
+
+std::string error_reading(const std::string& text) {
+  const auto file = test::scratch_folder("calib/camera_file") / "camera.yaml";
+  std::ofstream(file, std::ios::trunc) << "%YAML:1.0\n---\nimage_width: 80\nimage_height: 60\n" << text;
+  try {
+    CameraModel::read(file);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    return what.find(file.string()) == 0 ? what.substr(file.string().size()) : "not naming the file: " + what;
+  } catch (const std::exception& e) {
+    return std::string("not a runtime_error: ") + e.what();
+  }
+  return "";
+}
+
+std::string matrix(const char* name, int rows, int cols, const char* type, const char* data) {
+  return std::string(name) + ": !!opencv-matrix\n   rows: " + std::to_string(rows) + "\n   cols: " +
+         std::to_string(cols) + "\n   dt: " + type + "\n   data: [ " + data + " ]\n";
+}
+
+}  // namespace
+
+TEST_CASE("a camera file of the wrong shape is one error naming the file") {
+  const std::string K = matrix("camera_matrix", 3, 3, "d", "60, 0, 39.5, 0, 60, 29.5, 0, 0, 1");
+  CHECK(error_reading(K).empty());
+  CHECK(error_reading(K + matrix("distortion_coefficients", 1, 5, "d", "0.1, 0, 0, 0, 0")).empty());
+  CHECK_THAT(error_reading("camera_matrix: [1, 2, 3]\n"), Catch::StartsWith(": not an OpenCV calibration file"));
+  CHECK_THAT(error_reading(matrix("camera_matrix", 3, 3, "d", "1, 2, 3")),
+             Catch::StartsWith(": not an OpenCV calibration file"));
+  CHECK(error_reading(matrix("camera_matrix", 3, 3, "\"2d\"", "1, 2, 3, 4, 5, 6, 7, 8, 9, 1, 2, 3, 4, 5, 6, 7, 8, 9")) ==
+        ": camera_matrix must be 3x3");
+  CHECK(error_reading(K + matrix("distortion_coefficients", 1, 2, "\"2d\"", "0.1, 0, 0, 0")) ==
+        ": distortion_coefficients must be one row or column of numbers");
+  CHECK(error_reading(K + matrix("distortion_coefficients", 2, 2, "d", "0.1, 0, 0, 0")) ==
+        ": distortion_coefficients must be one row or column of numbers");
+}
