@@ -11,5 +11,5 @@ foreach(target IN LISTS VISATEC_FUZZ_TARGETS)
   add_test(NAME fuzz_replay_${target}
     COMMAND visatec_fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target}
             ${PROJECT_SOURCE_DIR}/tools/fuzz/seeds/${target}.txt ${PROJECT_SOURCE_DIR})
-  set_tests_properties(fuzz_replay_${target} PROPERTIES TIMEOUT 120)
+  set_tests_properties(fuzz_replay_${target} PROPERTIES TIMEOUT ${VISATEC_TEST_TIMEOUT})
 endforeach()

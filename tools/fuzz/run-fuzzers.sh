@@ -77,5 +77,5 @@ for target in "${targets[@]}"; do
     echo "$target: FINDING $finding (log: $build_dir/logs/$target.log)"
     break
   done
-  echo "$target: $executions executions, final $(grep -E "^#[0-9]+ +(DONE|NEW|REDUCE|pulse|INITED)" "$build_dir/logs/$target.log" | tail -1 | grep -o "cov: [0-9]* ft: [0-9]* corp: [0-9]*")"
+  echo "$target: $executions executions, final $(grep -E "^#[0-9]+[[:space:]]+(DONE|NEW|REDUCE|pulse|INITED)" "$build_dir/logs/$target.log" | tail -1 | grep -o "cov: [0-9]* ft: [0-9]* corp: [0-9]*")"
 done

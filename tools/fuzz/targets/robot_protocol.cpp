@@ -166,36 +166,57 @@ Controller& controller() {
   return *c;
 }
 
+// The controller answers every garbled line with an ERR of its own (a poll and
+// a send each): 8000 empty lines take 1.5 s under the sanitizers, linear work
+// rather than a hang, so the controller reads the first 4 KiB (eight of its
+// longest lines) and -timeout=1 stays a test for hangs.
+constexpr std::size_t kControllerInput = 4096;
+
 void fuzz_controller(std::string_view input) {
+  input = input.substr(0, kControllerInput);
   UniqueFd fd(::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0));
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_port = htons(std::uint16_t(controller().port));
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   if (::connect(fd.get(), reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) finding("cannot connect");
+  // The client wakes only for 64 KiB of replies or the end of the link, not
+  // for every reply: two hand-overs between the threads for most inputs, not
+  // two a line, which on a loaded machine would make any long input slow.
+  const int low_water = 65536;
+  ::setsockopt(fd.get(), SOL_SOCKET, SO_RCVLOWAT, &low_water, sizeof low_water);
   std::string replies;
   std::size_t written = 0;
   bool shut = false;
-  const auto deadline = deadline_after(2.0);
   for (;;) {
     if (!shut && written == input.size()) {
       ::shutdown(fd.get(), SHUT_WR);
       shut = true;
     }
-    pollfd p{fd.get(), short(POLLIN | (shut ? 0 : POLLOUT)), 0};
-    ::poll(&p, 1, 100);
+    pollfd p{fd.get(), short(POLLIN | POLLRDHUP | (shut ? 0 : POLLOUT)), 0};
+    if (::poll(&p, 1, 2000) == 0) finding("the controller did not close the link after the client had");
     if (p.revents & POLLOUT) {
       const ssize_t n = ::send(fd.get(), input.data() + written, input.size() - written, MSG_NOSIGNAL | MSG_DONTWAIT);
       if (n > 0) written += std::size_t(n);
     }
-    if (p.revents & (POLLIN | POLLHUP | POLLERR)) {
-      char buffer[4096];
-      const ssize_t n = ::recv(fd.get(), buffer, sizeof buffer, MSG_DONTWAIT);
-      if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK)) break;  // the controller closed the link
-      if (n > 0) replies.append(buffer, std::size_t(n));
+    if (p.revents & (POLLIN | POLLRDHUP | POLLHUP | POLLERR)) {
+      bool closed = false;
+      for (;;) {
+        char buffer[65536];
+        const ssize_t n = ::recv(fd.get(), buffer, sizeof buffer, MSG_DONTWAIT);
+        if (n > 0) {
+          replies.append(buffer, std::size_t(n));
+          continue;
+        }
+        closed = n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK);
+        break;
+      }
+      if (closed) break;  // the controller closed the link
     }
-    if (Clock::now() > deadline) finding("the controller did not close the link after the client had");
   }
+  // A last line without its LF is one the controller gave up writing (its
+  // write deadline passed while the replies waited to be read).
+  if (const auto last = replies.rfind('\n'); last != replies.size() - 1) replies.resize(last == std::string::npos ? 0 : last + 1);
   for (std::string_view line : split(replies, '\n')) {
     if (line.empty()) continue;
     try {
