@@ -1,6 +1,7 @@
 add_subdirectory(manifest)
 add_subdirectory(trace_html)
 add_subdirectory(cli)
+add_subdirectory(robot_soak)
 # The experiment commands run out of CI and no test needs them; the sanitizer
 # presets leave them out to save build time.
 option(VISATEC_BUILD_EXPERIMENTS "Build the visatec-*-experiments and visatec-repeatability commands" ON)

@@ -14,10 +14,14 @@ namespace visatec::cli {
 
 namespace {
 
-std::atomic<bool> g_interrupted{false};  // set by SIGINT; the tick generator polls it
+// Set by SIGINT or SIGTERM; the tick generator polls it, so a stopped run
+// still closes its nodes (CSV, plots) and writes its trace.
+std::atomic<bool> g_interrupted{false};
+std::atomic<int> g_stop_signal{0};
 
-extern "C" void on_interrupt(int) {
-  if (g_interrupted.exchange(true)) std::_Exit(130);  // a second Ctrl-C: leave at once
+extern "C" void on_interrupt(int signal_number) {
+  if (g_interrupted.exchange(true)) std::_Exit(128 + signal_number);  // a second one: leave at once
+  g_stop_signal.store(signal_number);
 }
 
 struct GraphArguments {
@@ -108,16 +112,22 @@ int run_file(const GraphArguments& args, const RunOptions& cli_options, const st
   options.trace_file = trace_file;
   options.interrupt = &g_interrupted;
   g_interrupted.store(false);
-  auto previous = std::signal(SIGINT, on_interrupt);
+  g_stop_signal.store(0);
+  auto previous_interrupt = std::signal(SIGINT, on_interrupt);
+  auto previous_terminate = std::signal(SIGTERM, on_interrupt);
+  const auto restore = [&] {
+    std::signal(SIGINT, previous_interrupt);
+    std::signal(SIGTERM, previous_terminate);
+  };
   RunReport report;
   try {
     report = run_graph(*graph, options);
   } catch (const std::exception& e) {
-    std::signal(SIGINT, previous);
+    restore();
     std::cerr << "visatec: error: " << e.what() << "\n";
     return 1;
   }
-  std::signal(SIGINT, previous);
+  restore();
   if (!report.ok) {
     std::cerr << "visatec: error: " << report.error << "\n";
     if (!trace_file.empty()) std::cerr << "trace written to " << trace_file << "\n";
@@ -126,7 +136,7 @@ int run_file(const GraphArguments& args, const RunOptions& cli_options, const st
   spdlog::info("{}: {} ticks in {:.3f} s{}", graph->name().empty() ? args.file : graph->name(), report.ticks,
                report.wall_seconds, report.interrupted ? " (interrupted)" : "");
   if (!trace_file.empty()) spdlog::info("trace written to {}", trace_file);
-  return report.interrupted ? 130 : 0;
+  return report.interrupted ? 128 + (g_stop_signal.load() ? g_stop_signal.load() : SIGINT) : 0;
 }
 
 // visatec validate: the prepare graphs completely; the graph itself completely
