@@ -54,9 +54,11 @@ struct Options {
   double fault_probability = 0.03;
   std::vector<std::string> faults{"drop", "split", "garbage", "slow", "miss-heartbeat"};
   double slow_reply = 0.3;         // below the reply timeout: transparent
-  double motion_time = 0.3;
+  // A missed heartbeat is noticed only with a motion longer than the client's
+  // heartbeat timeout; 0.2 s timed out without a fault on the loaded 2-core machine.
+  double motion_time = 0.5;
   double heartbeat = 0.05;
-  double heartbeat_timeout = 0.2;  // below the motion time: a missed heartbeat is noticed
+  double heartbeat_timeout = 0.4;
   int width = 160, height = 120;
   double run_timeout = 0;  // 0: from the iterations and the client's timeouts
 };
@@ -257,9 +259,12 @@ LinkReport soak_link(const Options& o, const std::string& link, std::uint64_t se
         "camera.width=" + std::to_string(o.width), "--set", "camera.height=" + std::to_string(o.height), "--set",
         "camera.antialias=0", "--set", "robot.heartbeat_timeout=" + std::to_string(o.heartbeat_timeout)};
     fs::create_directories(run_dir);
-    // Bound: per iteration a render and the client's worst robot call
-    // (connect 1 s + reply 1 s + motion), plus the program's start.
-    const double bound = o.run_timeout > 0 ? o.run_timeout : 20 + max_ticks * (4.0 + o.motion_time + o.slow_reply);
+    // A hang detector, generous for a loaded machine: per iteration the
+    // client's worst robot call (connect 1 s + reply 1 s + motion) and a
+    // render; per run the program's start and close (POV-Ray, the gnuplot
+    // plot), which took 50 s under load 10 on two cores.
+    const double bound =
+        o.run_timeout > 0 ? o.run_timeout : 90 + max_ticks * (8.0 + o.motion_time + o.slow_reply);
     const int faults_before = total(injected_faults(robotd_log));
     const auto run_begin = Clock::now();
     Child c = spawn(client, run_dir / "stdout.txt", run_dir / "stderr.txt");
