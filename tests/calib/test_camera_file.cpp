@@ -1,23 +1,29 @@
-// CameraModel::read on files of the wrong shape. Found by the calibration_yaml
-// fuzz target's seeds: each is one error naming the file, never an OpenCV
-// assertion or numbers read from the wrong place.
+// CameraModel::read and calib::read_hand_eye on files of the wrong shape, found
+// by the calibration_yaml fuzz target and its seeds: each is one error naming
+// the file, never an OpenCV assertion or numbers read from the wrong place.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <fstream>
 
 #include "support/scratch_files.hpp"
+#include "visatec/calib/chessboard.hpp"
+#include "visatec/calib/hand_eye.hpp"
 #include "visatec/engine/formats/camera_model.hpp"
 
 using namespace visatec;
 
 namespace {
 
-std::string error_reading(const std::string& text) {
+std::string error_reading(const std::string& text, bool hand_eye = false) {
   const auto file = test::scratch_folder("calib/camera_file") / "camera.yaml";
-  std::ofstream(file, std::ios::trunc) << "%YAML:1.0\n---\nimage_width: 80\nimage_height: 60\n" << text;
+  const std::string head = hand_eye ? "%YAML:1.0\n---\n" : "%YAML:1.0\n---\nimage_width: 80\nimage_height: 60\n";
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << head << text;
   try {
-    CameraModel::read(file);
+    if (hand_eye)
+      calib::read_hand_eye(file);
+    else
+      CameraModel::read(file);
   } catch (const std::runtime_error& e) {
     const std::string what = e.what();
     return what.find(file.string()) == 0 ? what.substr(file.string().size()) : "not naming the file: " + what;
@@ -47,4 +53,13 @@ TEST_CASE("a camera file of the wrong shape is one error naming the file") {
         ": distortion_coefficients must be one row or column of numbers");
   CHECK(error_reading(K + matrix("distortion_coefficients", 2, 2, "d", "0.1, 0, 0, 0")) ==
         ": distortion_coefficients must be one row or column of numbers");
+}
+
+// Found by the calibration_yaml fuzz target: for a key that starts with ':'
+// in a nested map OpenCV's parser throws a std::length_error, not a cv::Exception.
+TEST_CASE("a calibration file that OpenCV's parser throws a std::length_error for is one error naming the file") {
+  const std::string bad_key = "a:\n   b: 3\n   :t: d\n";
+  CHECK_THAT(error_reading(bad_key), Catch::StartsWith(": not an OpenCV calibration file"));
+  CHECK_THAT(error_reading(bad_key, true), Catch::StartsWith(": not a hand-eye file"));
+  CHECK(error_reading("tMc: [ 0, 0, 0.1, 0, 0, 0 ]\nmethod: tsai\npose_pairs: 3\n", true).empty());
 }

@@ -21,9 +21,11 @@ cv::Point2d CameraModel::project(const Eigen::Vector3d& p) const {
 CameraModel CameraModel::read(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) throw std::runtime_error(file.string() + ": camera file does not exist");
   cv::FileStorage fs;
+  // OpenCV's parser throws more than cv::Exception: a key starting with ':' in
+  // a nested map is a std::length_error from inside FileStorage::open.
   try {
     fs.open(file.string(), cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {
     throw std::runtime_error(file.string() + ": not an OpenCV calibration file: " + e.what());
   }
   if (!fs.isOpened()) throw std::runtime_error(file.string() + ": cannot open camera file");
@@ -36,7 +38,7 @@ CameraModel CameraModel::read(const std::filesystem::path& file) {
     fs["distortion_coefficients"] >> D;
     fs["image_width"] >> m.width;
     fs["image_height"] >> m.height;
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {
     throw std::runtime_error(file.string() + ": not an OpenCV calibration file: " + e.what());
   }
   if (K.rows != 3 || K.cols != 3 || K.channels() != 1)

@@ -89,7 +89,9 @@ Pose read_hand_eye(const std::filesystem::path& file) {
     cv::FileStorage fs(file.string(), cv::FileStorage::READ);
     if (!fs.isOpened()) throw CalibrationError(file.string() + ": cannot open hand-eye file");
     fs["tMc"] >> values;
-  } catch (const cv::Exception& e) {
+  } catch (const CalibrationError&) {
+    throw;
+  } catch (const std::exception& e) {  // OpenCV's parser throws more than cv::Exception (camera_model.cpp)
     throw CalibrationError(file.string() + ": not a hand-eye file: " + e.what());
   }
   if (values.size() != 6) throw CalibrationError(file.string() + ": tMc must be 6 numbers [x, y, z, rx, ry, rz]");
