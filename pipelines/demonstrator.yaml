@@ -26,6 +26,7 @@ params:
   object_yaw: 0.4
   iterations_per_state: 0
   history_views: 5
+  silhouette_views: 5      # views whose outlines silhouette.Pose fits together (1: each view alone)
   ignore_cues: ""          # fusion.MultiCue inputs left out, e.g. "estimates_2, in_plane" (tensor alone)
   corrupt_cue: ""          # experiment aid: the fusion input made to fail on purpose from tick corrupt_from on
   corrupt_from: 0
@@ -105,7 +106,7 @@ nodes:
       in_plane: two_d.hypotheses
   refined:
     type: silhouette.Pose
-    params: {object: "${object}", hypotheses: 2}
+    params: {object: "${object}", hypotheses: 2, history_views: "${silhouette_views}"}
     inputs: {image: camera.image, camera: camera.camera, initial: fused.hypotheses}
   supervisor:
     type: demonstrator.Supervisor

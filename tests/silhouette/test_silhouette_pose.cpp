@@ -78,3 +78,57 @@ TEST_CASE("the chroma outline keeps a dark red face on grey and leaves out a gre
   const ImageOutline brightness = image_outline(image, camera, 0.0, OutlineChannel::brightness);
   CHECK(cv::countNonZero(brightness.mask != object) > 100);
 }
+
+TEST_CASE("the fit over views with one view is the single view's fit, in the world") {
+  const test::SilhouetteView view = test::silhouette_view(320, 240, 30, 50, 0.4);
+  const cv::Mat image = extract_silhouette(socket_model().samples(), view.camera, view.cMo).mask;
+  const Pose start = test::perturbed(view.cMo, 10 * test::kDegree, Eigen::Vector3d(1, 0, 0), socket_centre());
+  const SilhouettePoseResult single = estimate_pose(image, view.camera, socket_model(), start);
+  const MultiViewPoseResult over_views =
+      estimate_pose({OutlineView{image_outline(image, view.camera), view.camera}}, socket_model(), view.wMc * start);
+  const Pose single_in_world = view.wMc * single.cMo;
+  CHECK(rotation_distance(over_views.wMo, single_in_world) < 1e-9);
+  CHECK(translation_distance(over_views.wMo, single_in_world) < 1e-9);
+  CHECK(over_views.fit == single.fit);
+  CHECK(over_views.iterations == single.iterations);
+  CHECK(over_views.rays == single.rays);
+  // A view without its place in the world cannot join.
+  CameraModel unplaced = view.camera;
+  unplaced.wMc.reset();
+  CHECK_THROWS(estimate_pose({OutlineView{image_outline(image, view.camera), unplaced}}, socket_model(), start));
+  CHECK_THROWS(estimate_pose(std::vector<OutlineView>{}, socket_model(), start));
+}
+
+// Each view's fit has its own error of about a degree (the sampled model's
+// outline against the render's, in a direction the view constrains weakly);
+// five views 10 deg apart constrain each other's weak directions.
+TEST_CASE("five rendered views 10 deg apart, fitted together, beat the centre view alone") {
+  struct Direction {
+    int theta, phi;
+  };
+  const Direction sets[][5] = {{{20, 160}, {10, 160}, {30, 160}, {20, 130}, {20, 190}},
+                               {{30, 0}, {20, 0}, {40, 0}, {30, 330}, {30, 30}}};
+  for (const auto& set : sets) {
+    std::vector<OutlineView> views;
+    Pose centre_alone;
+    for (int k = 4; k >= 0; --k) {  // the centre view last: the newest
+      const test::SilhouetteView v = test::silhouette_view(320, 240, set[k].theta, set[k].phi, 0.4);
+      const cv::Mat image = test::render_silhouette_view("power_socket", v, 0);
+      if (k == 0) centre_alone = v.wMc * estimate_pose(image, v.camera, socket_model(), v.cMo).cMo;
+      views.push_back({image_outline(image, v.camera), v.camera});
+    }
+    SilhouettePoseOptions finest;
+    finest.levels = {kAllPhaseVectors};
+    const MultiViewPoseResult joint = estimate_pose(views, socket_model(), centre_alone, finest);
+    const Pose wMo;  // the object at the world origin
+    INFO("centre view theta " << set[0].theta << " phi " << set[0].phi << ": alone "
+                              << rotation_distance(centre_alone, wMo) / test::kDegree << " deg, five views "
+                              << rotation_distance(joint.wMo, wMo) / test::kDegree << " deg, "
+                              << translation_distance(joint.wMo, wMo) * 1000 << " mm");
+    // Measured: alone 1.10 and 1.18 deg, together 0.45 and 0.30 deg.
+    CHECK(rotation_distance(joint.wMo, wMo) < 0.6 * test::kDegree);
+    CHECK(rotation_distance(joint.wMo, wMo) < 0.6 * rotation_distance(centre_alone, wMo));
+    CHECK(translation_distance(joint.wMo, wMo) < 0.0015);
+    CHECK(joint.fit > 0.95);
+  }
+}

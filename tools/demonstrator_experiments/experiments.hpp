@@ -26,6 +26,7 @@ struct RunsSettings {
   std::int64_t corrupt_from = 10;
   double corrupt_rotation_deg = 20.0;
   bool random_object = false;
+  std::vector<std::string> extra_settings;  // NAME=VALUE, handed to every run's `visatec run --set`
   // The robot's rotation limit per move (the graph's is 0.8 rad): the
   // supervisor's first search move turns the tool to its standard orientation
   // in one step, which a start turned further than the limit never gets.

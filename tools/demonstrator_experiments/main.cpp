@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 180.0))
       ->capture_default_str();
   r->add_flag("--random-object", runs.random_object, "a random object placement per run (default: the graph's fixed one)");
+  r->add_option("--set", runs.extra_settings, "NAME=VALUE for every run's `visatec run --set` (after the tool's own)");
 
   NoiseSettings noise;
   noise.output = binary / "experiments" / "noise";

@@ -182,6 +182,7 @@ void run_one(Run& run, const RunsSettings& s) {
     set("corrupt_from", std::to_string(s.corrupt_from));
     set("fused.corrupt_rotation_deg", fixed(s.corrupt_rotation_deg, 3));
   }
+  for (const std::string& setting : s.extra_settings) argv.insert(argv.end(), {"--set", setting});
   ProcessOptions p;
   p.argv = argv;
   p.merge_stderr = true;

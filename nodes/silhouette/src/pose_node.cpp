@@ -2,6 +2,7 @@
 // on each image.
 #include <array>
 #include <cmath>
+#include <deque>
 #include <stdexcept>
 
 #include "visatec/engine/builtin_types.hpp"
@@ -23,6 +24,9 @@ struct SilhouettePoseNodeOptions {
   bool align_centroid = false;
   std::array<double, 6> initial_pose{0, 0, 0, 0, 0, 0};
   int hypotheses = 5;
+  int history_views = 1;
+  double history_spacing_deg = 5;
+  double history_min_fit = 0.9;
 
   template <class Schema>
   static void describe(Schema& s) {
@@ -50,6 +54,17 @@ struct SilhouettePoseNodeOptions {
             "in; needs the camera's wMc");
     s.field("hypotheses", &SilhouettePoseNodeOptions::hypotheses, "incoming hypotheses refined, best first")
         .range(1, 100);
+    s.field("history_views", &SilhouettePoseNodeOptions::history_views,
+            "views whose outlines are fitted together, the current one included (the object resting, the "
+            "cameras' wMc known); 1: this view alone")
+        .range(1, 20);
+    s.field("history_spacing_deg", &SilhouettePoseNodeOptions::history_spacing_deg,
+            "a view is kept beside the older ones when its direction from the object differs from the newest "
+            "kept one's by at least this; closer, it replaces it")
+        .range(0, 180);
+    s.field("history_min_fit", &SilhouettePoseNodeOptions::history_min_fit,
+            "a view is kept for later fits only when its own fit (silhouette overlap) reaches this")
+        .range(0, 1);
     s.check([](const SilhouettePoseNodeOptions& o, OptionsCheck& c) {
       if (o.levels.empty()) c.error("levels", "needs at least one level");
       for (std::size_t i = 0; i < o.levels.size(); ++i) {
@@ -72,7 +87,8 @@ struct SilhouettePoseNodeOptions {
 class SilhouettePoseNode : public Node {
  public:
   static constexpr Input<cv::Mat> kImage{"image", "the view, 8-bit grey or BGR, the object brighter than the background"};
-  static constexpr Input<CameraModel> kCamera{"camera", "its intrinsics and, for initial_pose, its wMc"};
+  static constexpr Input<CameraModel> kCamera{"camera",
+                                              "its intrinsics and, for initial_pose or history_views > 1, its wMc"};
   static constexpr OptionalInput<ObjectHypotheses> kInitial{
       "initial", "start poses (cMo) from another estimator; without them, initial_pose"};
   static constexpr Output<ObjectHypotheses> kHypotheses{
@@ -83,8 +99,7 @@ class SilhouettePoseNode : public Node {
                     "Silhouette-based pose (seed 4.4, Pose2D3D): fits the object's low-pass surface model to the "
                     "image outline from a start pose, coarse to fine.")
         .ports(kImage, kCamera, kInitial, kHypotheses)
-        .options<SilhouettePoseNodeOptions>()
-        .concurrent();  // process() only reads the model
+        .options<SilhouettePoseNodeOptions>();  // not concurrent: the kept views are state, in tick order
   }
 
   void open(const OpenContext& c) override {
@@ -99,6 +114,10 @@ class SilhouettePoseNode : public Node {
     estimate_.threshold = o.threshold;
     estimate_.align_centroid = o.align_centroid;
     estimate_.channel = o.outline == "chroma" ? silhouette::OutlineChannel::chroma : silhouette::OutlineChannel::brightness;
+    joint_ = estimate_;
+    joint_.levels = {levels.back()};
+    joint_.align_centroid = false;
+    history_.clear();
   }
 
   void process(ProcessContext& c) override {
@@ -117,29 +136,69 @@ class SilhouettePoseNode : public Node {
         throw std::runtime_error("silhouette.Pose: initial_pose is in the world, but the camera has no wMc");
       starts.push_back(camera.wMc->inverse() * Pose::from_array(options_.initial_pose));
     }
-    const silhouette::ImageOutline outline = silhouette::image_outline(image, camera, estimate_.threshold, estimate_.channel);
+    silhouette::ImageOutline outline = silhouette::image_outline(image, camera, estimate_.threshold, estimate_.channel);
     ObjectHypotheses out;
     for (const Pose& start : starts) {
       const auto fit = silhouette::estimate_pose(outline, camera, *model_, start, estimate_);
-      ObjectHypothesis h;
-      h.object = options_.object;
-      h.algorithm = "silhouette_pose";
-      h.cMo = fit.cMo;
-      const Eigen::Vector3d camera_in_object = fit.cMo.inverse().translation;
-      h.theta = std::acos(std::clamp(camera_in_object.normalized().z(), -1.0, 1.0));
-      h.phi = std::atan2(camera_in_object.y(), camera_in_object.x());
-      const cv::Point2d centre = camera.project(fit.cMo.translation);
-      h.u = centre.x;
-      h.v = centre.y;
-      h.confidence = fit.fit;
-      out.ranked.push_back(h);
+      out.ranked.push_back(hypothesis(fit.cMo, fit.fit, camera));
     }
     out.rank();
+    if (options_.history_views > 1 && !out.ranked.empty()) {
+      if (!camera.wMc)
+        throw std::runtime_error("silhouette.Pose: history_views > 1 fits views in the world, but the camera has no wMc");
+      fit_over_views(out.ranked.front(), std::move(outline), camera);
+      out.rank();
+    }
     kHypotheses.send(c, std::move(out));
   }
 
  private:
+  ObjectHypothesis hypothesis(const Pose& cMo, double fit, const CameraModel& camera) const {
+    ObjectHypothesis h;
+    h.object = options_.object;
+    h.algorithm = "silhouette_pose";
+    h.cMo = cMo;
+    const Eigen::Vector3d camera_in_object = cMo.inverse().translation;
+    h.theta = std::acos(std::clamp(camera_in_object.normalized().z(), -1.0, 1.0));
+    h.phi = std::atan2(camera_in_object.y(), camera_in_object.x());
+    const cv::Point2d centre = camera.project(cMo.translation);
+    h.u = centre.x;
+    h.v = centre.y;
+    h.confidence = fit;
+    return h;
+  }
+
+  // The best hypothesis fitted again over the kept views and this one (the
+  // finest level only: the single view's fit has brought it near; with the
+  // current view's roll and shift refitted alone afterwards, 10 demonstrator
+  // runs ended alike); then this
+  // view joins the kept ones if it fits well, or replaces the newest kept one
+  // when it looks from nearly the same direction.
+  void fit_over_views(ObjectHypothesis& best, silhouette::ImageOutline outline, const CameraModel& camera) {
+    const Pose& wMc = *camera.wMc;
+    Pose wMo = wMc * best.cMo;
+    const double own_fit = best.confidence;
+    if (!history_.empty()) {
+      std::vector<silhouette::OutlineView> views(history_.begin(), history_.end());
+      views.push_back({outline, camera});
+      const auto joint = silhouette::estimate_pose(views, *model_, wMo, joint_);
+      wMo = joint.wMo;
+      best = hypothesis(wMc.inverse() * wMo, joint.fit, camera);
+    }
+    if (own_fit < options_.history_min_fit) return;
+    const auto direction = [&](const CameraModel& c) { return (c.wMc->translation - wMo.translation).normalized(); };
+    if (!history_.empty() &&
+        std::acos(std::clamp(direction(history_.back().camera).dot(direction(camera)), -1.0, 1.0)) <
+            options_.history_spacing_deg * kPi / 180.0)
+      history_.pop_back();
+    history_.push_back({std::move(outline), camera});
+    while (history_.size() > std::size_t(options_.history_views - 1)) history_.pop_front();
+  }
+
+  static constexpr double kPi = 3.14159265358979323846;
   SilhouettePoseNodeOptions options_;
+  silhouette::SilhouettePoseOptions joint_;
+  std::deque<silhouette::OutlineView> history_;
   silhouette::SilhouettePoseOptions estimate_;
   std::unique_ptr<silhouette::SurfaceModel> model_;
 };

@@ -179,13 +179,12 @@ ImageOutline image_outline(const cv::Mat& image, const CameraModel& camera, doub
   return out;
 }
 
-SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraModel& camera, const SurfaceModel& model,
-                                   const Pose& cMo_start, const SilhouettePoseOptions& options) {
-  SilhouettePoseResult result;
-  result.cMo = cMo_start;
-  if (options.levels.empty()) throw std::invalid_argument("estimate_pose: no low-pass levels");
+namespace {
+
+std::vector<Surfaces> approximation_levels(const SurfaceModel& model, const std::vector<int>& phase_vectors) {
+  if (phase_vectors.empty()) throw std::invalid_argument("estimate_pose: no low-pass levels");
   std::vector<Surfaces> levels;
-  for (int level : options.levels) {
+  for (int level : phase_vectors) {
     Surfaces parts;
     for (const SurfaceGrid& grid : model.at(level)) {
       const auto [azimuth_step, polar_step] = subsampling_steps(grid, 4 * level);
@@ -193,13 +192,29 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
     }
     levels.push_back(std::move(parts));
   }
+  return levels;
+}
 
-  // The outline points near the start's silhouette, thinned evenly.
-  Pose cMo = cMo_start;
-  if (options.align_centroid) cMo = centroid_aligned(levels.front(), outline.mask, camera, cMo);
-  const ModelSilhouette start = extract_silhouette(levels.front(), camera, cMo);
+// One view's projection rays: the outline points near the start's silhouette,
+// thinned evenly, with the planes across the outline; and where the view's
+// camera is in the frame the pose is solved in (r): rMc.
+struct ViewRays {
+  const CameraModel* camera = nullptr;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();   // rMc
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();         // the camera centre in r
+  bool is_reference = true;                                 // r is this camera's frame
+  Pose cMr;                                                 // r in this camera
+  std::vector<cv::Point2d> image;
+  std::vector<Eigen::Vector3d> rays, across;
+};
+
+ViewRays view_rays(const ImageOutline& outline, const CameraModel& camera, const Surfaces& coarse, const Pose& cMo,
+                   const SilhouettePoseOptions& options) {
+  ViewRays view;
+  view.camera = &camera;
+  const ModelSilhouette start = extract_silhouette(coarse, camera, cMo);
+  if (cv::countNonZero(start.mask) == 0) return view;
   cv::Mat not_edge = 255 - outline_band(start.mask, 1), distance;
-  if (cv::countNonZero(start.mask) == 0) return result;
   cv::distanceTransform(not_edge, distance, cv::DIST_L2, 3);
   std::vector<cv::Point2d> near, near_tangents;
   for (std::size_t k = 0; k < outline.points.size(); ++k) {
@@ -212,50 +227,139 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
     }
   }
   const std::size_t stride = std::max<std::size_t>(1, (near.size() + options.max_rays - 1) / options.max_rays);
-  std::vector<cv::Point2d> rays_2d;
-  std::vector<Eigen::Vector3d> rays, across;
   const cv::Matx33d k_inverse = camera.camera_matrix.inv();
   for (std::size_t i = 0; i < near.size(); i += stride) {
     const cv::Vec3d d = k_inverse * cv::Vec3d(near[i].x, near[i].y, 1.0);
-    rays_2d.push_back(near[i]);
-    rays.emplace_back(d[0] / d[2], d[1] / d[2], 1.0);
+    view.image.push_back(near[i]);
+    view.rays.emplace_back(d[0] / d[2], d[1] / d[2], 1.0);
     // The plane through the camera centre and the outline's tangent line.
     const cv::Vec3d t = k_inverse * cv::Vec3d(near_tangents[i].x, near_tangents[i].y, 0.0);
-    across.push_back(rays.back().cross(Eigen::Vector3d(t[0], t[1], t[2])).normalized());
+    view.across.push_back(view.rays.back().cross(Eigen::Vector3d(t[0], t[1], t[2])).normalized());
   }
-  result.rays = rays.size();
-  if (rays.size() < 6) return result;
+  return view;
+}
 
-  std::vector<double> distances(rays.size());
-  std::vector<std::size_t> nearest(rays.size());
+// One view's ray-point pairs at the pose rMo, in r; false when its silhouette
+// has too few points.
+bool view_pairs(const ViewRays& view, const Surfaces& grid, const Pose& rMo, const SilhouettePoseOptions& options,
+                std::vector<RayPointPair>& pairs, double& squares) {
+  const ModelSilhouette silhouette = extract_silhouette(grid, *view.camera, view.is_reference ? rMo : view.cMr * rMo);
+  if (silhouette.points.size() < 6) return false;
+  // Nearest silhouette point per ray, compared in the image.
+  const NearestPoints lookup(silhouette.image_points, view.camera->width, view.camera->height);
+  std::vector<double> distances(view.rays.size());
+  std::vector<std::size_t> nearest(view.rays.size());
+  for (std::size_t r = 0; r < view.rays.size(); ++r) distances[r] = lookup.nearest(view.image[r], nearest[r]);
+  std::vector<double> sorted = distances;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double gate = std::max(2.0, 3.0 * sorted[sorted.size() / 2]);
+  for (std::size_t r = 0; r < view.rays.size(); ++r)
+    if (distances[r] <= gate) {
+      RayPointPair pair = ray_through(view.rays[r], silhouette.points[nearest[r]]);
+      if (options.across_outline) pair.across = view.across[r];
+      if (!view.is_reference) {
+        // The ray through this camera's centre, seen from r.
+        pair.direction = view.rotation * pair.direction;
+        pair.moment = view.centre.cross(pair.direction);
+        pair.across = view.rotation * pair.across;
+      }
+      pairs.push_back(pair);
+      squares += distances[r] * distances[r];
+    }
+  return true;
+}
+
+struct FitOverViews {
+  Pose rMo;
+  bool converged_somewhere = false;  // false: some round had no usable view, rMo is the start
+  int iterations = 0;
+  double rms_pixels = 0.0;
+};
+
+// Steps 2-6 of the algorithm over every view at once: each round extracts
+// every view's silhouette, pairs its rays with it, and solves one point-line
+// problem in r for all.
+FitOverViews fit_over_views(const std::vector<ViewRays>& views, const std::vector<Surfaces>& levels, const Pose& rMo_start,
+                            const SilhouettePoseOptions& options) {
+  FitOverViews fit{rMo_start, false, 0, 0.0};
+  Pose rMo = rMo_start;
   for (const Surfaces& grid : levels) {
     for (int it = 0; it < options.iterations; ++it) {
-      const ModelSilhouette silhouette = extract_silhouette(grid, camera, cMo);
-      ++result.iterations;
-      if (silhouette.points.size() < 6) return result;
-      // Nearest silhouette point per ray, compared in the image.
-      const NearestPoints lookup(silhouette.image_points, camera.width, camera.height);
-      for (std::size_t r = 0; r < rays.size(); ++r) distances[r] = lookup.nearest(rays_2d[r], nearest[r]);
-      std::vector<double> sorted = distances;
-      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-      const double gate = std::max(2.0, 3.0 * sorted[sorted.size() / 2]);
       std::vector<RayPointPair> pairs;
       double squares = 0.0;
-      for (std::size_t r = 0; r < rays.size(); ++r)
-        if (distances[r] <= gate) {
-          pairs.push_back(ray_through(rays[r], silhouette.points[nearest[r]]));
-          if (options.across_outline) pairs.back().across = across[r];
-          squares += distances[r] * distances[r];
-        }
-      result.rms_pixels = pairs.empty() ? 0.0 : std::sqrt(squares / pairs.size());
-      const Pose next = solve_point_line_pose(pairs, cMo, options.solver_iterations, 0.0).cMo;
-      const double motion = rotation_distance(next, cMo) + translation_distance(next, cMo);
-      cMo = next;
+      bool any = false;
+      for (const ViewRays& view : views)
+        if (view.rays.size() >= 6) any = view_pairs(view, grid, rMo, options, pairs, squares) || any;
+      ++fit.iterations;
+      if (!any) return fit;  // the start
+      fit.rms_pixels = pairs.empty() ? 0.0 : std::sqrt(squares / pairs.size());
+      const Pose next = solve_point_line_pose(pairs, rMo, options.solver_iterations, 0.0).cMo;
+      const double motion = rotation_distance(next, rMo) + translation_distance(next, rMo);
+      rMo = next;
       if (motion < (&grid == &levels.back() ? options.tolerance : options.coarse_tolerance)) break;
     }
   }
-  result.cMo = cMo;
-  result.fit = region_overlap(extract_silhouette(levels.back(), camera, cMo).mask, outline.mask, options.search_radius);
+  fit.rMo = rMo;
+  fit.converged_somewhere = true;
+  return fit;
+}
+
+}  // namespace
+
+SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraModel& camera, const SurfaceModel& model,
+                                   const Pose& cMo_start, const SilhouettePoseOptions& options) {
+  SilhouettePoseResult result;
+  result.cMo = cMo_start;
+  const std::vector<Surfaces> levels = approximation_levels(model, options.levels);
+  Pose cMo = cMo_start;
+  if (options.align_centroid) cMo = centroid_aligned(levels.front(), outline.mask, camera, cMo);
+  const ViewRays view = view_rays(outline, camera, levels.front(), cMo, options);
+  result.rays = view.rays.size();
+  if (view.rays.size() < 6) return result;
+  const FitOverViews fit = fit_over_views({view}, levels, cMo, options);
+  result.iterations = fit.iterations;
+  result.rms_pixels = fit.rms_pixels;
+  if (!fit.converged_somewhere) return result;
+  result.cMo = fit.rMo;
+  result.fit = region_overlap(extract_silhouette(levels.back(), camera, fit.rMo).mask, outline.mask, options.search_radius);
+  return result;
+}
+
+MultiViewPoseResult estimate_pose(const std::vector<OutlineView>& views, const SurfaceModel& model, const Pose& wMo_start,
+                                  const SilhouettePoseOptions& options) {
+  if (views.empty()) throw std::invalid_argument("estimate_pose: no views");
+  for (const OutlineView& v : views)
+    if (!v.camera.wMc) throw std::invalid_argument("estimate_pose over views: every view's camera needs its wMc");
+  MultiViewPoseResult result;
+  result.wMo = wMo_start;
+  const std::vector<Surfaces> levels = approximation_levels(model, options.levels);
+  // Solved in the newest view's camera (r), which keeps the twist's
+  // linearisation about a point near the object, as for one view.
+  const OutlineView& newest = views.back();
+  const Pose& wMr = *newest.camera.wMc;
+  const Pose rMw = wMr.inverse();
+  Pose rMo = rMw * wMo_start;
+  if (options.align_centroid) rMo = centroid_aligned(levels.front(), newest.outline.mask, newest.camera, rMo);
+  std::vector<ViewRays> rays;
+  for (const OutlineView& v : views) {
+    const bool is_newest = &v == &newest;
+    const Pose rMc = is_newest ? Pose{} : rMw * *v.camera.wMc;
+    const Pose cMr = rMc.inverse();
+    ViewRays view = view_rays(v.outline, v.camera, levels.front(), is_newest ? rMo : cMr * rMo, options);
+    view.is_reference = is_newest;
+    view.rotation = rMc.rotation_matrix();
+    view.centre = rMc.translation;
+    view.cMr = cMr;
+    result.rays += view.rays.size();
+    rays.push_back(std::move(view));
+  }
+  const FitOverViews fit = fit_over_views(rays, levels, rMo, options);
+  result.iterations = fit.iterations;
+  result.rms_pixels = fit.rms_pixels;
+  if (!fit.converged_somewhere) return result;
+  result.wMo = wMr * fit.rMo;
+  result.fit = region_overlap(extract_silhouette(levels.back(), newest.camera, fit.rMo).mask, newest.outline.mask,
+                              options.search_radius);
   return result;
 }
 

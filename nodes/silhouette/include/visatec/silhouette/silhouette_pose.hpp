@@ -77,4 +77,32 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
 SilhouettePoseResult estimate_pose(const cv::Mat& image, const CameraModel& camera, const SurfaceModel& model,
                                    const Pose& cMo_start, const SilhouettePoseOptions& options = {});
 
+// One view of a resting object for the fit over views: its outline and its
+// camera, whose wMc says where it was taken (the robot's pose times the
+// hand-eye transform).
+struct OutlineView {
+  ImageOutline outline;
+  CameraModel camera;  // wMc required
+};
+
+struct MultiViewPoseResult {
+  Pose wMo;
+  double fit = 0.0;          // the newest view's region overlap, as SilhouettePoseResult::fit
+  double rms_pixels = 0.0;   // over the matched rays of all views
+  int iterations = 0;        // rounds of silhouette extraction, each over all views
+  std::size_t rays = 0;      // outline points used, all views
+};
+
+// Pose over views on the silhouettes themselves: one object pose in the world
+// fitted to the outlines of several views at once, every view's projection
+// rays moved into the newest view's camera by their wMc, so that each
+// round solves one point-line problem for all. One view constrains the tilt
+// against its line of sight weakly (looking straight down on the flat socket a
+// degree of tilt hardly changes its outline); views tens of degrees apart
+// constrain each other's weak directions. The object must not move between
+// the views; wMc errors (robot, hand-eye) enter the fit as they are. With one
+// view it is the single-view estimate in the world.
+MultiViewPoseResult estimate_pose(const std::vector<OutlineView>& views, const SurfaceModel& model,
+                                  const Pose& wMo_start, const SilhouettePoseOptions& options = {});
+
 }  // namespace visatec::silhouette
