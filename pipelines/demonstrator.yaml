@@ -27,6 +27,7 @@ params:
   iterations_per_state: 0
   history_views: 5
   silhouette_views: 5      # views whose outlines silhouette.Pose fits together (1: each view alone)
+  survey_views: 4          # end of state 3: views 10 deg around the optimal view for that fit (0: none)
   ignore_cues: ""          # fusion.MultiCue inputs left out, e.g. "estimates_2, in_plane" (tensor alone)
   corrupt_cue: ""          # experiment aid: the fusion input made to fail on purpose from tick corrupt_from on
   corrupt_from: 0
@@ -118,6 +119,7 @@ nodes:
       seed: "${seed}"
       iterations_per_state: "${iterations_per_state}"
       max_iterations: "${max_iterations}"
+      survey_views: "${survey_views}"
       true_object_pose: ["${object_x}", "${object_y}", 0, 0, 0, "${object_yaw}"]
     inputs: {state: robot.state, hypotheses: refined.hypotheses, camera: camera.camera}
   log:

@@ -37,6 +37,7 @@ const char* to_string(SupervisorState state) {
     case SupervisorState::HalfSphere: return "half_sphere";
     case SupervisorState::TangentPlane: return "tangent_plane";
     case SupervisorState::Done: return "done";
+    case SupervisorState::Survey: return "survey";
   }
   return "?";
 }
@@ -62,6 +63,9 @@ std::string check_supervisor_options(const SupervisorOptions& o, std::string* wh
   if (!finite_positive(o.max_view_step)) return fail("max_view_step", "must be positive");
   if (!finite_positive(o.max_rotation_step)) return fail("max_rotation_step", "must be positive");
   if (o.lost_limit < 1) return fail("lost_limit", "must be at least 1");
+  if (o.survey_views < 0 || o.survey_views > 36) return fail("survey_views", "must be within [0, 36]");
+  if (!finite_positive(o.survey_angle) || o.survey_angle > M_PI / 4)
+    return fail("survey_angle", "must be positive and at most 45 deg");
   return "";
 }
 
@@ -206,7 +210,7 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
   if (state_ == SupervisorState::HalfSphere) {
     const bool arrived = status.view_error <= options_.view_tolerance && status.roll_error <= options_.view_tolerance;
     if ((fixed > 0 && in_state_ >= fixed) || (fixed == 0 && (arrived || in_state_ >= options_.max_state_iterations))) {
-      enter(SupervisorState::TangentPlane);
+      enter(options_.survey_views > 0 ? SupervisorState::Survey : SupervisorState::TangentPlane);
     } else {
       status.state = SupervisorState::HalfSphere;
       // A step along the great circle from the current viewing direction to the
@@ -233,6 +237,29 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
       decision.command = tool_move(status.wMo * Pose::from_isometry(step), robot, camera);
       return decision;
     }
+  }
+
+  if (state_ == SupervisorState::Survey) {
+    status.state = SupervisorState::Survey;
+    ++in_state_;
+    if (surveyed_ < options_.survey_views) {
+      // The optimal view turned about the object's reference point, about an
+      // axis across its line of sight: still looking at the object.
+      const double around = 2.0 * M_PI * double(surveyed_) / double(options_.survey_views);
+      const Eigen::Matrix3d r = target_wMc.rotation_matrix();
+      const Eigen::Vector3d axis = std::cos(around) * r.col(0) + std::sin(around) * r.col(1);
+      Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+      turn.linear() = Eigen::AngleAxisd(options_.survey_angle, axis).toRotationMatrix();
+      turn.translation() = status.wMo.translation - turn.linear() * status.wMo.translation;
+      ++surveyed_;
+      decision.command = tool_move(Pose::from_isometry(turn * target_wMc.to_isometry()), robot, camera);
+      return decision;
+    }
+    // Back onto the optimal view, as the estimate now has it; state 4 follows.
+    surveyed_ = 0;
+    enter(SupervisorState::TangentPlane);
+    decision.command = tool_move(target_wMc, robot, camera);
+    return decision;
   }
 
   if (state_ == SupervisorState::TangentPlane) {

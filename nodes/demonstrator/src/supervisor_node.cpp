@@ -39,6 +39,8 @@ struct SupervisorNodeOptions {
   double max_rotation_step_deg = 30;
   bool keep_distance = false;
   int lost_limit = 1;
+  int survey_views = 0;
+  double survey_angle_deg = 10;
   std::vector<double> true_object_pose;
   std::int64_t max_iterations = 60;
   bool stop_when_done = true;
@@ -71,6 +73,8 @@ struct SupervisorNodeOptions {
     s.max_rotation_step = max_rotation_step_deg * kDegree;
     s.keep_distance = keep_distance;
     s.lost_limit = lost_limit;
+    s.survey_views = survey_views;
+    s.survey_angle = survey_angle_deg * kDegree;
     if (true_object_pose.size() == 6)
       s.true_wMo = Pose::from_array({true_object_pose[0], true_object_pose[1], true_object_pose[2], true_object_pose[3],
                                      true_object_pose[4], true_object_pose[5]});
@@ -114,6 +118,12 @@ struct SupervisorNodeOptions {
             "state 3 on the sphere at the estimated distance (seed); false: at the goal view's distance");
     s.field("lost_limit", &O::lost_limit, "iterations without an object before the search starts again")
         .range(1, 1000);
+    s.field("survey_views", &O::survey_views,
+            "end of state 3: views on a ring survey_angle_deg around the optimal view, then back onto it, for "
+            "estimators fitting over views (silhouette.Pose history_views); 0: none")
+        .range(0, 36);
+    s.field("survey_angle_deg", &O::survey_angle_deg, "the survey ring's angle from the optimal view")
+        .range(0.1, 45);
     s.field("true_object_pose", &O::true_object_pose,
             "wMo of the object in the sim, [x, y, z, rx, ry, rz]: only scores the run (status truth_* errors); empty: "
             "no score");

@@ -34,7 +34,9 @@
 
 namespace visatec::demonstrator {
 
-enum class SupervisorState { Search = 1, Center = 2, HalfSphere = 3, TangentPlane = 4, Done = 5 };
+// Survey belongs to state 3: looks at the object from around the optimal view
+// before the last move onto it (SupervisorOptions::survey_views).
+enum class SupervisorState { Search = 1, Center = 2, HalfSphere = 3, TangentPlane = 4, Done = 5, Survey = 6 };
 const char* to_string(SupervisorState state);
 
 // The optimal view (seed 6.1.2) in the object's frame: the viewing direction
@@ -66,6 +68,13 @@ struct SupervisorOptions {
   // the optimal view's distance (default: it ends at the training pose).
   bool keep_distance = false;
   int lost_limit = 1;                 // iterations without an object before state 1 again
+  // At the end of state 3, views on a ring `survey_angle` around the optimal
+  // view, then back onto it: the object seen from several directions, for
+  // estimators that fit over views (silhouette.Pose history_views). Each view
+  // constrains the tilt across its line of sight weakly; the ring's views
+  // constrain one another's. 0: none (the seed's state 3).
+  int survey_views = 0;
+  double survey_angle = 10.0 * M_PI / 180.0;
   // The object's true pose, only to score the run (SupervisorStatus::truth_*);
   // it never steers.
   std::optional<Pose> true_wMo;
@@ -127,6 +136,7 @@ class Supervisor {
   std::int64_t iteration_ = 0;
   int in_state_ = 0;  // iterations made in the current state
   int lost_ = 0;
+  int surveyed_ = 0;  // survey moves made (the return onto the optimal view included)
 };
 
 }  // namespace visatec::demonstrator
