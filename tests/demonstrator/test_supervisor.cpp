@@ -194,3 +194,55 @@ TEST_CASE("a start turned far from looking down reaches the plane in turns withi
   CHECK(moves >= 5);  // 170 deg in steps of at most 30
   CHECK(moves <= 7);
 }
+
+TEST_CASE("the survey looks at the object from a ring around the optimal view, then returns onto it") {
+  World world;
+  SupervisorOptions o = options();
+  o.true_wMo = world.wMo;
+  o.survey_views = 4;
+  o.survey_angle = 12 * kDegree;
+  Supervisor supervisor(o);
+  const Run r = run(world, supervisor, 60);
+  REQUIRE(r.statuses.back().converged);
+  std::vector<SupervisorState> order;
+  for (const auto& s : r.statuses)
+    if (order.empty() || order.back() != s.state) order.push_back(s.state);
+  CHECK(order == std::vector<SupervisorState>{SupervisorState::Search, SupervisorState::Center,
+                                              SupervisorState::HalfSphere, SupervisorState::Survey,
+                                              SupervisorState::Done});
+  // The survey's images: the first at the optimal view, then the four ring
+  // views, each 12 deg from it as seen from the object, 90 deg apart around
+  // it, and looking at the object's reference point.
+  const Pose goal = supervisor.optimal_camera_pose(world.wMo, 0.35);
+  const Eigen::Vector3d centre = (world.wMo.inverse() * goal).translation.normalized();
+  std::vector<Eigen::Vector3d> ring;
+  for (const auto& s : r.statuses) {
+    if (s.state != SupervisorState::Survey) continue;
+    const Eigen::Vector3d direction = (world.wMo.inverse() * s.wMc).translation.normalized();
+    if (ring.empty() && std::acos(std::clamp(direction.dot(centre), -1.0, 1.0)) < 1e-6) {
+      ring.push_back(direction);  // the optimal view, where the survey starts
+      continue;
+    }
+    CHECK(std::acos(std::clamp(direction.dot(centre), -1.0, 1.0)) == Approx(12 * kDegree).margin(1e-6));
+    CHECK(s.image_error < 1e-3);
+    CHECK(s.truth_position_error == Approx(2 * 0.35 * std::sin(6 * kDegree)).margin(1e-6));
+    ring.push_back(direction);
+  }
+  REQUIRE(ring.size() == 5);
+  for (std::size_t k = 2; k < ring.size(); ++k) {
+    const Eigen::Vector3d a = (ring[k - 1] - centre).normalized(), b = (ring[k] - centre).normalized();
+    CHECK(std::acos(std::clamp(a.dot(b), -1.0, 1.0)) == Approx(90 * kDegree).margin(1.0 * kDegree));
+  }
+  // Back on the optimal view at the end.
+  const Pose wMc = r.robot.wMt * world.tMc;
+  CHECK(rotation_distance(wMc, goal) < 1e-6);
+  CHECK(translation_distance(wMc, goal) < 1e-6);
+
+  SupervisorOptions bad = options();
+  bad.survey_views = -1;
+  CHECK_THROWS_WITH(Supervisor(bad), Catch::Contains("survey_views"));
+  bad = options();
+  bad.survey_views = 4;
+  bad.survey_angle = 60 * kDegree;
+  CHECK_THROWS_WITH(Supervisor(bad), Catch::Contains("survey_angle"));
+}
