@@ -16,6 +16,8 @@ description: Search, centre, move to the optimal view, centre again (states 1-4)
 params:
   object: power_socket
   knowledge: ../build/knowledge
+  hand_eye_file: ../build/calibration/hand_eye.yaml   # calib.HandEye's tMc: the loop's camera pose (wMt * tMc)
+  camera_mount: [0.03, -0.02, 0.06, 0, 0, 0.05]       # the simulated camera's true tMc: the render only
   output: ../build/output/demonstrator
   backend: sim
   connection: ""
@@ -26,8 +28,9 @@ params:
   object_yaw: 0.4
   iterations_per_state: 0
   history_views: 5
-  silhouette_views: 5      # views whose outlines silhouette.Pose fits together (1: each view alone)
-  survey_views: 4          # end of state 3: views 10 deg around the optimal view for that fit (0: none)
+  silhouette_views: 7      # views whose outlines silhouette.Pose fits together (1: each view alone)
+  survey_views: 6          # end of state 3: views on a ring around the optimal view for that fit (0: none)
+  survey_angle_deg: 20     # the ring's angle from the optimal view
   ignore_cues: ""          # fusion.MultiCue inputs left out, e.g. "estimates_2, in_plane" (tensor alone)
   corrupt_cue: ""          # experiment aid: the fusion input made to fail on purpose from tick corrupt_from on
   corrupt_from: 0
@@ -40,6 +43,11 @@ params:
   train_phi_to: 180
   train_step: 10
 prepare:
+  - graph: calibrate_hand_eye.yaml
+    unless_exists: "${hand_eye_file}"
+    set:
+      output: "${hand_eye_file}"
+      hand_eye: "${camera_mount}"
   - graph: train_object.yaml
     unless_exists: "${knowledge}/${object}/knowledge.yaml"
     set:
@@ -73,7 +81,8 @@ nodes:
     params:
       scene: ../sim/scenes/workplace.pov
       declarations: "Object=1, ObjectX=${object_x}, ObjectY=${object_y}, ObjectYaw=${object_yaw}"
-      hand_eye: [0.03, -0.02, 0.06, 0, 0, 0.05]
+      hand_eye: "${camera_mount}"
+      hand_eye_file: "${hand_eye_file}"
       width: "${width}"
       height: "${height}"
       fov_deg: 40
@@ -120,6 +129,7 @@ nodes:
       iterations_per_state: "${iterations_per_state}"
       max_iterations: "${max_iterations}"
       survey_views: "${survey_views}"
+      survey_angle_deg: "${survey_angle_deg}"
       true_object_pose: ["${object_x}", "${object_y}", 0, 0, 0, "${object_yaw}"]
     inputs: {state: robot.state, hypotheses: refined.hypotheses, camera: camera.camera}
   log:

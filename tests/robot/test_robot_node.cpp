@@ -176,3 +176,17 @@ TEST_CASE("robot.Robot: a dead link fails the tick with the link named", "[robot
   node.set_input("command", RobotCommand::hold());
   REQUIRE_THROWS_WITH(node.process(), Catch::Contains("robot.Robot: hold failed") && Catch::Contains("127.0.0.1"));
 }
+
+TEST_CASE("robot.Waypoints: one move_to a tick through the list, then the end of the stream", "[robot][node]") {
+  Registry registry;
+  register_robot_nodes(registry);
+  NodeHarness node(registry, "robot.Waypoints",
+                   {{"poses", std::vector<double>{0.1, 0, 0.4, 3.14159, 0, 0, -0.1, 0.05, 0.5, 3.0, 0.2, 0.1}}});
+  CHECK_FALSE(node.process());
+  const auto& first = node.output<RobotCommand>("command");
+  CHECK(first.kind == RobotCommand::Kind::MoveAbsolute);
+  CHECK(first.target.to_array() == Pose::from_array({0.1, 0, 0.4, 3.14159, 0, 0}).to_array());
+  CHECK(node.process());  // the last pose ends the stream
+  CHECK(node.output<RobotCommand>("command").target.to_array() ==
+        Pose::from_array({-0.1, 0.05, 0.5, 3.0, 0.2, 0.1}).to_array());
+}

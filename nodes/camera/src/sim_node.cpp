@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "camera_nodes.hpp"
+#include "visatec/calib/hand_eye.hpp"
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/formats/camera_model.hpp"
 #include "visatec/engine/formats/robot_state.hpp"
@@ -75,6 +76,7 @@ std::string check_intrinsics(const CameraModel& camera) {
 struct SimCameraOptions {
   std::filesystem::path scene;
   std::array<double, 6> hand_eye{0, 0, 0, 0, 0, 0};
+  std::filesystem::path hand_eye_file;
   std::filesystem::path camera_file;
   int width = 640;
   int height = 480;
@@ -90,7 +92,11 @@ struct SimCameraOptions {
   template <class Schema>
   static void describe(Schema& s) {
     s.field("scene", &SimCameraOptions::scene, "POV-Ray scene file (no camera, no lights A/B)").required();
-    s.field("hand_eye", &SimCameraOptions::hand_eye, "tMc, the camera in the tool [x, y, z, rx, ry, rz]");
+    s.field("hand_eye", &SimCameraOptions::hand_eye,
+            "tMc, the camera in the tool [x, y, z, rx, ry, rz]: where the simulated camera is mounted");
+    s.field("hand_eye_file", &SimCameraOptions::hand_eye_file,
+            "a calib.HandEye result: its tMc gives the camera output's wMc, as a real cell knows its camera only "
+            "from a calibration (the render keeps hand_eye, the true mount); empty: hand_eye for both");
     s.field("camera_file", &SimCameraOptions::camera_file,
             "OpenCV calibration YAML; empty: width, height and fov_deg");
     s.field("width", &SimCameraOptions::width, "image width, pixels (without camera_file)").range(1, 20000);
@@ -138,6 +144,11 @@ struct SimCameraOptions {
         c.error("scene", "scene file " + o.scene.string() + " does not exist");
       else if (o.scene.string().find_first_of("\"\\\n") != std::string::npos)
         c.error("scene", "quotes, backslashes and newlines are not allowed in a POV-Ray path");
+      if (!o.hand_eye_file.empty()) try {
+          (void)calib::read_hand_eye(o.hand_eye_file);
+        } catch (const std::exception& e) {
+          c.error("hand_eye_file", e.what());
+        }
       if (o.camera_file.empty()) return;
       try {
         const CameraModel camera = CameraModel::read(o.camera_file);
@@ -185,6 +196,7 @@ class SimNode : public Node {
     const auto& o = context.options<SimCameraOptions>();
     scene_ = o.scene;
     tMc_ = Pose::from_array(o.hand_eye);
+    known_tMc_ = o.hand_eye_file.empty() ? tMc_ : calib::read_hand_eye(o.hand_eye_file);
     camera_ = o.intrinsics();
     render_ = o.render_options();
     grayscale_ = o.grayscale;
@@ -193,8 +205,11 @@ class SimNode : public Node {
 
   void process(ProcessContext& context) override {
     CameraModel camera = camera_;
-    camera.wMc = kState(context).wMt * tMc_;
-    cv::Mat image = persistent_ ? render_persistent(camera) : sim::render(scene_, camera, *camera.wMc, render_);
+    const Pose& wMt = kState(context).wMt;
+    const Pose wMc_true = wMt * tMc_;
+    camera.wMc = wMc_true;
+    cv::Mat image = persistent_ ? render_persistent(camera) : sim::render(scene_, camera, wMc_true, render_);
+    camera.wMc = wMt * known_tMc_;
     if (grayscale_) cv::cvtColor(image, image, cv::COLOR_BGR2GRAY);
     kImage.send(context, std::move(image));
     kCamera.send(context, std::move(camera));
@@ -226,7 +241,8 @@ class SimNode : public Node {
   }
 
   std::filesystem::path scene_;
-  Pose tMc_;
+  Pose tMc_;        // the true mount, for the render
+  Pose known_tMc_;  // what the cell knows of it (hand_eye_file), for the camera output
   CameraModel camera_;
   sim::RenderOptions render_;
   bool grayscale_ = false;

@@ -32,6 +32,7 @@ void register_robot_nodes(Registry& registry) {
   registry.add_type<RobotCommand>("a robot motion: hold, move_to wMt or move_by tMt'",
                                   [pose](const Literal& literal) { return robot_command_from_literal(pose, literal); });
   add_robot_node(registry);
+  add_waypoints_node(registry);
 }
 
 }  // namespace visatec

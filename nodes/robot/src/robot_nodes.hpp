@@ -3,4 +3,5 @@
 namespace visatec {
 class Registry;
 void add_robot_node(Registry& registry);
+void add_waypoints_node(Registry& registry);
 }  // namespace visatec
