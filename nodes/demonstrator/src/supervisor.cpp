@@ -242,17 +242,24 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
   if (state_ == SupervisorState::Survey) {
     status.state = SupervisorState::Survey;
     ++in_state_;
+    // The ring is laid out once, around the optimal view of the estimate at
+    // the survey's start: an estimate from a ring view (further from the
+    // training views) does not move the ring.
+    if (surveyed_ == 0) {
+      survey_wMo_ = status.wMo;
+      survey_target_ = target_wMc;
+    }
     if (surveyed_ < options_.survey_views) {
       // The optimal view turned about the object's reference point, about an
       // axis across its line of sight: still looking at the object.
       const double around = 2.0 * M_PI * double(surveyed_) / double(options_.survey_views);
-      const Eigen::Matrix3d r = target_wMc.rotation_matrix();
+      const Eigen::Matrix3d r = survey_target_.rotation_matrix();
       const Eigen::Vector3d axis = std::cos(around) * r.col(0) + std::sin(around) * r.col(1);
       Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
       turn.linear() = Eigen::AngleAxisd(options_.survey_angle, axis).toRotationMatrix();
-      turn.translation() = status.wMo.translation - turn.linear() * status.wMo.translation;
+      turn.translation() = survey_wMo_.translation - turn.linear() * survey_wMo_.translation;
       ++surveyed_;
-      decision.command = tool_move(Pose::from_isometry(turn * target_wMc.to_isometry()), robot, camera);
+      decision.command = tool_move(Pose::from_isometry(turn * survey_target_.to_isometry()), robot, camera);
       return decision;
     }
     // Back onto the optimal view, as the estimate now has it; state 4 follows.

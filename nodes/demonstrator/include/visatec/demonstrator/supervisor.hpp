@@ -136,7 +136,9 @@ class Supervisor {
   std::int64_t iteration_ = 0;
   int in_state_ = 0;  // iterations made in the current state
   int lost_ = 0;
-  int surveyed_ = 0;  // survey moves made (the return onto the optimal view included)
+  int surveyed_ = 0;     // survey moves made
+  Pose survey_wMo_;      // the estimate and its optimal view when the survey began
+  Pose survey_target_;
 };
 
 }  // namespace visatec::demonstrator
