@@ -228,3 +228,24 @@ TEST_CASE("knowledge.yaml keeps the scene relative to the base, so a base moves 
   write_knowledge_files(dir / "a" / "b", base);
   CHECK(test::read_file(dir / "a" / "b" / "knowledge.yaml").find("scene: ../../scene.pov") != std::string::npos);
 }
+
+// Found by the knowledge_files fuzz target: a map or a scalar where
+// knowledge.yaml has a list of maps was yaml-cpp's InvalidNode, naming no file.
+TEST_CASE("a knowledge.yaml with a map where a list belongs is one error naming the file") {
+  const auto dir = test::scratch_folder("knowledge/manifest_lists");
+  fs::copy(fs::path(VISATEC_SOURCE_DIR) / "tests/graphs/valid/data/knowledge/power_socket", dir / "base",
+           fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  const std::string manifest = test::read_file(dir / "base/knowledge.yaml");
+  REQUIRE(knowledge_error(dir / "base").empty());
+  const auto with = [&](const std::string& key, const std::string& value) {
+    const auto begin = manifest.find("\n" + key + ":") + 1;
+    auto end = manifest.find('\n', begin);
+    while (end + 1 < manifest.size() && manifest[end + 1] == ' ') end = manifest.find('\n', end + 1);
+    test::write_file(dir / "base/knowledge.yaml", manifest.substr(0, begin) + key + ": " + value + manifest.substr(end));
+    return knowledge_error(dir / "base");
+  };
+  for (const std::string key : {"grids", "estimators", "views"}) {
+    CHECK_THAT(with(key, "{a: 1}"), Catch::Contains("knowledge.yaml") && Catch::Contains(key + ": is not a list"));
+    CHECK_THAT(with(key, "[5]"), Catch::Contains("knowledge.yaml") && Catch::Contains(key + "[0]: is not a map"));
+  }
+}

@@ -92,6 +92,17 @@ YAML::Node yaml_child(const YAML::Node& node, const char* key, const std::string
   return child;
 }
 
+// A list of maps (grids, estimators, views): yaml-cpp throws its own
+// InvalidNode or BadSubscript, naming no file, for an entry looked up in a map
+// written where the list belongs or for a key looked up in a scalar entry.
+YAML::Node yaml_list(const YAML::Node& node, const char* key, const std::string& source) {
+  YAML::Node list = yaml_child(node, key, source, "");
+  if (!list.IsSequence()) fail(source, key, "is not a list");
+  for (std::size_t i = 0; i < list.size(); ++i)
+    if (!list[i].IsMap()) fail(source, std::string(key) + "[" + std::to_string(i) + "]", "is not a map");
+  return list;
+}
+
 }  // namespace
 
 const TrainedEstimator* KnowledgeBase::find_estimator(const std::string& name) const {
@@ -284,7 +295,7 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
   base.render.antialias = yaml_value<int>(render["antialias"], source, "render.antialias");
   base.render.light_a = yaml_value<bool>(render["light_a"], source, "render.light_a");
   base.render.light_b = yaml_value<bool>(render["light_b"], source, "render.light_b");
-  const YAML::Node grids = yaml_child(root, "grids", source, "");
+  const YAML::Node grids = yaml_list(root, "grids", source);
   for (std::size_t i = 0; i < grids.size(); ++i) {
     const std::string where = "grids[" + std::to_string(i) + "]";
     const YAML::Node g = grids[i];
@@ -299,7 +310,7 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
     grid.roll = yaml_value<double>(g["roll"], source, where + ".roll");
     base.grids.push_back(grid);
   }
-  const YAML::Node estimators = yaml_child(root, "estimators", source, "");
+  const YAML::Node estimators = yaml_list(root, "estimators", source);
   for (std::size_t i = 0; i < estimators.size(); ++i) {
     const std::string where = "estimators[" + std::to_string(i) + "]";
     TrainedEstimator e;
@@ -316,7 +327,7 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
   const std::string camera_source = (folder / "scene_camera.json").string();
   const auto poses = read_scene_gt(read_text(folder / "scene_gt.json"), gt_source, base.object_id);
   const auto cameras = read_scene_camera(read_text(folder / "scene_camera.json"), camera_source);
-  const YAML::Node views = yaml_child(root, "views", source, "");
+  const YAML::Node views = yaml_list(root, "views", source);
   for (std::size_t i = 0; i < views.size(); ++i) {
     const std::string where = "views[" + std::to_string(i) + "]";
     KnowledgeView v;

@@ -83,13 +83,13 @@ void fuzz_manifest(int which, std::string_view input) {
   const fs::path& base = base_folder();
   const char* names[] = {"knowledge.yaml", "scene_gt.json", "scene_camera.json"};
   const fs::path file = base / names[which];
+  const Originals& o = originals();  // read before the first input replaces one
   fuzz::write_file(file, input);
   try {
     knowledge::read_knowledge_base(base);
   } catch (const knowledge::KnowledgeError& e) {
     fuzz::require_names(e, file.filename().string());
   }
-  const Originals& o = originals();
   fuzz::write_file(file, which == 0 ? o.manifest : which == 1 ? o.scene_gt : o.scene_camera);
 }
 
