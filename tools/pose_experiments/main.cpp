@@ -18,6 +18,7 @@
 // the half-way views like fig. 4.9, and results.md with the summary tables.
 // --optimal-view chooses the optimal view (seed 6.1.2, optimal_view.hpp) and
 // records it in the knowledge base.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -181,6 +182,7 @@ struct Summary {
   std::string estimator, set;
   std::size_t views = 0, found = 0;
   double theta_mae = 0, phi_mae = 0, phi_mae_off_pole = 0, within = 0;
+  double direction_mae = 0;  // the angle between the true and the estimated viewing direction (theta, phi)
   double angular_median = NAN, position_median = NAN, scale_error_median = NAN;
   double milliseconds = 0;
   double success = NAN;         // three sockets: share of images with three different sockets first; empty: share clean
@@ -234,7 +236,9 @@ Summary evaluate(const TrainableEstimator& estimator, const std::string& label, 
     }
     if (h.empty()) {
       csv << ",,,,,,,,,,,," << ms << "\n";
-      if (set.kind == Kind::pose) s.theta_mae += 90, s.phi_mae += 180, s.phi_mae_off_pole += label.theta >= 14.9 * kDegree ? 180 : 0;
+      if (set.kind == Kind::pose)
+        s.theta_mae += 90, s.phi_mae += 180, s.direction_mae += 90,
+            s.phi_mae_off_pole += label.theta >= 14.9 * kDegree ? 180 : 0;
       off_pole += label.theta >= 14.9 * kDegree;
       s.theta.push_back(NAN), s.phi.push_back(NAN);
       continue;
@@ -251,6 +255,10 @@ Summary evaluate(const TrainableEstimator& estimator, const std::string& label, 
     s.theta.push_back(best.theta / kDegree), s.phi.push_back(best.phi / kDegree);
     if (set.kind != Kind::pose) continue;
     s.theta_mae += dt;
+    s.direction_mae += std::acos(std::clamp(std::cos(best.theta) * std::cos(label.theta) +
+                                                std::sin(best.theta) * std::sin(label.theta) * std::cos(best.phi - label.phi),
+                                            -1.0, 1.0)) /
+                       kDegree;
     s.phi_mae += dp;
     if (label.theta >= 14.9 * kDegree) s.phi_mae_off_pole += dp, ++off_pole;
     within += dt <= 10 && dp <= 10;
@@ -263,6 +271,7 @@ Summary evaluate(const TrainableEstimator& estimator, const std::string& label, 
   s.milliseconds = total_ms / n;
   if (set.kind == Kind::pose) {
     s.theta_mae /= n;
+    s.direction_mae /= n;
     s.phi_mae /= n;
     s.phi_mae_off_pole = off_pole ? s.phi_mae_off_pole / double(off_pole) : NAN;
     s.within = double(within) / n;
@@ -390,16 +399,16 @@ int main(int argc, char** argv) {
                      " deg, distance " + fixed(distance, 2) + " m, antialias " + std::to_string(antialias) + "; " +
                      std::to_string(base.views.size()) + " training views (theta 0-40, phi 0-180, 10 deg).\n\n";
     md += "| estimator | test set | views | found | theta MAE (deg) | phi MAE (deg) | phi MAE, theta >= 15 (deg) | "
-          "theta and phi within 10 deg | median angular error of cMo (deg) | median position error (mm) | "
-          "median scale error | ms per image |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "viewing-direction MAE (deg) | theta and phi within 10 deg | median angular error of cMo (deg) | median position error (mm) | "
+          "median scale error | ms per image |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Summary& r : summaries) {
       if (!std::isnan(r.success)) continue;
       md += "| " + r.estimator + " | " + r.set + " | " + std::to_string(r.views) + " | " + std::to_string(r.found) + " | " +
-            fixed(r.theta_mae, 2) + " | " + fixed(r.phi_mae, 2) + " | " + fixed(r.phi_mae_off_pole, 2) + " | " +
+            fixed(r.theta_mae, 2) + " | " + fixed(r.phi_mae, 2) + " | " + fixed(r.phi_mae_off_pole, 2) + " | " + fixed(r.direction_mae, 2) + " | " +
             fixed(100 * r.within, 1) + " % | " + fixed(r.angular_median, 2) + " | " + fixed(r.position_median, 1) +
             " | " + fixed(100 * r.scale_error_median, 1) + " % | " + fixed(r.milliseconds, 1) + " |\n";
     }
-    md += "\nMissing hypotheses count as 90 deg (theta) and 180 deg (phi) in the MAE.\n\n";
+    md += "\nMissing hypotheses count as 90 deg (theta and viewing direction) and 180 deg (phi) in the MAE.\n\n";
     md += "| estimator | test set | images | result |\n|---|---|---|---|\n";
     for (const Summary& r : summaries) {
       if (std::isnan(r.success)) continue;

@@ -14,6 +14,7 @@
 #include "visatec/knowledge/grey_image.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
 #include "visatec/pose/similarity_2d.hpp"
+#include "visatec/pose/view_interpolation.hpp"
 
 namespace visatec::pose {
 
@@ -45,6 +46,13 @@ void write_options(knowledge::DatabaseWriter& w, const TensorEstimatorOptions& o
   w.f64(o.min_separation);
   w.u32(std::uint32_t(o.training_scale_steps));
   w.f64(o.training_scale_ratio);
+  const ViewPatchOptions& p = o.patches;
+  w.u32(std::uint32_t(p.size));
+  w.u32(std::uint32_t(p.iterations));
+  for (double x : {p.step, p.blur, p.max_offset, p.min_correlation}) w.f64(x);
+  w.u32(o.refine_views ? 1 : 0);
+  w.u32(std::uint32_t(o.refine_phi_starts));
+  w.f64(o.pole_theta);
 }
 
 TensorEstimatorOptions read_options(knowledge::DatabaseReader& r) {
@@ -64,6 +72,13 @@ TensorEstimatorOptions read_options(knowledge::DatabaseReader& r) {
   o.min_separation = r.f64();
   o.training_scale_steps = int(r.u32());
   o.training_scale_ratio = r.f64();
+  ViewPatchOptions& p = o.patches;
+  p.size = int(r.u32());
+  p.iterations = int(r.u32());
+  for (double* x : {&p.step, &p.blur, &p.max_offset, &p.min_correlation}) *x = r.f64();
+  o.refine_views = r.u32() != 0;
+  o.refine_phi_starts = int(r.u32());
+  o.pole_theta = r.f64();
   return o;
 }
 
@@ -94,6 +109,14 @@ std::string check_tensor_options(const TensorEstimatorOptions& o) {
   if (!(o.min_separation >= 0 && std::isfinite(o.min_separation))) return "min_separation must be a distance";
   if (o.training_scale_steps < 0 || o.training_scale_steps > 4) return "training_scale_steps must be within 0..4";
   if (!(o.training_scale_ratio > 1.0 && o.training_scale_ratio <= 2.0)) return "training_scale_ratio must be within (1, 2]";
+  const ViewPatchOptions& p = o.patches;
+  if (p.size < 8 || p.size > 256) return "patches.size must be within 8..256";
+  if (!positive(p.step) || !(p.blur >= 0 && std::isfinite(p.blur))) return "patches need a positive step and a blur >= 0";
+  if (p.iterations < 1 || p.iterations > 100) return "patches.iterations must be within 1..100";
+  if (!positive(p.max_offset) || !(p.min_correlation >= -1 && p.min_correlation <= 1))
+    return "patches need max_offset > 0 and min_correlation within [-1, 1]";
+  if (o.refine_phi_starts < 0 || o.refine_phi_starts > 9) return "refine_phi_starts must be within 0..9";
+  if (!(o.pole_theta >= 0 && o.pole_theta <= kPi / 2)) return "pole_theta must be within [0, 90 deg]";
   if (o.doublets.neighbours < 1 || !(o.doublets.min_distance >= 0 && o.doublets.max_distance > o.doublets.min_distance))
     return "doublets need neighbours >= 1 and 0 <= min_distance < max_distance";
   return "";
@@ -150,6 +173,9 @@ void TensorEstimator::set_options(const TensorEstimatorOptions& options) {
     kept.features = options_.features;
     kept.doublets = options_.doublets;
     kept.max_features = options_.max_features;
+    kept.patches.size = options_.patches.size;
+    kept.patches.step = options_.patches.step;
+    kept.patches.blur = options_.patches.blur;
     knowledge::DatabaseWriter a, b;
     write_options(a, kept);
     write_options(b, options);
@@ -170,6 +196,8 @@ void TensorEstimator::train(const std::vector<knowledge::LabelledView>& views) {
     const std::uint32_t index = std::uint32_t(views_.size());
     views_.push_back(view);
     const cv::Mat grey = knowledge::grey_image(v.image, kName);
+    views_.back().patch =
+        sample_patch(blurred_patch_source(grey, options_.patches.blur), view.reference, 0.0, 1.0, options_.patches);
     for (double factor : training_scales(options_)) {
       cv::Mat scaled = grey;
       if (factor != 1.0) cv::resize(grey, scaled, cv::Size(), factor, factor, cv::INTER_AREA);
@@ -194,7 +222,12 @@ void TensorEstimator::build_index() {
   }
   index_ = KdTree(std::move(points), 6);
   vote_views_.clear();
-  for (const View& v : views_) vote_views_.push_back(v.vote);
+  std::vector<PatchView> patch_views;
+  for (const View& v : views_) {
+    vote_views_.push_back(v.vote);
+    patch_views.push_back({v.vote.label, v.cMo, v.patch});
+  }
+  appearances_ = view_appearances(patch_views, options_.patches);
 }
 
 void TensorEstimator::save(const std::filesystem::path& file) const {
@@ -208,6 +241,7 @@ void TensorEstimator::save(const std::filesystem::path& file) const {
     for (double x : {l.theta, l.phi, l.roll, l.distance}) w.f64(x);
     for (double x : v.cMo.to_array()) w.f64(x);
     for (double x : {v.vote.depth, v.vote.focal, v.reference.x, v.reference.y}) w.f64(x);
+    w.matrix(v.patch);
   }
   cv::Mat table(int(prototypes_.size()), 9, CV_32F);
   for (std::size_t i = 0; i < prototypes_.size(); ++i) {
@@ -245,6 +279,11 @@ void TensorEstimator::load(const std::filesystem::path& file) {
     if (!(v.vote.depth > 0 && v.vote.focal > 0)) r.fail("view " + std::to_string(v.id) + " has no depth or focal length (corrupt)");
     v.reference.x = r.f64();
     v.reference.y = r.f64();
+    v.patch = r.matrix();
+    const int side = options.patches.size;
+    if (v.patch.type() != CV_32F || v.patch.rows != side || v.patch.cols != side)
+      r.fail("view " + std::to_string(v.id) + " has a patch of another shape (corrupt)");
+    if (!cv::checkRange(v.patch)) r.fail("view " + std::to_string(v.id) + " has a non-finite patch (corrupt)");
     views.push_back(v);
   }
   const std::uint64_t count = r.u64();
@@ -316,17 +355,136 @@ std::vector<PoseVote> TensorEstimator::votes(const cv::Mat& image) const {
   return out;
 }
 
+PoseVoteMode TensorEstimator::refine(const PoseVoteMode& mode, const cv::Mat& image, const CameraModel& camera,
+                                     bool more_starts) const {
+  const knowledge::ViewLabel& dominant = views_.at(mode.dominant_view).vote.label;
+  // alpha + phi cos theta is what the votes of neighbouring views agree on
+  // (cluster_tensor_votes); alpha against a view follows from it.
+  double consistent = mode.alpha + mode.phi * std::cos(mode.theta);
+  // The view to refine around: near the mode and, among those, one with
+  // neighbours on both sides of both axes (the query then lies between views
+  // the model passes through, not beyond the last), off the pole.
+  auto centre_view = [&](double theta, double phi) {
+    std::vector<std::pair<double, std::size_t>> near;  // (angle to the mode, view)
+    for (std::size_t k = 0; k < views_.size(); ++k) {
+      const knowledge::ViewLabel& l = views_[k].vote.label;
+      if (std::abs(l.roll - dominant.roll) > 1e-6 || std::abs(l.distance - dominant.distance) > 1e-6) continue;
+      if (appearances_[k].d_theta.empty() && appearances_[k].d_phi.empty()) continue;
+      const double c = std::cos(theta) * std::cos(l.theta) + std::sin(theta) * std::sin(l.theta) * std::cos(phi - l.phi);
+      near.push_back({std::acos(std::clamp(c, -1.0, 1.0)), k});
+    }
+    if (near.empty()) return views_.size();
+    std::sort(near.begin(), near.end());
+    const ViewAppearance& first = appearances_[near.front().second];
+    const double reach = near.front().first + 0.75 * std::max(first.theta_step, first.phi_step);
+    auto quality = [&](std::size_t k) {
+      const ViewAppearance& a = appearances_[k];
+      return 2 * int(!a.d_phi.empty()) + int(!a.d2_theta.empty()) + int(!a.d2_phi.empty());
+    };
+    std::size_t best = near.front().second;
+    for (const auto& [angle, k] : near)
+      if (angle <= reach && quality(k) > quality(best)) best = k;
+    return best;
+  };
+  // The rotation of a view's camera seen at the image centre (as mode_hypothesis
+  // composes it), for the in-plane turn between views.
+  auto view_pose = [&](const knowledge::ViewLabel& label, std::size_t like) {
+    return object_in_camera(label, 0.0, camera.cx(), camera.cy(), 1.0, camera, views_[like].vote);
+  };
+  const std::size_t first = centre_view(mode.theta, mode.phi);
+  PoseVoteMode out = mode;
+  if (first >= views_.size()) return out;
+  // The query blurred like the training patches, relative to the object's size.
+  const ViewPatchOptions& po = options_.patches;
+  const cv::Mat source = blurred_around(image, {mode.u, mode.v},
+                                        mode.scale * 0.75 * po.size * po.step + 4 * po.blur * mode.scale + 16,
+                                        po.blur * mode.scale);
+  // Starts: the centre view and the views of its row refine_phi_starts phi
+  // steps either side; near the pole the votes trade phi against alpha, and
+  // the appearance (the foreshortening) decides between the starts.
+  std::vector<std::size_t> starts{first};
+  const knowledge::ViewLabel& centre = views_[first].vote.label;
+  const double phi_step = appearances_[first].phi_step;
+  for (int k = 1; more_starts && phi_step > 0 && mode.theta < options_.pole_theta && k <= options_.refine_phi_starts; ++k)
+    for (int side : {-1, 1})
+      for (std::size_t m = 0; m < views_.size(); ++m) {
+        const knowledge::ViewLabel& l = views_[m].vote.label;
+        if (std::abs(l.roll - centre.roll) < 1e-6 && std::abs(l.distance - centre.distance) < 1e-6 &&
+            std::abs(l.theta - centre.theta) < 1e-6 &&
+            std::abs(std::remainder(l.phi - centre.phi - side * k * phi_step, 2 * kPi)) < 1e-3)
+          starts.push_back(m);
+      }
+  if (more_starts && phi_step > 0 && mode.theta < options_.pole_theta) {
+    // Near the pole the mode may lie far along phi + alpha = const: the views
+    // of the centre's row are screened by their plain correlation with the
+    // query at the mode's alignment, and the best two not yet among the starts
+    // become starts too.
+    std::vector<std::pair<double, std::size_t>> screened;
+    for (std::size_t m = 0; m < views_.size(); ++m) {
+      const knowledge::ViewLabel& l = views_[m].vote.label;
+      if (std::abs(l.roll - centre.roll) > 1e-6 || std::abs(l.distance - centre.distance) > 1e-6 ||
+          std::abs(l.theta - centre.theta) > 1e-6 || std::find(starts.begin(), starts.end(), m) != starts.end())
+        continue;
+      const PatchAlignment at{mode.u, mode.v, std::remainder(consistent - l.phi * std::cos(l.theta), 2 * kPi), mode.scale};
+      screened.push_back({-patch_correlation(source, appearances_[m], at, options_.patches), m});
+    }
+    std::sort(screened.begin(), screened.end());
+    for (std::size_t k = 0; k < std::min<std::size_t>(2, screened.size()); ++k) starts.push_back(screened[k].second);
+  }
+  double best_correlation = -2;
+  for (std::size_t view : starts) {
+    PoseVoteMode candidate = mode;
+    double correlation = -2;
+    const knowledge::ViewLabel& start = views_[view].vote.label;
+    PatchAlignment alignment{mode.u, mode.v, std::remainder(consistent - start.phi * std::cos(start.theta), 2 * kPi),
+                             mode.scale};
+    // A second round from the view nearest the first round's result.
+    for (int round = 0; round < 2; ++round) {
+      const knowledge::ViewLabel& l = views_[view].vote.label;
+      const ViewInterpolation r = interpolate_view(source, appearances_[view], alignment, options_.patches);
+      if (!r.accepted) break;
+      double theta = l.theta + r.d_theta, phi = l.phi + r.d_phi;
+      if (theta < 0) theta = -theta, phi += kPi;  // across the pole
+      alignment = r.alignment;
+      correlation = r.correlation;
+      knowledge::ViewLabel refined = l;
+      refined.theta = theta;
+      refined.phi = std::remainder(phi, 2 * kPi);
+      const Pose centre_pose = view_pose(l, view);
+      candidate.theta = refined.theta;
+      candidate.phi = refined.phi;
+      // The query is the centre view turned by alpha; the refined view is
+      // turned into the centre view by their twist.
+      candidate.alpha = std::remainder(alignment.alpha + view_twist(centre_pose, view_pose(refined, view)), 2 * kPi);
+      candidate.u = alignment.u;
+      candidate.v = alignment.v;
+      candidate.scale = alignment.scale;
+      candidate.dominant_view = view;
+      const std::size_t next = centre_view(theta, phi);
+      if (next == view || next >= views_.size()) break;
+      alignment.alpha =
+          std::remainder(alignment.alpha + view_twist(centre_pose, view_pose(views_[next].vote.label, next)), 2 * kPi);
+      view = next;
+    }
+    if (correlation > best_correlation) best_correlation = correlation, out = candidate;
+  }
+  return out;
+}
+
 ObjectHypotheses TensorEstimator::estimate(const cv::Mat& image, const CameraModel& camera, std::size_t count) const {
   ObjectHypotheses out;
   if (views_.empty() || count == 0) return out;
   // More modes than hypotheses: some fall to min_separation.
   const std::size_t modes = options_.min_separation > 0 ? 8 * count : count;
-  for (const PoseVoteMode& mode : cluster_tensor_votes(votes(image), options_, modes)) {
+  cv::Mat grey;
+  if (options_.refine_views) grey = blurred_patch_source(knowledge::grey_image(image, kName), 0.0);
+  for (PoseVoteMode mode : cluster_tensor_votes(votes(image), options_, modes)) {
     if (out.ranked.size() == count) break;
     const bool apart = std::all_of(out.ranked.begin(), out.ranked.end(), [&](const ObjectHypothesis& h) {
       return std::hypot(h.u - mode.u, h.v - mode.v) >= options_.min_separation;
     });
     if (!apart) continue;
+    if (options_.refine_views) mode = refine(mode, grey, camera, out.ranked.empty());
     const double confidence = mode.support / (mode.support + options_.half_confidence_votes);
     out.ranked.push_back(mode_hypothesis(mode, vote_views_, camera, object_, kName, confidence));
   }

@@ -1,4 +1,4 @@
-# expect: 8:18: tensor.db': is version 1, this build reads version 4
+# expect: 8:18: tensor.db': is version 1, this build reads version 5
 graph: tensor_database_of_another_version
 nodes:
   read: {type: image.Read, params: {path: ../../../pipelines/images/*.*}}

@@ -38,6 +38,7 @@
 #include "visatec/knowledge/trainable_estimator.hpp"
 #include "visatec/pose/kd_tree.hpp"
 #include "visatec/pose/pose_votes.hpp"
+#include "visatec/pose/view_interpolation.hpp"
 
 namespace visatec::pose {
 
@@ -78,6 +79,21 @@ struct TensorEstimatorOptions {
   double training_scale_ratio = 1.15;
   std::size_t min_votes = 3;          // smaller modes are no hypotheses
   double half_confidence_votes = 20;  // effective votes that give confidence 0.5
+  // Each training view's canonical patch (view_interpolation.hpp): size, step
+  // and blur are training options; a mode's (theta, phi), alpha, position and
+  // scale are refined between the training views by appearance when
+  // refine_views is set (false: the vote mode's labels).
+  ViewPatchOptions patches;
+  bool refine_views = true;
+  // Near the pole (a mode's theta below pole_theta) the votes trade phi
+  // against alpha (a phi change there is mostly an in-plane turn): the first
+  // hypothesis's refinement then also starts from the views refine_phi_starts
+  // phi steps either side of the mode's and from the two views of the mode's
+  // row that correlate best with the query, and the result with the best
+  // correlation wins (the foreshortening decides). Elsewhere, and for the
+  // other hypotheses, it starts from the mode's view only.
+  int refine_phi_starts = 2;
+  double pole_theta = 15.0 * 3.14159265358979323846 / 180.0;
 };
 
 // Why the options cannot work ("" when they can).
@@ -104,7 +120,7 @@ std::vector<PoseVoteMode> cluster_tensor_votes(const std::vector<PoseVote>& vote
 class TensorEstimator : public knowledge::TrainableEstimator {
  public:
   static constexpr const char* kName = "tensor";
-  static constexpr std::uint32_t kVersion = 4;
+  static constexpr std::uint32_t kVersion = 5;
 
   explicit TensorEstimator(std::string object, TensorEstimatorOptions options = {});
 
@@ -131,6 +147,7 @@ class TensorEstimator : public knowledge::TrainableEstimator {
     Pose cMo;
     VoteView vote;            // label, depth and focal length for cMo
     cv::Point2d reference;    // the reference point's pixel
+    cv::Mat patch;            // canonical patch (view_interpolation.hpp), CV_32F
   };
   // A doublet of a training view, in float as it is saved (a loaded database
   // then matches exactly like the trained one).
@@ -140,12 +157,19 @@ class TensorEstimator : public knowledge::TrainableEstimator {
     float x1 = 0, y1 = 0, x2 = 0, y2 = 0;  // first and second position, pixels
   };
   void build_index();
+  // The mode refined between the training views by appearance (unchanged when
+  // the refinement is refused); image: the query's grey image as float;
+  // more_starts: also from the views
+  // refine_phi_starts phi steps either side (the first hypothesis's).
+  PoseVoteMode refine(const PoseVoteMode& mode, const cv::Mat& image, const CameraModel& camera,
+                      bool more_starts) const;
 
   std::string object_;
   TensorEstimatorOptions options_;
   std::vector<View> views_;
   std::vector<VoteView> vote_views_;  // views_[i].vote, as mode_hypothesis takes them
   std::vector<Prototype> prototypes_;
+  std::vector<ViewAppearance> appearances_;  // per view, from the patches
   KdTree index_;  // rows 2i (as trained) and 2i + 1 (swapped) for prototype i
 };
 

@@ -19,7 +19,7 @@ grids:
   - {theta_from: 0, theta_to: 0.17453292519943295, theta_step: 0.17453292519943295, phi_from: 0, phi_to: 0.17453292519943295, phi_step: 0.17453292519943295, distance: 0.40000000000000002, roll: 0}
 estimators:
   - {name: ncc_nearest_view, version: 1, database: ncc_nearest_view.db}
-  - {name: tensor, version: 4, database: tensor.db}
+  - {name: tensor, version: 5, database: tensor.db}
 optimal_view: ~
 views:
   - {id: 0, theta: 0, phi: 0, roll: 0, distance: 0.40000000000000002}
