@@ -139,6 +139,24 @@ void BM_TensorEstimate200Views(benchmark::State& state) {
 }
 BENCHMARK(BM_TensorEstimate200Views)->Unit(benchmark::kMillisecond);
 
+// The same without the refinement between the training views (the vote mode's
+// labels): the refinement's cost is the difference.
+void BM_TensorEstimate200ViewsVotesOnly(benchmark::State& state) {
+  static const std::unique_ptr<pose::TensorEstimator> votes_only = [] {
+    auto e = std::make_unique<pose::TensorEstimator>(tensor());
+    pose::TensorEstimatorOptions o = e->options();
+    o.refine_views = false;
+    e->set_options(o);
+    return e;
+  }();
+  OneThread one;
+  for (auto _ : state) {
+    const ObjectHypotheses h = votes_only->estimate(data().query, data().camera, 5);
+    benchmark::DoNotOptimize(h.ranked.data());
+  }
+}
+BENCHMARK(BM_TensorEstimate200ViewsVotesOnly)->Unit(benchmark::kMillisecond);
+
 // The log-polar estimator's features alone: Harris points and their log-polar patches (with spectra).
 void BM_LogPolarFeatures(benchmark::State& state) {
   const pose::LogPolarEstimator& estimator = log_polar();
