@@ -22,7 +22,10 @@
 //    differs between images, so each prototype is stored both ways round.
 //  - theta and phi between the training views: the mode of the flat kernel is
 //    the mean of the votes within a bandwidth of it, so neighbouring training
-//    views that both vote for the query interpolate its labels by their votes.
+//    views that both vote for the query interpolate its labels by their votes;
+//    with refine_views each mode is then refined by appearance between the
+//    training views (view_interpolation.hpp), which moves theta and phi by the
+//    image rather than by the counts of agreeing votes.
 //  - Confidence: the mode's effective number of votes E (cluster::Mode::confidence,
 //    the seed's "estimated probability of the cluster mean times the number of
 //    votes") mapped to [0, 1] as E / (E + half_confidence_votes): it does not
