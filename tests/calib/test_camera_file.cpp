@@ -53,6 +53,12 @@ TEST_CASE("a camera file of the wrong shape is one error naming the file") {
         ": distortion_coefficients must be one row or column of numbers");
   CHECK(error_reading(K + matrix("distortion_coefficients", 2, 2, "d", "0.1, 0, 0, 0")) ==
         ": distortion_coefficients must be one row or column of numbers");
+  // Found by the calibration_yaml fuzz target: OpenCV allocated 51 GB for
+  // "cols: ,"; sizes are checked before it reads a matrix.
+  CHECK(error_reading("camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: ,\n   dt: d\n   data: [ 1 ]\n") ==
+        ": camera_matrix must be 3x3");
+  CHECK(error_reading(K + matrix("distortion_coefficients", 100000, 100000, "d", "0")) ==
+        ": distortion_coefficients must be at most 14 numbers");
 }
 
 // Found by the calibration_yaml fuzz target: for a key that starts with ':'

@@ -1,6 +1,7 @@
 #include "visatec/engine/formats/camera_model.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace visatec {
@@ -32,15 +33,26 @@ CameraModel CameraModel::read(const std::filesystem::path& file) {
   CameraModel m;
   cv::Mat K, D;
   // A node of another shape than the reader expects (a list where a matrix
-  // belongs, a matrix with fewer numbers than its size) is an OpenCV assertion.
+  // belongs, a matrix with fewer numbers than its size) is an OpenCV assertion;
+  // the sizes are checked before OpenCV reads a matrix, since it allocates what
+  // a corrupt header makes of them (51 GB for "cols: ,").
+  bool square = true, few_coefficients = true;
   try {
-    fs["camera_matrix"] >> K;
-    fs["distortion_coefficients"] >> D;
+    const cv::FileNode k = fs["camera_matrix"], d = fs["distortion_coefficients"];
+    square = !k.isMap() || (int(k["rows"]) == 3 && int(k["cols"]) == 3);
+    few_coefficients = !d.isMap() || (int(d["rows"]) >= 0 && int(d["cols"]) >= 0 &&
+                                      std::int64_t(int(d["rows"])) * int(d["cols"]) <= 14);
+    if (square && few_coefficients) {
+      k >> K;
+      d >> D;
+    }
     fs["image_width"] >> m.width;
     fs["image_height"] >> m.height;
   } catch (const std::exception& e) {
     throw std::runtime_error(file.string() + ": not an OpenCV calibration file: " + e.what());
   }
+  if (!few_coefficients)
+    throw std::runtime_error(file.string() + ": distortion_coefficients must be at most 14 numbers");
   if (K.rows != 3 || K.cols != 3 || K.channels() != 1)
     throw std::runtime_error(file.string() + ": camera_matrix must be 3x3");
   if (!D.empty() && (D.channels() != 1 || (D.rows != 1 && D.cols != 1)))
