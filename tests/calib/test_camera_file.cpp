@@ -69,3 +69,14 @@ TEST_CASE("a calibration file that OpenCV's parser throws a std::length_error fo
   CHECK_THAT(error_reading(bad_key, true), Catch::StartsWith(": not a hand-eye file"));
   CHECK(error_reading("tMc: [ 0, 0, 0.1, 0, 0, 0 ]\nmethod: tsai\npose_pairs: 3\n", true).empty());
 }
+
+// Found by the calibration_yaml fuzz target: OpenCV 4.6's YAML parser never
+// returns from this 92-byte file with NUL bytes in it.
+TEST_CASE("a calibration file holding a NUL byte is refused before OpenCV parses it") {
+  const std::string fuzzed =
+      test::read_file(std::filesystem::path(VISATEC_SOURCE_DIR) / "tests/fuzz/regressions/calibration_yaml/fuzzer_nul_bytes_hang_opencv");
+  const auto file = test::scratch_folder("calib/camera_file") / "nul.yaml";
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << fuzzed.substr(1);
+  CHECK_THROWS_WITH(CameraModel::read(file), Catch::Contains(file.string()) && Catch::Contains("NUL byte"));
+  CHECK_THROWS_WITH(calib::read_hand_eye(file), Catch::Contains(file.string()) && Catch::Contains("NUL byte"));
+}

@@ -1,6 +1,8 @@
 #include "visatec/engine/formats/camera_model.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <cstdint>
 #include <stdexcept>
 
@@ -21,6 +23,14 @@ cv::Point2d CameraModel::project(const Eigen::Vector3d& p) const {
 
 CameraModel CameraModel::read(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) throw std::runtime_error(file.string() + ": camera file does not exist");
+  // OpenCV 4.6's YAML parser loops for ever on some files holding a NUL byte;
+  // a calibration file is text.
+  {
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find('\0') != std::string::npos)
+      throw std::runtime_error(file.string() + ": not an OpenCV calibration file: it holds a NUL byte");
+  }
   cv::FileStorage fs;
   // OpenCV's parser throws more than cv::Exception: a key starting with ':' in
   // a nested map is a std::length_error from inside FileStorage::open.

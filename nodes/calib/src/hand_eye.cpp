@@ -1,5 +1,8 @@
 #include "visatec/calib/hand_eye.hpp"
 
+#include <fstream>
+#include <iterator>
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
@@ -84,6 +87,12 @@ void write_hand_eye(const std::filesystem::path& file, const Pose& tMc, HandEyeM
 
 Pose read_hand_eye(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) throw CalibrationError(file.string() + ": hand-eye file does not exist");
+  {  // OpenCV's YAML parser loops for ever on some files holding a NUL byte (camera_model.cpp)
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find('\0') != std::string::npos)
+      throw CalibrationError(file.string() + ": not a hand-eye file: it holds a NUL byte");
+  }
   std::vector<double> values;
   try {
     cv::FileStorage fs(file.string(), cv::FileStorage::READ);
