@@ -123,3 +123,18 @@ TEST_CASE("a matrix header larger than its payload is refused before anything is
   CHECK_THAT(huge, Catch::Contains("m.db") && Catch::Contains("ends early"));
   CHECK_THAT(negative, Catch::Contains("m.db") && Catch::Contains("a matrix of 2147483648x0"));
 }
+
+// Found by the knowledge_files fuzz target (UBSan: memcpy to the null data of an
+// empty matrix).
+TEST_CASE("an empty matrix reads back empty") {
+  const auto dir = test::scratch_folder("knowledge/database_empty_matrix");
+  DatabaseWriter w;
+  w.matrix(cv::Mat(0, 3, CV_32F));
+  w.u32(5);
+  write_database(dir / "e.db", "test_kind", 3, w);
+  DatabaseReader r = read_database(dir / "e.db", "test_kind", 3);
+  const cv::Mat m = r.matrix();
+  CHECK(m.empty());
+  CHECK(r.u32() == 5);
+  CHECK(r.at_end());
+}

@@ -77,5 +77,8 @@ for target in "${targets[@]}"; do
     echo "$target: FINDING $finding (log: $build_dir/logs/$target.log)"
     break
   done
-  echo "$target: $executions executions, final $(grep -E "^#[0-9]+[[:space:]]+(DONE|NEW|REDUCE|pulse|INITED)" "$build_dir/logs/$target.log" | tail -1 | grep -o "cov: [0-9]* ft: [0-9]* corp: [0-9]*")"
+  # The corpus is kept across the restarts: the coverage is the largest reached.
+  most() { grep -oE "$1: [0-9]+" "$build_dir/logs/$target.log" | awk '$2 > m {m = $2} END {print m + 0}'; }
+  echo "$target: $executions executions in $((SECONDS - end + time_s)) s, cov: $(most cov) ft: $(most ft)," \
+       "corpus $(ls "$corpus" | wc -l) files"
 done

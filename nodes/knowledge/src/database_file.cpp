@@ -60,7 +60,7 @@ void DatabaseReader::fail(const std::string& why) const {
 }
 void DatabaseReader::take(void* out, std::size_t size) {
   if (bytes_.size() - offset_ < size) fail("ends early (truncated or corrupt payload)");
-  std::memcpy(out, bytes_.data() + offset_, size);
+  if (size > 0) std::memcpy(out, bytes_.data() + offset_, size);  // an empty matrix's data is null
   offset_ += size;
 }
 std::uint32_t DatabaseReader::u32() {
