@@ -129,7 +129,7 @@ class Loader {
                              list_names(kRunKeys) + ")");
         continue;
       }
-      const YAML::Node& v = it->second;
+      const YAML::Node v = it->second;  // a copy: it-> is a proxy that ends with the statement
       const auto at = doc_.value_location(it->first, v);
       const std::optional<std::int64_t> parsed = v.IsScalar() ? parse_int(v.Scalar()) : std::nullopt;
       if (!parsed) {
@@ -230,7 +230,7 @@ class Loader {
           ok = false;
         } else {
           for (auto it = set.begin(); it != set.end(); ++it) {
-            const YAML::Node& v = it->second;
+            const YAML::Node v = it->second;  // a copy: it-> is a proxy that ends with the statement
             if (!v.IsScalar()) {
               error(v, "prepare parameter " + quote(it->first.Scalar()) + " must be a scalar");
               ok = false;
