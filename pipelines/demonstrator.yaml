@@ -30,7 +30,7 @@ params:
   history_views: 5
   silhouette_views: 7      # views whose outlines silhouette.Pose fits together (1: each view alone)
   survey_views: 6          # end of state 3: views on a ring around the optimal view for that fit (0: none)
-  survey_angle_deg: 20     # the ring's angle from the optimal view
+  survey_angle_deg: 25     # the ring's angle from the optimal view
   ignore_cues: ""          # fusion.MultiCue inputs left out, e.g. "estimates_2, in_plane" (tensor alone)
   corrupt_cue: ""          # experiment aid: the fusion input made to fail on purpose from tick corrupt_from on
   corrupt_from: 0

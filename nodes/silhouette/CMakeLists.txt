@@ -7,7 +7,7 @@
 visatec_area_sources(ALGORITHMS NODES)
 visatec_library(visatec_silhouette SOURCES ${ALGORITHMS}
   PUBLIC_DEPS visatec_formats opencv_core Eigen3::Eigen
-  PRIVATE_DEPS opencv_imgproc opencv_calib3d PkgConfig::FFTW3)
+  PRIVATE_DEPS opencv_imgproc opencv_calib3d PkgConfig::FFTW3 TBB::tbb)
 visatec_library(visatec_silhouette_nodes SOURCES ${NODES}
   PUBLIC_DEPS visatec_engine visatec_silhouette)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

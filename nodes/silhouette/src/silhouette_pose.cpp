@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <opencv2/calib3d.hpp>
+#include <tbb/parallel_for.h>
 #include <opencv2/imgproc.hpp>
 
 #include "visatec/silhouette/model_silhouette.hpp"
@@ -285,11 +286,25 @@ FitOverViews fit_over_views(const std::vector<ViewRays>& views, const std::vecto
   Pose rMo = rMo_start;
   for (const Surfaces& grid : levels) {
     for (int it = 0; it < options.iterations; ++it) {
+      // The views' silhouettes in parallel (each a rasterisation of the
+      // model), joined in view order, so the result does not depend on the
+      // threads.
+      std::vector<std::vector<RayPointPair>> view_pairs_of(views.size());
+      std::vector<double> view_squares(views.size(), 0.0);
+      std::vector<char> usable(views.size(), 0);
+      tbb::parallel_for(std::size_t(0), views.size(), [&](std::size_t v) {
+        if (views[v].rays.size() >= 6)
+          usable[v] = view_pairs(views[v], grid, rMo, options, view_pairs_of[v], view_squares[v]);
+      });
       std::vector<RayPointPair> pairs;
       double squares = 0.0;
       bool any = false;
-      for (const ViewRays& view : views)
-        if (view.rays.size() >= 6) any = view_pairs(view, grid, rMo, options, pairs, squares) || any;
+      for (std::size_t v = 0; v < views.size(); ++v) {
+        if (!usable[v]) continue;
+        any = true;
+        pairs.insert(pairs.end(), view_pairs_of[v].begin(), view_pairs_of[v].end());
+        squares += view_squares[v];
+      }
       ++fit.iterations;
       if (!any) return fit;  // the start
       fit.rms_pixels = pairs.empty() ? 0.0 : std::sqrt(squares / pairs.size());
