@@ -246,3 +246,33 @@ TEST_CASE("the survey looks at the object from a ring around the optimal view, t
   bad.survey_angle = 60 * kDegree;
   CHECK_THROWS_WITH(Supervisor(bad), Catch::Contains("survey_angle"));
 }
+
+TEST_CASE("an estimate lost during the survey does not steer its return: the survey's centre does") {
+  World world;
+  SupervisorOptions o = options();
+  o.survey_views = 4;
+  o.survey_angle = 12 * kDegree;
+  Supervisor supervisor(o);
+  RobotState robot;
+  robot.wMt = Pose::from_array({-0.2, 0.2, 0.5, M_PI, 0, 0});
+  const Pose goal = supervisor.optimal_camera_pose(world.wMo, 0.35);
+  bool returned = false;
+  for (int i = 0; i < 60 && !returned; ++i) {
+    const CameraModel camera = world.camera(robot);
+    ObjectHypotheses seen = world.see(camera);
+    // On the ring, the estimator confuses the object with one turned by 180 deg.
+    if (supervisor.state() == SupervisorState::Survey && !seen.ranked.empty()) {
+      Eigen::Isometry3d flipped = seen.ranked[0].cMo.to_isometry();
+      flipped.linear() = flipped.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      seen.ranked[0].cMo = Pose::from_isometry(flipped);
+    }
+    const bool surveying = supervisor.state() == SupervisorState::Survey;
+    const SupervisorDecision d = supervisor.step(robot, seen, camera);
+    if (d.command.kind == RobotCommand::Kind::MoveAbsolute) robot.wMt = d.command.target;
+    returned = surveying && supervisor.state() == SupervisorState::TangentPlane;
+  }
+  REQUIRE(returned);
+  const Pose wMc = robot.wMt * world.tMc;
+  CHECK(rotation_distance(wMc, goal) < 1e-6);
+  CHECK(translation_distance(wMc, goal) < 1e-6);
+}

@@ -263,9 +263,15 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
       return decision;
     }
     // Back onto the optimal view, as the estimate now has it; state 4 follows.
+    // An estimate that has moved further than the ring's angle from the one
+    // the survey began with is taken for a lost one (ring views may lie
+    // beyond the training views), and the survey's own centre is the goal.
     surveyed_ = 0;
     enter(SupervisorState::TangentPlane);
-    decision.command = tool_move(target_wMc, robot, camera);
+    const bool trusted = rotation_distance(status.wMo, survey_wMo_) <= options_.survey_angle &&
+                         translation_distance(status.wMo, survey_wMo_) <=
+                             options_.survey_angle * (survey_target_.translation - survey_wMo_.translation).norm();
+    decision.command = tool_move(trusted ? target_wMc : survey_target_, robot, camera);
     return decision;
   }
 
