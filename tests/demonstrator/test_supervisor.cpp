@@ -82,6 +82,14 @@ Run run(World& world, Supervisor& supervisor, int iterations) {
   return r;
 }
 
+// The states a run went through, each once, in order.
+std::vector<SupervisorState> state_order(const Run& r) {
+  std::vector<SupervisorState> order;
+  for (const auto& s : r.statuses)
+    if (order.empty() || order.back() != s.state) order.push_back(s.state);
+  return order;
+}
+
 }  // namespace
 
 TEST_CASE("with exact estimates the supervisor passes states 1 to 4 and stops at the optimal view") {
@@ -93,10 +101,7 @@ TEST_CASE("with exact estimates the supervisor passes states 1 to 4 and stops at
   REQUIRE(r.statuses.back().converged);
   // States come in order. With exact estimates state 3 ends centred at the
   // optimal view, so state 4 finds nothing to move and is done at once.
-  std::vector<SupervisorState> order;
-  for (const auto& s : r.statuses)
-    if (order.empty() || order.back() != s.state) order.push_back(s.state);
-  CHECK(order == std::vector<SupervisorState>{SupervisorState::Search, SupervisorState::Center,
+  CHECK(state_order(r) == std::vector<SupervisorState>{SupervisorState::Search, SupervisorState::Center,
                                               SupervisorState::HalfSphere, SupervisorState::Done});
   const Pose goal = supervisor.optimal_camera_pose(world.wMo, 0.35);
   const Pose wMc = r.robot.wMt * world.tMc;
@@ -204,10 +209,7 @@ TEST_CASE("the survey looks at the object from a ring around the optimal view, t
   Supervisor supervisor(o);
   const Run r = run(world, supervisor, 60);
   REQUIRE(r.statuses.back().converged);
-  std::vector<SupervisorState> order;
-  for (const auto& s : r.statuses)
-    if (order.empty() || order.back() != s.state) order.push_back(s.state);
-  CHECK(order == std::vector<SupervisorState>{SupervisorState::Search, SupervisorState::Center,
+  CHECK(state_order(r) == std::vector<SupervisorState>{SupervisorState::Search, SupervisorState::Center,
                                               SupervisorState::HalfSphere, SupervisorState::Survey,
                                               SupervisorState::Done});
   // The survey's images: the first at the optimal view, then the four ring
