@@ -204,11 +204,10 @@ class SimNode : public Node {
   }
 
   void process(ProcessContext& context) override {
-    CameraModel camera = camera_;
     const Pose& wMt = kState(context).wMt;
     const Pose wMc_true = wMt * tMc_;
-    camera.wMc = wMc_true;
-    cv::Mat image = persistent_ ? render_persistent(camera) : sim::render(scene_, camera, wMc_true, render_);
+    cv::Mat image = persistent_ ? render_persistent(wMc_true) : sim::render(scene_, camera_, wMc_true, render_);
+    CameraModel camera = camera_;
     camera.wMc = wMt * known_tMc_;
     if (grayscale_) cv::cvtColor(image, image, cv::COLOR_BGR2GRAY);
     kImage.send(context, std::move(image));
@@ -219,7 +218,7 @@ class SimNode : public Node {
   // A running renderer per view in flight: taken from the idle ones (or a
   // new one) and given back after the view, also when it failed (its next
   // view starts a new povray).
-  cv::Mat render_persistent(const CameraModel& camera) {
+  cv::Mat render_persistent(const Pose& wMc) {
     std::unique_ptr<sim::PersistentRenderer> renderer;
     {
       std::lock_guard lock(idle_mutex_);
@@ -237,7 +236,7 @@ class SimNode : public Node {
         node.idle_.push_back(std::move(renderer));
       }
     } give_back{*this, renderer};
-    return renderer->render(camera, *camera.wMc);
+    return renderer->render(camera_, wMc);
   }
 
   std::filesystem::path scene_;
