@@ -19,7 +19,7 @@ namespace {
 
 // Processes per hardware thread when RenderPoolOptions::processes is 0
 // (measured, sim/README.md "Render pool").
-constexpr std::size_t kProcessesPerHardwareThread = 2;
+constexpr std::size_t kProcessesPerHardwareThread = 4;
 // Automatic batches: a 1/kShareDivisor share of the views left per process,
 // so batches shrink towards the end and the last runs finish close together.
 constexpr std::size_t kShareDivisor = 2;

@@ -3,7 +3,7 @@
 // time (UseRealTime): the work happens in child processes. Compare
 // BM_SimRenderBatch/N/W against BM_SimRenderPerView/N/W of the same arguments.
 //
-// The render pool (issue 9): 24 training views of the power socket at 320x240,
+// The render pool (issue 9): 24 or 200 training views of the power socket at 320x240,
 // one povray process per view one after another (BM_SimRenderPoolBaseline)
 // against sim::render_views (BM_SimRenderPool), at antialias depths 0 and 3.
 // Counters: views_per_s; cpu_s_per_view, the POV-Ray CPU time (user + system
@@ -23,6 +23,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include <unistd.h>
@@ -88,12 +89,18 @@ BENCHMARK(BM_SimRenderBatch)->Args({16, 160})->Args({16, 320})->Unit(benchmark::
 namespace {
 
 // Training views of 6.1.2: the upper half-sphere around the power socket at
-// 0.35 m, theta 10-40 deg, phi every 45 deg (4 x 6 = 24 views).
-std::vector<visatec::Pose> socket_training_views() {
+// 0.35 m. 24 views: theta 10-40 deg, phi every 60 deg (4 x 6). 200 views, the
+// size of a training run (seed 6.4.4): theta 5-40 deg in 5 deg steps, phi
+// 0-180 deg in 7.5 deg steps (8 x 25).
+std::vector<visatec::Pose> socket_training_views(int count) {
+  const bool training_run = count == 200;
+  if (!training_run && count != 24) throw std::invalid_argument("socket_training_views: 24 or 200 views");
+  const int rings = training_run ? 8 : 4, per_ring = training_run ? 25 : 6;
+  const double theta_step = training_run ? 5.0 : 10.0, phi_step = training_run ? 7.5 : 60.0;
   std::vector<visatec::Pose> poses;
-  for (int t = 1; t <= 4; ++t)
-    for (int p = 0; p < 6; ++p) {
-      const double theta = 10.0 * t * M_PI / 180.0, phi = 60.0 * p * M_PI / 180.0;
+  for (int t = 1; t <= rings; ++t)
+    for (int p = 0; p < per_ring; ++p) {
+      const double theta = theta_step * t * M_PI / 180.0, phi = phi_step * p * M_PI / 180.0;
       const Eigen::Vector3d target(0, 0, 0.017);
       const Eigen::Vector3d eye =
           target + 0.35 * Eigen::Vector3d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
@@ -197,7 +204,7 @@ class RunMeter {
 // Baseline: one povray process per view, one after another, povray's own
 // thread count (one per core).
 void BM_SimRenderPoolBaseline(benchmark::State& state) {
-  const auto poses = socket_training_views();
+  const auto poses = socket_training_views(int(state.range(1)));
   const auto options = socket_options(int(state.range(0)));
   const auto scene = workplace_scene();
   RunMeter meter(false);
@@ -209,7 +216,7 @@ void BM_SimRenderPoolBaseline(benchmark::State& state) {
 // The pool: processes (0: its default) and views per povray run (0: automatic
 // shrinking batches).
 void BM_SimRenderPool(benchmark::State& state) {
-  const auto poses = socket_training_views();
+  const auto poses = socket_training_views(int(state.range(3)));
   visatec::sim::RenderPoolOptions options;
   options.render = socket_options(int(state.range(0)));
   options.processes = int(state.range(1));
@@ -222,21 +229,35 @@ void BM_SimRenderPool(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_SimRenderPoolBaseline)->ArgName("aa")->Arg(0)->Arg(3)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
-// {antialias depth, processes, views per run}: the default (0, 0) and the
-// choices it was picked from.
+// {antialias depth, views}
+BENCHMARK(BM_SimRenderPoolBaseline)
+    ->ArgNames({"aa", "views"})
+    ->Args({0, 24})
+    ->Args({3, 24})
+    ->Args({0, 200})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+// {antialias depth, processes, views per run, views}: the default (0, 0) and
+// the choices it was picked from; 200 views is a training run's size.
 BENCHMARK(BM_SimRenderPool)
-    ->ArgNames({"aa", "processes", "batch"})
-    ->Args({0, 0, 0})
-    ->Args({0, 2, 1})
-    ->Args({0, 4, 1})
-    ->Args({0, 8, 1})
-    ->Args({0, 2, 0})
-    ->Args({0, 8, 0})
-    ->Args({0, 4, 6})
-    ->Args({3, 0, 0})
-    ->Args({3, 8, 0})
-    ->Args({3, 4, 1})
+    ->ArgNames({"aa", "processes", "batch", "views"})
+    ->Args({0, 0, 0, 24})
+    ->Args({0, 2, 1, 24})
+    ->Args({0, 4, 1, 24})
+    ->Args({0, 8, 1, 24})
+    ->Args({0, 2, 0, 24})
+    ->Args({0, 8, 0, 24})
+    ->Args({0, 4, 6, 24})
+    ->Args({3, 0, 0, 24})
+    ->Args({3, 8, 0, 24})
+    ->Args({3, 4, 1, 24})
+    ->Args({0, 0, 0, 200})
+    ->Args({0, 4, 0, 200})
+    ->Args({0, 8, 0, 200})
+    ->Args({0, 16, 0, 200})
+    ->Args({0, 4, 25, 200})
+    ->Args({3, 0, 0, 200})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);

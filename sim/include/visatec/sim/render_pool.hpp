@@ -25,9 +25,9 @@
 namespace visatec::sim {
 
 struct RenderPoolOptions {
-  // POV-Ray processes in flight. 0: two per hardware thread (sim/README.md,
-  // "Render pool": on 2 cores 4 processes rendered 3x the views per second of
-  // one process after another; 8 were within the noise).
+  // POV-Ray processes in flight. 0: four per hardware thread (sim/README.md,
+  // "Render pool": a povray run waits for much of its time, so on 2 cores 8
+  // processes kept both busy over a 200-view training render, 4 did not quite).
   int processes = 0;
   // render.threads 0: each process gets hardware threads / processes (at
   // least 1), so that processes x threads does not oversubscribe the cores.
