@@ -7,6 +7,9 @@
 #   visatec run pipelines/demonstrator.yaml
 #   visatec run pipelines/demonstrator.yaml --set object_x=-0.05 --set seed=3
 #   visatec run pipelines/demonstrator.yaml --set ignore_cues=in_plane --set history_views=1
+#   visatec run pipelines/demonstrator.yaml --set object=milk_carton --set train_theta_to=72 \
+#     --set train_phi_to=348 --set train_step=12 --set train_distance=0.8 --set train_roll=90 ...
+#     (tools/demonstrator_experiments/README.md: the carton's whole settings)
 #
 # Writes OUTPUT/demonstrator.csv (one row per iteration: state, poses,
 # estimate, and the errors against the true object's optimal view) and
@@ -14,7 +17,7 @@
 graph: demonstrator
 description: Search, centre, move to the optimal view, centre again (states 1-4), over a trained knowledge base
 params:
-  object: power_socket
+  object: power_socket     # the sim object (camera.Sim object), its knowledge base and silhouette: power_socket, motor_housing, milk_carton
   knowledge: ../build/knowledge
   hand_eye_file: ../build/calibration/hand_eye.yaml   # calib.HandEye's tMc: the loop's camera pose (wMt * tMc)
   camera_mount: [0.03, -0.02, 0.06, 0, 0, 0.05]       # the simulated camera's true tMc: the render only
@@ -22,6 +25,7 @@ params:
   backend: sim
   connection: ""
   start: [0.2, -0.15, 0.45, 3.14159265358979, 0, 0]
+  reference_height: 0.45   # the search plane of states 1 and 2, tool height above the base, metres
   seed: 1
   object_x: 0.08
   object_y: -0.05
@@ -42,6 +46,8 @@ params:
   train_phi_from: 0
   train_phi_to: 180
   train_step: 10
+  train_distance: 0.4      # the training views' camera distance from the object's reference point, metres
+  train_roll: 0            # the training views' camera roll, degrees (90: a tall object's vertical along the image's width)
 prepare:
   - graph: calibrate_hand_eye.yaml
     unless_exists: "${hand_eye_file}"
@@ -60,6 +66,8 @@ prepare:
       phi_from: "${train_phi_from}"
       phi_to: "${train_phi_to}"
       phi_step: "${train_step}"
+      distance: "${train_distance}"
+      roll: "${train_roll}"
       optimal_view: true
 run:
   max_in_flight: 1
@@ -80,7 +88,8 @@ nodes:
     type: camera.Sim
     params:
       scene: ../sim/scenes/workplace.pov
-      declarations: "Object=1, ObjectX=${object_x}, ObjectY=${object_y}, ObjectYaw=${object_yaw}"
+      object: "${object}"
+      declarations: "ObjectX=${object_x}, ObjectY=${object_y}, ObjectYaw=${object_yaw}"
       hand_eye: "${camera_mount}"
       hand_eye_file: "${hand_eye_file}"
       width: "${width}"
@@ -122,7 +131,7 @@ nodes:
     type: demonstrator.Supervisor
     params:
       knowledge: "${knowledge}/${object}"
-      reference_height: 0.45
+      reference_height: "${reference_height}"
       search_area: [-0.25, 0.25, -0.25, 0.25]
       cells: 3
       seed: "${seed}"

@@ -18,7 +18,8 @@ params:
   start: [0.2, -0.15, 0.45, 3.14159265358979, 0, 0]   # sim backend's start pose wMt
   seed: 1                      # of the semi-random search
   scene: ../sim/scenes/workplace.pov
-  object: "Object=1, ObjectX=0.08, ObjectY=-0.05, ObjectYaw=0.4"   # power socket on black velvet
+  object: power_socket         # power_socket, motor_housing or milk_carton (camera.Sim object), on black velvet
+  placement: "ObjectX=0.08, ObjectY=-0.05, ObjectYaw=0.4"
   output: ../build/output/servo_center
   tolerance: 1.0               # pixels
 run:
@@ -40,7 +41,8 @@ nodes:
     type: camera.Sim
     params:
       scene: "${scene}"
-      declarations: "${object}"
+      object: "${object}"
+      declarations: "${placement}"
       hand_eye: [0.03, -0.02, 0.06, 0, 0, 0.05]   # tMc: camera beside the tool axis, parallel to it
       width: 320
       height: 240

@@ -16,6 +16,7 @@ params:
   phi_to: 180
   phi_step: 10
   distance: 0.4
+  roll: 0                 # the camera's roll about its optical axis, degrees (90: the object's vertical along the image's width)
   width: 320
   height: 240
   antialias: 0
@@ -36,6 +37,7 @@ nodes:
       phi_to_deg: "${phi_to}"
       phi_step_deg: "${phi_step}"
       distance: "${distance}"
+      roll_deg: "${roll}"
       width: "${width}"
       height: "${height}"
       antialias: "${antialias}"

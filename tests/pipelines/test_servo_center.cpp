@@ -98,6 +98,13 @@ TEST_CASE("visatec validate reports servo_center's refused parameters at their l
   CHECK_THAT(bad.output, Catch::Contains(location_of("      scene:") +
                                          ": error: node 'camera' (camera.Sim): parameter 'scene': scene file "
                                          "/nonexistent/workplace.pov does not exist"));
+  // The object is named once, for camera.Sim's `object`; a name that is no sim object is refused there.
+  auto teapot = run_process({VISATEC_CLI, "validate", kPipeline, "--set", "object=teapot"});
+  INFO(teapot.output);
+  CHECK(teapot.exit_code == 2);
+  CHECK_THAT(teapot.output, Catch::Contains(location_of("      object:") +
+                                            ": error: node 'camera' (camera.Sim): parameter 'object': 'teapot' is no "
+                                            "sim object (known: power_socket, motor_housing, milk_carton)"));
   // A parameter refused on its own is reported alone: the node's rules would see a default in its place.
   auto short_pose = run_process({VISATEC_CLI, "validate", kPipeline, "--set", "start=[0, 0, 0.45]"});
   INFO(short_pose.output);

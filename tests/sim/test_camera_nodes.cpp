@@ -95,6 +95,35 @@ TEST_CASE("camera.Sim renders the same views with and without its persistent pov
   }
 }
 
+TEST_CASE("camera.Sim: `object` shows the sim object of that name, as the scene's Object number does", "[sim][nodes]") {
+  Registry registry;
+  register_camera_nodes(registry);
+  const auto render = [&](const std::string& object, const std::string& declarations) {
+    testing::NodeHarness camera(registry, "camera.Sim",
+                                {{"scene", scene_path("workplace.pov").string()},
+                                 {"width", std::int64_t(80)},
+                                 {"height", std::int64_t(60)},
+                                 {"antialias", std::int64_t(0)},
+                                 {"object", object},
+                                 {"declarations", declarations},
+                                 {"persistent", false}});
+    RobotState state;
+    state.wMt = look_at({0.05, -0.35, 0.3}, {0, 0, 0.08});
+    camera.set_input("state", state);
+    camera.process();
+    return camera.output<cv::Mat>("image").clone();
+  };
+  const cv::Mat carton = render("milk_carton", "ObjectX=0.01"), numbered = render("", "Object=3, ObjectX=0.01");
+  const cv::Mat socket = render("power_socket", "ObjectX=0.01");
+  REQUIRE(carton.size() == numbered.size());
+  CHECK(cv::norm(carton, numbered, cv::NORM_INF) == 0);
+  // The carton (240 mm tall) and the socket differ in many pixels.
+  cv::Mat differs;
+  cv::compare(carton, socket, differs, cv::CMP_NE);
+  cv::cvtColor(differs, differs, cv::COLOR_BGR2GRAY);
+  CHECK(cv::countNonZero(differs) > 400);
+}
+
 TEST_CASE("camera.Sim: visatec validate refuses what it cannot render, at the parameter's line", "[sim][nodes]") {
   Registry registry;
   register_camera_nodes(registry);
@@ -128,6 +157,12 @@ TEST_CASE("camera.Sim: visatec validate refuses what it cannot render, at the pa
              Catch::Contains("graph.yaml:8:21: " + node + "'declarations': 'Background' is not NAME=NUMBER"));
   CHECK_THAT(validate("      scene: " + scene + "\n      declarations: \"Object=1, 2nd=3\"\n"),
              Catch::Contains("graph.yaml:8:21: ") && Catch::Contains("'2nd' is not a POV-Ray identifier"));
+  CHECK(validate("      scene: " + scene + "\n      object: milk_carton\n      declarations: ObjectX=0.1\n").empty());
+  CHECK_THAT(validate("      scene: " + scene + "\n      object: teapot\n"),
+             Catch::Contains("graph.yaml:8:15: " + node + "'object': 'teapot' is no sim object (known: power_socket, "
+                             "motor_housing, milk_carton)"));
+  CHECK_THAT(validate("      scene: " + scene + "\n      object: milk_carton\n      declarations: \"Object=3\"\n"),
+             Catch::Contains("graph.yaml:8:15: " + node + "'object': names the object, and declarations sets Object too"));
   CHECK_THAT(validate("      scene: " + scene + "\n      hand_eye: [1, 2, 3]\n"),
              Catch::Contains("graph.yaml:8:17: ") && Catch::Contains("needs 6 numbers, got 3"));
   CHECK_THAT(validate("      scene: " + scene + "\n      camera_file: missing.yaml\n"),

@@ -19,6 +19,7 @@
 #include "visatec/engine/formats/robot_state.hpp"
 #include "visatec/engine/node.hpp"
 #include "visatec/engine/registry.hpp"
+#include "visatec/knowledge/sim_objects.hpp"
 #include "visatec/sim/persistent_renderer.hpp"
 #include "visatec/sim/render.hpp"
 #include "visatec/sim/render_options.hpp"
@@ -73,6 +74,21 @@ std::string check_intrinsics(const CameraModel& camera) {
   return "";
 }
 
+// Empty when `object` is empty or a sim object whose Object number the
+// declarations do not set too, else why not.
+std::string check_object(const std::string& object, const std::string& declarations) {
+  if (object.empty()) return "";
+  if (!knowledge::find_sim_object(object)) {
+    std::string known;
+    for (const auto& o : knowledge::sim_objects()) known += (known.empty() ? "" : ", ") + o.name;
+    return "'" + object + "' is no sim object (known: " + known + ")";
+  }
+  std::string why;
+  if (parse_declarations(declarations, why).count("Object"))
+    return "names the object, and declarations sets Object too: give it once";
+  return "";
+}
+
 struct SimCameraOptions {
   std::filesystem::path scene;
   std::array<double, 6> hand_eye{0, 0, 0, 0, 0, 0};
@@ -85,6 +101,7 @@ struct SimCameraOptions {
   bool light_b = true;
   int antialias = 3;
   std::string declarations;
+  std::string object;
   bool grayscale = false;
   std::string povray = "povray";
   bool persistent = true;
@@ -107,7 +124,10 @@ struct SimCameraOptions {
     s.field("light_b", &SimCameraOptions::light_b, "light B on");
     s.field("antialias", &SimCameraOptions::antialias, "antialiasing depth, 0: one ray a pixel").range(0, 9);
     s.field("declarations", &SimCameraOptions::declarations,
-            "scene declarations \"Name=1, Other=2.5\" (e.g. Background=2, Object=1)");
+            "scene declarations \"Name=1, Other=2.5\" (e.g. Background=2, ObjectX=0.1)");
+    s.field("object", &SimCameraOptions::object,
+            "the sim object shown, by its knowledge-base name (power_socket, motor_housing, milk_carton): sets the "
+            "scene's Object number (knowledge::sim_objects()); empty: the declarations' Object or the scene's own");
     s.field("grayscale", &SimCameraOptions::grayscale, "output a single-channel grey image (seed 6.3.2)");
     s.field("povray", &SimCameraOptions::povray, "the povray program (a name is looked up in PATH)");
     s.field("persistent", &SimCameraOptions::persistent,
@@ -119,6 +139,7 @@ struct SimCameraOptions {
       parse_declarations(o.declarations, why);
       return why;
     });
+    s.rule("object", [](const SimCameraOptions& o) { return check_object(o.object, o.declarations); });
     // The calibration file gives the image size and focal lengths: a size or
     // field of view set beside it would be silently ignored.
     const SimCameraOptions defaults;
@@ -173,6 +194,8 @@ struct SimCameraOptions {
     r.povray = povray;
     std::string why;
     r.declarations = parse_declarations(declarations, why);
+    if (const knowledge::SimObject* shown = object.empty() ? nullptr : knowledge::find_sim_object(object))
+      r.declarations["Object"] = shown->id;
     return r;
   }
 };
