@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "experiments.hpp"
+#include "visatec/knowledge/sim_objects.hpp"
 
 namespace fs = std::filesystem;
 using namespace visatec::experiments;
@@ -55,6 +56,16 @@ int main(int argc, char** argv) {
   runs.knowledge = binary / "knowledge";
   std::string configurations_text;
   CLI::App* r = app.add_subcommand("runs", "random starts x configurations through `visatec run` (figs. 6.18-6.21)");
+  std::vector<std::string> objects;
+  for (const auto& o : visatec::knowledge::sim_objects()) objects.push_back(o.name);
+  r->add_option("--object", runs.object,
+                "the sim object (the graph's `object`; milk_carton: its training grid, search plane and robot box, "
+                "README.md)")
+      ->check(CLI::IsMember(objects))
+      ->capture_default_str();
+  r->add_option("--reference-height", runs.reference_height,
+                "the search plane's and the starts' tool height, metres (default: the object's, 0.45 or the carton's 0.86)")
+      ->check(CLI::Range(0.05, 2.0));
   r->add_option("-o,--output", runs.output, "output folder")->capture_default_str();
   r->add_option("--visatec", runs.visatec, "the visatec program")->check(CLI::ExistingFile)->capture_default_str();
   r->add_option("--pipeline", runs.pipeline, "the demonstrator graph")->check(CLI::ExistingFile)->capture_default_str();
@@ -90,7 +101,7 @@ int main(int argc, char** argv) {
   noise.knowledge = binary / "knowledge" / "power_socket";
   CLI::App* n = app.add_subcommand("noise", "40 noisy images from one camera pose: single, multi-cue, history (4.5)");
   n->add_option("-o,--output", noise.output, "output folder")->capture_default_str();
-  n->add_option("--knowledge", noise.knowledge, "the power socket's knowledge base (with its optimal view)")
+  n->add_option("--knowledge", noise.knowledge, "the knowledge base (with its optimal view)")
       ->check(CLI::ExistingDirectory)->capture_default_str();
   n->add_option("--images", noise.images, "noisy images")->check(CLI::Range(1, 10000))->capture_default_str();
   n->add_option("--sigma", noise.sigma, "Gaussian pixel noise, grey levels (variance sigma^2)")

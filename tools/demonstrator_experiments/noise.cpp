@@ -3,7 +3,8 @@
 // pixel noise added to it `images` times with a fixed seed, and the angular
 // error of cMo against the truth of each single estimator, of multi-cue
 // integration between algorithms, and of history over 3 and 5 views (the
-// camera fixed, so eq. 4.15 moves nothing).
+// camera fixed, so eq. 4.15 moves nothing), and of silhouette.Pose's
+// refinement of the fused estimates as the demonstrator's loop refines them.
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -25,6 +26,8 @@
 #include "visatec/plot/plot.hpp"
 #include "visatec/pose/pose_errors.hpp"
 #include "visatec/pose/pose_estimators.hpp"
+#include "visatec/silhouette/silhouette_pose.hpp"
+#include "visatec/silhouette/surface_model.hpp"
 
 namespace fs = std::filesystem;
 
@@ -41,6 +44,27 @@ std::vector<double> finite(const std::vector<double>& values) {
   std::vector<double> out;
   for (double v : values)
     if (std::isfinite(v)) out.push_back(v);
+  return out;
+}
+
+// silhouette.Pose as the demonstrator's graph runs it (the node's defaults,
+// `hypotheses: 2`): each of the two best hypotheses refined on the image's
+// outline, the best fit kept. The camera never moves, so its fit over views
+// (history_views) would fit the same view again: one view.
+ObjectHypotheses refine_on_silhouette(const ObjectHypotheses& fused, const cv::Mat& image, const CameraModel& camera,
+                                      const silhouette::SurfaceModel& model) {
+  ObjectHypotheses out;
+  const silhouette::SilhouettePoseOptions options;  // the node's defaults
+  const silhouette::ImageOutline outline = silhouette::image_outline(image, camera, options.threshold, options.channel);
+  for (std::size_t i = 0; i < fused.ranked.size() && i < 2; ++i) {
+    const auto fit = silhouette::estimate_pose(outline, camera, model, fused.ranked[i].cMo, options);
+    ObjectHypothesis h = fused.ranked[i];
+    h.cMo = fit.cMo;
+    h.confidence = fit.fit;
+    h.algorithm = "silhouette_pose";
+    out.ranked.push_back(h);
+  }
+  out.rank();
   return out;
 }
 
@@ -75,11 +99,12 @@ int run_noise_experiment(const NoiseSettings& s) {
   for (const auto& name : names_3d) estimators_3d.push_back(knowledge::load_estimator(s.knowledge, name, catalog));
   const auto two_d = knowledge::load_estimator(s.knowledge, "two_d", catalog);
 
+  const silhouette::SurfaceModel model = silhouette::SurfaceModel::of_object(base.object);
   fusion::MultiCueOptions fuse;  // fusion.MultiCue's defaults
   fusion::PoseHistory history_3({0.7, 3}), history_5({0.7, 5});
   std::map<std::string, std::vector<double>> errors;  // degrees, per image
   const std::vector<std::string> columns = {"tensor", "log_polar", "two_d", "multi_cue_t_lp", "multi_cue_t_lp_2d",
-                                            "history_3", "history_5"};
+                                            "history_3", "history_5", "silhouette_t_lp_2d", "silhouette_history_5"};
   cv::RNG random(s.seed);
   ProgressBar bar("noisy images");
   for (int i = 0; i < s.images; ++i) {
@@ -102,12 +127,18 @@ int run_noise_experiment(const NoiseSettings& s) {
     errors["multi_cue_t_lp"].push_back(angular_error_deg(fusion::integrate_cues(between, camera, fuse), truth));
     std::vector<fusion::Cue> with_2d;
     for (auto& e : fusion::with_in_plane(estimates, &in_plane, camera)) with_2d.push_back({std::move(e), 1.0});
-    errors["multi_cue_t_lp_2d"].push_back(angular_error_deg(fusion::integrate_cues(with_2d, camera, fuse), truth));
+    const ObjectHypotheses fused_2d = fusion::integrate_cues(with_2d, camera, fuse);
+    errors["multi_cue_t_lp_2d"].push_back(angular_error_deg(fused_2d, truth));
+    ObjectHypotheses fused_history_5;
     for (auto [history, column] : {std::pair{&history_3, "history_3"}, std::pair{&history_5, "history_5"}}) {
       history->add(i, camera, estimates);
-      errors[column].push_back(
-          angular_error_deg(fusion::integrate_cues(history->cues(), camera, fuse, history->current_weight()), truth));
+      ObjectHypotheses fused = fusion::integrate_cues(history->cues(), camera, fuse, history->current_weight());
+      errors[column].push_back(angular_error_deg(fused, truth));
+      if (history == &history_5) fused_history_5 = std::move(fused);
     }
+    errors["silhouette_t_lp_2d"].push_back(angular_error_deg(refine_on_silhouette(fused_2d, image, camera, model), truth));
+    errors["silhouette_history_5"].push_back(
+        angular_error_deg(refine_on_silhouette(fused_history_5, image, camera, model), truth));
     bar.update(std::size_t(i + 1), std::size_t(s.images));
   }
   bar.finish();
@@ -130,7 +161,9 @@ int run_noise_experiment(const NoiseSettings& s) {
     return out;
   };
   for (const char* c : {"tensor", "log_polar", "two_d"}) single.push_back(series(c));
-  for (const char* c : {"multi_cue_t_lp", "multi_cue_t_lp_2d", "history_3", "history_5"}) fused.push_back(series(c));
+  for (const char* c : {"multi_cue_t_lp", "multi_cue_t_lp_2d", "history_3", "history_5", "silhouette_t_lp_2d",
+                        "silhouette_history_5"})
+    fused.push_back(series(c));
   try {
     plot::write_line_plot(s.output / "fig_4_17_single.png", single,
                           {"single algorithms on noisy images of one view (fig. 4.17)", "image", "angular error, deg"});

@@ -20,6 +20,7 @@
 #include "visatec/engine/formats/pose.hpp"
 #include "visatec/engine/process.hpp"
 #include "visatec/engine/progress_bar.hpp"
+#include "visatec/knowledge/sim_objects.hpp"
 #include "visatec/plot/plot.hpp"
 
 namespace fs = std::filesystem;
@@ -35,6 +36,21 @@ std::vector<Configuration> configurations() {
       {"all_history", "T+LP+2D+history", "", 5, ""},
       {"all_history_failing", "T+LP+2D+history, tensor made to fail", "", 5, "estimates_1"},
   };
+}
+
+ObjectSetup object_setup(const std::string& object) {
+  if (!knowledge::find_sim_object(object)) throw std::invalid_argument("'" + object + "' is no sim object");
+  if (object != "milk_carton") return {};  // the graph's defaults: the power socket's setup (seed 4.2.3)
+  // The carton (seed 6.4.4): 240 mm tall, its reference point at its base.
+  // About 200 training views over the upper half-sphere (theta 0-72, phi
+  // 0-348, 12 deg steps: 210), from 0.8 m and rolled 90 deg, so that the
+  // whole box, its height along the image's width, stays in the 40 deg image
+  // at every theta (13 px margin at least); the search plane as far above
+  // it as the top training view (0.8 m and the mount's 0.06). The robot's
+  // box widened so that the half-sphere of 0.8 m is reachable.
+  return {0.86,
+          {"train_theta_to=72", "train_phi_to=348", "train_step=12", "train_distance=0.8", "train_roll=90",
+           "robot.workspace_min=[-0.9, -0.9, 0.05]", "robot.workspace_max=[0.9, 0.9, 0.9]"}};
 }
 
 namespace {
@@ -103,12 +119,13 @@ std::vector<Start> random_starts(std::uint64_t seed, int count, bool random_obje
   return starts;
 }
 
-// The tool looking straight down (Rx(pi), the graph's default start), turned by yaw about the world's vertical.
-std::string start_pose(const Start& s) {
+// The tool looking straight down (Rx(pi), the graph's default start), turned by yaw about the world's vertical,
+// at `height`.
+std::string start_pose(const Start& s, double height) {
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
   tool.linear() = (Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
                       .toRotationMatrix();
-  tool.translation() = Eigen::Vector3d(s.x, s.y, 0.45);
+  tool.translation() = Eigen::Vector3d(s.x, s.y, height);
   const auto p = Pose::from_isometry(tool).to_array();
   char text[256];
   std::snprintf(text, sizeof text, "[%.9g, %.9g, %.9g, %.9g, %.9g, %.9g]", p[0], p[1], p[2], p[3], p[4], p[5]);
@@ -157,7 +174,7 @@ std::vector<Row> read_rows(const fs::path& csv) {
   return rows;
 }
 
-void run_one(Run& run, const RunsSettings& s) {
+void run_one(Run& run, const RunsSettings& s, const ObjectSetup& setup) {
   fs::create_directories(run.folder);
   const Configuration& c = *run.configuration;
   std::vector<std::string> argv = {s.visatec.string(), "run", s.pipeline.string()};
@@ -165,9 +182,11 @@ void run_one(Run& run, const RunsSettings& s) {
     argv.push_back("--set");
     argv.push_back(name + "=" + value);
   };
+  set("object", s.object);
   set("knowledge", s.knowledge.string());
   set("output", run.folder.string());
-  set("start", start_pose(run.start));
+  set("reference_height", fixed(setup.reference_height, 4));
+  set("start", start_pose(run.start, setup.reference_height));
   set("seed", std::to_string(run.start.seed));
   set("object_x", fixed(run.start.object_x, 6));
   set("object_y", fixed(run.start.object_y, 6));
@@ -182,6 +201,7 @@ void run_one(Run& run, const RunsSettings& s) {
     set("corrupt_from", std::to_string(s.corrupt_from));
     set("fused.corrupt_rotation_deg", fixed(s.corrupt_rotation_deg, 3));
   }
+  for (const std::string& setting : setup.settings) argv.insert(argv.end(), {"--set", setting});
   for (const std::string& setting : s.extra_settings) argv.insert(argv.end(), {"--set", setting});
   ProcessOptions p;
   p.argv = argv;
@@ -250,6 +270,8 @@ int run_demonstrator_experiments(const RunsSettings& s) {
     if (it == all.end()) throw std::runtime_error("no configuration '" + name + "'");
     chosen.push_back(&*it);
   }
+  ObjectSetup setup = object_setup(s.object);
+  if (std::isfinite(s.reference_height)) setup.reference_height = s.reference_height;
   fs::create_directories(s.output);
   const std::vector<Start> starts = random_starts(s.seed, s.runs, s.random_object);
   std::vector<Run> runs;
@@ -273,15 +295,15 @@ int run_demonstrator_experiments(const RunsSettings& s) {
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex mutex;
   // The first run alone when the knowledge base is missing: its prepare: step trains it once.
-  if (!fs::exists(s.knowledge / "power_socket" / "knowledge.yaml") && !runs.empty()) {
-    spdlog::info("no knowledge base in '{}': the first run trains it", s.knowledge.string());
-    run_one(runs[0], s);
+  if (!fs::exists(s.knowledge / s.object / "knowledge.yaml") && !runs.empty()) {
+    spdlog::info("no knowledge base of {} in '{}': the first run trains it", s.object, s.knowledge.string());
+    run_one(runs[0], s, setup);
     next = 1;
     done = 1;
   }
   auto worker = [&] {
     for (std::size_t i; (i = next++) < runs.size();) {
-      run_one(runs[i], s);
+      run_one(runs[i], s, setup);
       std::lock_guard lock(mutex);
       bar.update(++done, runs.size());
       if (runs[i].exit_code != 0)
@@ -363,7 +385,8 @@ int run_demonstrator_experiments(const RunsSettings& s) {
 
   // results.md
   std::ostringstream md;
-  md << "# Demonstrator experiments\n\n" << runs.size() << " runs (" << s.runs << " random starts, "
+  md << "# Demonstrator experiments\n\n" << s.object << ", reference plane " << fixed(setup.reference_height, 2)
+     << " m; " << runs.size() << " runs (" << s.runs << " random starts, "
      << (s.single_runs >= 0 ? std::to_string(std::min(s.single_runs, s.runs)) : std::to_string(s.runs))
      << " for the comparisons without history; " << chosen.size() << " configurations), iterations_per_state " << s.iterations_per_state << ", max_iterations " << s.max_iterations
      << ", start seed " << s.seed << ", failing: tensor turned " << fixed(s.corrupt_rotation_deg, 1) << " deg from tick "
