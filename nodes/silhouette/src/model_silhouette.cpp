@@ -1,5 +1,6 @@
 #include "visatec/silhouette/model_silhouette.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -22,21 +23,56 @@ struct ProjectedGrid {
   }
 };
 
-// Projects the grid and fills its front-facing quads into `mask`.
+// Whether filling the quad with these corners (pixels << kShift) could still
+// change `mask`: cv::fillConvexPoly draws a quad's edges and the spans
+// between them only within the box of its corners rounded to pixels, so a
+// quad whose box is already set all over (or lies outside the image) adds
+// nothing to the union.
+constexpr int kShift = 4;  // sub-pixel vertices for fillConvexPoly
+bool adds_to(const cv::Mat& mask, const cv::Point* corners, cv::Rect& box) {
+  constexpr int kHalf = 1 << (kShift - 1);
+  int x0 = (corners[0].x + kHalf) >> kShift, x1 = x0, y0 = (corners[0].y + kHalf) >> kShift, y1 = y0;
+  for (int k = 1; k < 4; ++k) {
+    const int x = (corners[k].x + kHalf) >> kShift, y = (corners[k].y + kHalf) >> kShift;
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0), x1 = std::min(x1, mask.cols - 1), y1 = std::min(y1, mask.rows - 1);
+  box = x0 <= x1 && y0 <= y1 ? cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1) : cv::Rect();
+  for (int y = y0; y <= y1; ++y) {
+    const uchar* row = mask.ptr<uchar>(y);
+    for (int x = x0; x <= x1; ++x)
+      if (!row[x]) return true;
+  }
+  return false;
+}
+
+// Projects the grid and fills its front-facing quads into `mask`, `drawn`
+// grown to hold every pixel set. The mask is
+// the union of the quads, whatever their order: first every quad with even
+// indices, whose corners are all the grid's vertices, then the others, most
+// of which lie on pixels set already and are skipped (adds_to).
 ProjectedGrid project_and_fill(const SurfaceGrid& surface, const CameraModel& camera, const Eigen::Matrix3d& r,
-                               const Eigen::Vector3d& t, cv::Mat& mask) {
+                               const Eigen::Vector3d& t, cv::Mat& mask, cv::Rect& drawn) {
   const int n1 = surface.azimuths(), n2 = surface.polars();
   ProjectedGrid g{&surface, std::vector<Eigen::Vector3d>(std::size_t(n1) * n2),
                   std::vector<cv::Point2d>(std::size_t(n1) * n2), std::vector<signed char>(std::size_t(n1) * (n2 - 1), 0)};
   std::vector<char> in_front(g.in_camera.size());
+  const double fx = camera.fx(), fy = camera.fy(), cx = camera.cx(), cy = camera.cy();
   for (int j = 0; j < n2; ++j)
     for (int i = 0; i < n1; ++i) {
-      const std::size_t k = g.at(i, j);
+      const std::size_t k = std::size_t(j) * n1 + i;
       g.in_camera[k] = r * surface.point(i, j) + t;
-      in_front[k] = g.in_camera[k].z() > 1e-6;
-      if (in_front[k]) g.projected[k] = camera.project(g.in_camera[k]);
+      const Eigen::Vector3d& p = g.in_camera[k];
+      in_front[k] = p.z() > 1e-6;
+      if (in_front[k]) g.projected[k] = {fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy};  // CameraModel::project
     }
-  constexpr int kShift = 4;  // sub-pixel vertices for fillConvexPoly
+  // Each vertex in fillConvexPoly's sub-pixel units, rounded once for the quads around it.
+  std::vector<cv::Point> vertex(g.in_camera.size());
+  for (std::size_t k = 0; k < vertex.size(); ++k)
+    if (in_front[k])
+      vertex[k] = cv::Point(int(std::lround(g.projected[k].x * (1 << kShift))),
+                            int(std::lround(g.projected[k].y * (1 << kShift))));
+  std::vector<cv::Point> corners_of(std::size_t(n1) * (n2 - 1) * 4);
   for (int j = 0; j + 1 < n2; ++j)
     for (int i = 0; i < n1; ++i) {
       const std::size_t c[4] = {g.at(i, j), g.at(i + 1, j), g.at(i + 1, j + 1), g.at(i, j + 1)};
@@ -47,14 +83,22 @@ ProjectedGrid project_and_fill(const SurfaceGrid& surface, const CameraModel& ca
       const Eigen::Vector3d centre =
           0.25 * (g.in_camera[c[0]] + g.in_camera[c[1]] + g.in_camera[c[2]] + g.in_camera[c[3]]);
       const bool front = normal.dot(centre) < 0.0;
-      g.facing[std::size_t(j) * n1 + i] = front ? 1 : -1;
+      const std::size_t q = std::size_t(j) * n1 + i;
+      g.facing[q] = front ? 1 : -1;
       if (!front) continue;
-      cv::Point corners[4];
-      for (int k = 0; k < 4; ++k)
-        corners[k] = cv::Point(int(std::lround(g.projected[c[k]].x * (1 << kShift))),
-                               int(std::lround(g.projected[c[k]].y * (1 << kShift))));
-      cv::fillConvexPoly(mask, corners, 4, cv::Scalar(255), cv::LINE_8, kShift);
+      for (int k = 0; k < 4; ++k) corners_of[4 * q + k] = vertex[c[k]];
     }
+  for (int pass = 0; pass < 2; ++pass)
+    for (int j = 0; j + 1 < n2; ++j)
+      for (int i = 0; i < n1; ++i) {
+        const std::size_t q = std::size_t(j) * n1 + i;
+        if (g.facing[q] != 1 || (i % 2 == 0 && j % 2 == 0) != (pass == 0)) continue;
+        const cv::Point* corners = &corners_of[4 * q];
+        cv::Rect box;
+        if (!adds_to(mask, corners, box)) continue;
+        cv::fillConvexPoly(mask, corners, 4, cv::Scalar(255), cv::LINE_8, kShift);
+        drawn = drawn.empty() ? box : drawn | box;
+      }
   return g;
 }
 
@@ -67,14 +111,25 @@ ModelSilhouette extract_silhouette(const std::vector<SurfaceGrid>& surfaces, con
   ModelSilhouette out;
   out.mask = cv::Mat::zeros(camera.height, camera.width, CV_8U);
   std::vector<ProjectedGrid> grids;
-  for (const SurfaceGrid& surface : surfaces) grids.push_back(project_and_fill(surface, camera, r, t, out.mask));
+  cv::Rect drawn;
+  for (const SurfaceGrid& surface : surfaces) grids.push_back(project_and_fill(surface, camera, r, t, out.mask, drawn));
 
   // The outline band of all parts together: within 2 pixels inside and 1
-  // outside the mask's edge.
-  cv::Mat inner, outer;
-  cv::erode(out.mask, inner, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
-  cv::dilate(out.mask, outer, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-  const cv::Mat band = outer - inner;
+  // outside the mask's edge, computed around the drawn pixels only (3 pixels
+  // beyond them, the 5x5 erosion's reach from the band: the same as over the
+  // whole image, which is 0 further out).
+  cv::Mat band;
+  cv::Rect around;
+  if (!drawn.empty()) {
+    around = (drawn + cv::Point(-3, -3) + cv::Size(6, 6)) & cv::Rect(0, 0, out.mask.cols, out.mask.rows);
+    cv::Mat inner, outer;
+    cv::erode(out.mask(around), inner, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+    cv::dilate(out.mask(around), outer, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+    band = outer - inner;
+  }
+  const auto in_band = [&](int u, int v) {
+    return around.contains({u, v}) && band.at<uchar>(v - around.y, u - around.x);
+  };
 
   // The contour generator of the polyhedral model: grid edges between a quad
   // facing the camera and one facing away, sampled about every pixel of their
@@ -89,7 +144,7 @@ ModelSilhouette extract_silhouette(const std::vector<SurfaceGrid>& surfaces, con
         const Eigen::Vector3d point = a + (b - a) * ((s + 0.5) / samples);
         const cv::Point2d p = camera.project(point);
         const int u = int(std::lround(p.x)), v = int(std::lround(p.y));
-        if (u < 0 || v < 0 || u >= camera.width || v >= camera.height || !band.at<uchar>(v, u)) continue;
+        if (!in_band(u, v)) continue;
         out.points.push_back(r.transpose() * (point - t));
         out.image_points.push_back(p);
       }

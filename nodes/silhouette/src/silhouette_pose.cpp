@@ -48,8 +48,13 @@ class NearestPoints {
  public:
   NearestPoints(const std::vector<cv::Point2d>& points, int width, int height)
       : points_(points), columns_(std::max(1, width / kCell + 2)), rows_(std::max(1, height / kCell + 2)),
-        buckets_(std::size_t(columns_) * rows_) {
-    for (std::size_t k = 0; k < points.size(); ++k) buckets_[index(cell_of(points[k]))].push_back(k);
+        first_(std::size_t(columns_) * rows_ + 1, 0), members_(points.size()) {
+    // The buckets in one array (a counting sort), each in the points' order.
+    std::vector<std::size_t> bucket_of(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k) ++first_[(bucket_of[k] = index(cell_of(points[k]))) + 1];
+    for (std::size_t b = 1; b < first_.size(); ++b) first_[b] += first_[b - 1];
+    std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
+    for (std::size_t k = 0; k < points.size(); ++k) members_[next[bucket_of[k]]++] = k;
   }
   // The distance to the nearest point (INFINITY when there are none), its index in `nearest`.
   double nearest(const cv::Point2d& query, std::size_t& nearest) const {
@@ -61,7 +66,9 @@ class NearestPoints {
         for (int x = c.x - ring; x <= c.x + ring; ++x) {
           if (std::max(std::abs(x - c.x), std::abs(y - c.y)) != ring || x < 0 || y < 0 || x >= columns_ || y >= rows_)
             continue;
-          for (std::size_t k : buckets_[index({x, y})]) {
+          const std::size_t b = index({x, y});
+          for (std::size_t m = first_[b]; m < first_[b + 1]; ++m) {
+            const std::size_t k = members_[m];
             const cv::Point2d d = points_[k] - query;
             const double d2 = d.dot(d);
             if (d2 < best * best) {
@@ -83,7 +90,8 @@ class NearestPoints {
   std::size_t index(const cv::Point& c) const { return std::size_t(c.y) * columns_ + c.x; }
   const std::vector<cv::Point2d>& points_;
   int columns_, rows_;
-  std::vector<std::vector<std::size_t>> buckets_;
+  std::vector<std::size_t> first_;    // bucket b holds members_[first_[b] .. first_[b + 1])
+  std::vector<std::size_t> members_;  // point indices
 };
 
 double region_overlap(const cv::Mat& model, const cv::Mat& image, double margin) {
