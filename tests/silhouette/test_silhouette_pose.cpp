@@ -132,3 +132,22 @@ TEST_CASE("five rendered views 10 deg apart, fitted together, beat the centre vi
     CHECK(joint.fit > 0.95);
   }
 }
+
+TEST_CASE("starts fitted together in parallel give each start's own fit, bit for bit, in the starts' order") {
+  const test::SilhouetteView view = test::silhouette_view(320, 240, 30, 50, 0.4);
+  const cv::Mat image = extract_silhouette(socket_model().samples(), view.camera, view.cMo).mask;
+  const ImageOutline outline = image_outline(image, view.camera);
+  std::vector<Pose> starts;
+  for (const Eigen::Vector3d axis : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0.2, 0.6, -0.8), Eigen::Vector3d(0, 1, 0)})
+    starts.push_back(test::perturbed(view.cMo, 8 * test::kDegree, axis, socket_centre()));
+  const std::vector<SilhouettePoseResult> together = estimate_poses(outline, view.camera, socket_model(), starts);
+  REQUIRE(together.size() == starts.size());
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const SilhouettePoseResult alone = estimate_pose(outline, view.camera, socket_model(), starts[k]);
+    CHECK(together[k].cMo.to_array() == alone.cMo.to_array());
+    CHECK(together[k].fit == alone.fit);
+    CHECK(together[k].iterations == alone.iterations);
+    CHECK(together[k].rays == alone.rays);
+  }
+  CHECK(estimate_poses(outline, view.camera, socket_model(), {}).empty());
+}

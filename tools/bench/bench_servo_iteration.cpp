@@ -84,8 +84,7 @@ ObjectHypotheses refine(const IterationCase& c, const ObjectHypotheses& fused) {
     if (starts.size() < kRefinedHypotheses) starts.push_back(h.cMo);
   silhouette::ImageOutline outline = silhouette::image_outline(c.image, c.camera, c.single.threshold, c.single.channel);
   ObjectHypotheses out;
-  for (const Pose& start : starts) {
-    const auto fit = silhouette::estimate_pose(outline, c.camera, *c.model, start, c.single);
+  for (const auto& fit : silhouette::estimate_poses(outline, c.camera, *c.model, starts, c.single)) {
     ObjectHypothesis h;
     h.cMo = fit.cMo;
     h.confidence = fit.fit;

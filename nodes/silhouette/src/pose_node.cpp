@@ -138,10 +138,8 @@ class SilhouettePoseNode : public Node {
     }
     silhouette::ImageOutline outline = silhouette::image_outline(image, camera, estimate_.threshold, estimate_.channel);
     ObjectHypotheses out;
-    for (const Pose& start : starts) {
-      const auto fit = silhouette::estimate_pose(outline, camera, *model_, start, estimate_);
+    for (const auto& fit : silhouette::estimate_poses(outline, camera, *model_, starts, estimate_))
       out.ranked.push_back(hypothesis(fit.cMo, fit.fit, camera));
-    }
     out.rank();
     if (options_.history_views > 1 && !out.ranked.empty()) {
       if (!camera.wMc)

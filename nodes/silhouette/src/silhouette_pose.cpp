@@ -348,6 +348,16 @@ SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraMode
   return result;
 }
 
+std::vector<SilhouettePoseResult> estimate_poses(const ImageOutline& outline, const CameraModel& camera,
+                                                 const SurfaceModel& model, const std::vector<Pose>& cMo_starts,
+                                                 const SilhouettePoseOptions& options) {
+  std::vector<SilhouettePoseResult> results(cMo_starts.size());
+  tbb::parallel_for(std::size_t(0), cMo_starts.size(), [&](std::size_t k) {
+    results[k] = estimate_pose(outline, camera, model, cMo_starts[k], options);
+  });
+  return results;
+}
+
 MultiViewPoseResult estimate_pose(const std::vector<OutlineView>& views, const SurfaceModel& model, const Pose& wMo_start,
                                   const SilhouettePoseOptions& options) {
   if (views.empty()) throw std::invalid_argument("estimate_pose: no views");
@@ -363,8 +373,10 @@ MultiViewPoseResult estimate_pose(const std::vector<OutlineView>& views, const S
   const Pose rMw = wMr.inverse();
   Pose rMo = rMw * wMo_start;
   if (options.align_centroid) rMo = centroid_aligned(levels.front(), newest.outline.mask, newest.camera, rMo);
-  std::vector<ViewRays> rays;
-  for (const OutlineView& v : views) {
+  // Each view's rays in parallel (a silhouette and a distance transform each).
+  std::vector<ViewRays> rays(views.size());
+  tbb::parallel_for(std::size_t(0), views.size(), [&](std::size_t k) {
+    const OutlineView& v = views[k];
     const bool is_newest = &v == &newest;
     const Pose rMc = is_newest ? Pose{} : rMw * *v.camera.wMc;
     const Pose cMr = rMc.inverse();
@@ -373,9 +385,9 @@ MultiViewPoseResult estimate_pose(const std::vector<OutlineView>& views, const S
     view.rotation = rMc.rotation_matrix();
     view.centre = rMc.translation;
     view.cMr = cMr;
-    result.rays += view.rays.size();
-    rays.push_back(std::move(view));
-  }
+    rays[k] = std::move(view);
+  });
+  for (const ViewRays& view : rays) result.rays += view.rays.size();
   const FitOverViews fit = fit_over_views(rays, levels, rMo, options);
   result.iterations = fit.iterations;
   result.rms_pixels = fit.rms_pixels;

@@ -73,6 +73,12 @@ struct SilhouettePoseResult {
 // From an outline already extracted.
 SilhouettePoseResult estimate_pose(const ImageOutline& outline, const CameraModel& camera, const SurfaceModel& model,
                                    const Pose& cMo_start, const SilhouettePoseOptions& options = {});
+// Several starts on one outline, each fitted as estimate_pose does, in
+// parallel (oneTBB); the results in the starts' order, the same as one call
+// each.
+std::vector<SilhouettePoseResult> estimate_poses(const ImageOutline& outline, const CameraModel& camera,
+                                                 const SurfaceModel& model, const std::vector<Pose>& cMo_starts,
+                                                 const SilhouettePoseOptions& options = {});
 // From the image.
 SilhouettePoseResult estimate_pose(const cv::Mat& image, const CameraModel& camera, const SurfaceModel& model,
                                    const Pose& cMo_start, const SilhouettePoseOptions& options = {});
