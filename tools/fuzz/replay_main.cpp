@@ -18,6 +18,23 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define VISATEC_REPLAY_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define VISATEC_REPLAY_SANITIZED 1
+#endif
+#endif
+
+#ifdef VISATEC_REPLAY_SANITIZED
+// ASan and TSan reserve terabytes of address space for their shadow memory, so
+// an RLIMIT_AS fails their every later mapping (the asan and tsan presets'
+// replays could not allocate 200 MB): their allocators take the limit instead,
+// and one allocation over it is a report that aborts.
+extern "C" const char* __asan_default_options() { return "max_allocation_size_mb=32768"; }
+extern "C" const char* __tsan_default_options() { return "max_allocation_size_mb=32768"; }
+#endif
+
 int main(int argc, char** argv) {
   if (argc != 4) {
     std::fprintf(stderr, "usage: %s REGRESSION_FOLDER SEED_LIST SOURCE_DIR\n", argv[0]);
@@ -25,10 +42,12 @@ int main(int argc, char** argv) {
   }
   // As libFuzzer's memory limit does: an input that makes a reader allocate
   // what a corrupt header claims fails here too, overcommitting or not.
+#ifndef VISATEC_REPLAY_SANITIZED
   rlimit memory{};
   ::getrlimit(RLIMIT_AS, &memory);
   memory.rlim_cur = std::min<rlim_t>(memory.rlim_max, rlim_t(32) << 30);
   ::setrlimit(RLIMIT_AS, &memory);
+#endif
   namespace fs = std::filesystem;
   std::vector<fs::path> regressions;
   std::error_code ec;
