@@ -6,7 +6,7 @@
 visatec_area_sources(ALGORITHMS NODES)
 visatec_library(visatec_pose SOURCES ${ALGORITHMS}
   PUBLIC_DEPS visatec_formats visatec_knowledge visatec_features visatec_cluster opencv_core opencv_imgproc
-  PRIVATE_DEPS nlohmann_json::nlohmann_json spdlog::spdlog)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json spdlog::spdlog TBB::tbb)
 visatec_library(visatec_pose_nodes SOURCES ${NODES}
   PUBLIC_DEPS visatec_engine visatec_pose visatec_knowledge
   PRIVATE_DEPS visatec_image spdlog::spdlog)

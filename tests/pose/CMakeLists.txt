@@ -3,4 +3,4 @@ visatec_test(visatec_pose_tests SOURCES test_pose_errors.cpp test_hypotheses_jso
   LIBS visatec_pose visatec_pose_nodes visatec_builtin_nodes nlohmann_json::nlohmann_json)
 visatec_test(visatec_pose_rendered_tests SOURCES test_pose_estimators_rendered.cpp
   LIBS visatec_pose visatec_knowledge visatec_sim opencv_imgproc opencv_imgcodecs)
-visatec_test(visatec_pose_tensor_tests SOURCES test_tensor_estimator.cpp test_optimal_view.cpp test_view_interpolation.cpp LIBS visatec_pose visatec_knowledge visatec_sim opencv_imgproc opencv_imgcodecs)
+visatec_test(visatec_pose_tensor_tests SOURCES test_tensor_estimator.cpp test_optimal_view.cpp test_view_interpolation.cpp LIBS visatec_pose visatec_knowledge visatec_sim opencv_imgproc opencv_imgcodecs TBB::tbb)

@@ -8,6 +8,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tbb/global_control.h>
 
 #include "knowledge/knowledge_test_settings.hpp"
 #include "support/scratch_files.hpp"
@@ -291,4 +292,30 @@ TEST_CASE("view trials: the tensor estimator on training images, with their true
   CHECK(trials[2].error == Approx(M_PI));  // no hypothesis: the worst error
   CHECK(trials[2].confidence == 0);
   CHECK(choose_optimal_views(trials).overall.view != 0);
+}
+
+// The refinement's starts run in parallel and are joined in their order.
+TEST_CASE("the tensor estimate is the same on one thread as on several, bit for bit") {
+  const auto estimator = knowledge::load_estimator(socket_base(), TensorEstimator::kName, pose_estimators());
+  const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(socket_base());
+  const cv::Point2d centre(base.camera.cx(), base.camera.cy());
+  cv::Mat turned;  // the pole view turned: near the pole the first hypothesis has several starts
+  cv::warpAffine(view_image(0), turned, cv::getRotationMatrix2D(centre, 25, 1.0), view_image(0).size());
+  for (const cv::Mat& image : {view_image(0), turned, view_image(3), view_image(8)}) {
+    ObjectHypotheses one;
+    {
+      tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+      one = estimator->estimate(image, base.camera, 5);
+    }
+    const ObjectHypotheses several = estimator->estimate(image, base.camera, 5);
+    REQUIRE(!one.empty());
+    REQUIRE(one.ranked.size() == several.ranked.size());
+    for (std::size_t i = 0; i < one.ranked.size(); ++i) {
+      CHECK(one.ranked[i].cMo.to_array() == several.ranked[i].cMo.to_array());
+      CHECK(one.ranked[i].theta == several.ranked[i].theta);
+      CHECK(one.ranked[i].phi == several.ranked[i].phi);
+      CHECK(one.ranked[i].alpha == several.ranked[i].alpha);
+      CHECK(one.ranked[i].confidence == several.ranked[i].confidence);
+    }
+  }
 }

@@ -8,6 +8,7 @@
 #include <set>
 
 #include <opencv2/imgproc.hpp>
+#include <tbb/parallel_for.h>
 
 #include "visatec/cluster/mean_shift.hpp"
 #include "visatec/knowledge/database_file.hpp"
@@ -425,16 +426,23 @@ PoseVoteMode TensorEstimator::refine(const PoseVoteMode& mode, const cv::Mat& im
       if (std::abs(l.roll - centre.roll) > 1e-6 || std::abs(l.distance - centre.distance) > 1e-6 ||
           std::abs(l.theta - centre.theta) > 1e-6 || std::find(starts.begin(), starts.end(), m) != starts.end())
         continue;
-      const PatchAlignment at{mode.u, mode.v, std::remainder(consistent - l.phi * std::cos(l.theta), 2 * kPi), mode.scale};
-      screened.push_back({-patch_correlation(source, appearances_[m], at, options_.patches), m});
+      screened.push_back({0.0, m});
     }
+    tbb::parallel_for(std::size_t(0), screened.size(), [&](std::size_t k) {
+      const knowledge::ViewLabel& l = views_[screened[k].second].vote.label;
+      const PatchAlignment at{mode.u, mode.v, std::remainder(consistent - l.phi * std::cos(l.theta), 2 * kPi), mode.scale};
+      screened[k].first = -patch_correlation(source, appearances_[screened[k].second], at, options_.patches);
+    });
     std::sort(screened.begin(), screened.end());
     for (std::size_t k = 0; k < std::min<std::size_t>(2, screened.size()); ++k) starts.push_back(screened[k].second);
   }
-  double best_correlation = -2;
-  for (std::size_t view : starts) {
-    PoseVoteMode candidate = mode;
-    double correlation = -2;
+  // The starts refined in parallel (oneTBB), the best taken in their order:
+  // the same result as one after another.
+  std::vector<std::pair<PoseVoteMode, double>> refined(starts.size(), {mode, -2.0});
+  tbb::parallel_for(std::size_t(0), starts.size(), [&](std::size_t s) {
+    std::size_t view = starts[s];
+    PoseVoteMode& candidate = refined[s].first;
+    double& correlation = refined[s].second;
     const knowledge::ViewLabel& start = views_[view].vote.label;
     PatchAlignment alignment{mode.u, mode.v, std::remainder(consistent - start.phi * std::cos(start.theta), 2 * kPi),
                              mode.scale};
@@ -466,8 +474,10 @@ PoseVoteMode TensorEstimator::refine(const PoseVoteMode& mode, const cv::Mat& im
           std::remainder(alignment.alpha + view_twist(centre_pose, view_pose(views_[next].vote.label, next)), 2 * kPi);
       view = next;
     }
+  });
+  double best_correlation = -2;
+  for (const auto& [candidate, correlation] : refined)
     if (correlation > best_correlation) best_correlation = correlation, out = candidate;
-  }
   return out;
 }
 
