@@ -294,20 +294,33 @@ TEST_CASE("view trials: the tensor estimator on training images, with their true
   CHECK(choose_optimal_views(trials).overall.view != 0);
 }
 
-// The refinement's starts run in parallel and are joined in their order.
-TEST_CASE("the tensor estimate is the same on one thread as on several, bit for bit") {
+// The doublets' matches and the refinement's starts run in parallel and are
+// joined in their order.
+TEST_CASE("the tensor votes and estimate are the same on one thread as on several, bit for bit") {
   const auto estimator = knowledge::load_estimator(socket_base(), TensorEstimator::kName, pose_estimators());
   const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(socket_base());
   const cv::Point2d centre(base.camera.cx(), base.camera.cy());
   cv::Mat turned;  // the pole view turned: near the pole the first hypothesis has several starts
   cv::warpAffine(view_image(0), turned, cv::getRotationMatrix2D(centre, 25, 1.0), view_image(0).size());
   for (const cv::Mat& image : {view_image(0), turned, view_image(3), view_image(8)}) {
+    const auto& tensor = dynamic_cast<const TensorEstimator&>(*estimator);
     ObjectHypotheses one;
+    std::vector<PoseVote> one_votes;
     {
       tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
       one = estimator->estimate(image, base.camera, 5);
+      one_votes = tensor.votes(image);
     }
     const ObjectHypotheses several = estimator->estimate(image, base.camera, 5);
+    const std::vector<PoseVote> several_votes = tensor.votes(image);
+    REQUIRE(one_votes.size() == several_votes.size());
+    REQUIRE(!one_votes.empty());
+    for (std::size_t i = 0; i < one_votes.size(); ++i) {
+      CHECK(one_votes[i].feature == several_votes[i].feature);
+      CHECK(one_votes[i].view == several_votes[i].view);
+      CHECK(one_votes[i].u == several_votes[i].u);
+      CHECK(one_votes[i].weight == several_votes[i].weight);
+    }
     REQUIRE(!one.empty());
     REQUIRE(one.ranked.size() == several.ranked.size());
     for (std::size_t i = 0; i < one.ranked.size(); ++i) {

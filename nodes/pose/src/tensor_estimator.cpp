@@ -8,6 +8,7 @@
 #include <set>
 
 #include <opencv2/imgproc.hpp>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "visatec/cluster/mean_shift.hpp"
@@ -316,43 +317,51 @@ std::vector<PoseVote> TensorEstimator::votes(const cv::Mat& image) const {
   const cv::Mat grey = knowledge::grey_image(image, kName);
   const features::TensorDoublets doublets = image_doublets(grey, options_);
   const double min_log = std::log(options_.min_scale), max_log = std::log(options_.max_scale);
-  std::vector<std::pair<std::size_t, float>> matches;
   const double max_distance2 = options_.max_match_distance * options_.max_match_distance;
-  for (std::size_t k = 0; k < doublets.size(); ++k) {
-    const features::TensorDoublet& d = doublets[k];
-    const DoubletDescriptor descriptor = doublet_descriptor(d);
-    index_.nearest(descriptor.data(), std::size_t(options_.matches), float(options_.max_match_distance), matches);
-    for (const auto& [row, distance2] : matches) {
-      const Prototype& p = prototypes_[row / 2];
-      const bool swapped = row % 2 == 1;
-      const cv::Point2d a(p.x1, p.y1), b(p.x2, p.y2);
-      const Similarity2D similarity =
-          similarity_from_pairs(swapped ? b : a, swapped ? a : b, d.first_position, d.second_position);
-      if (!(similarity.scale > 0)) continue;
-      const double log_scale = std::log(similarity.scale);
-      if (log_scale < min_log || log_scale > max_log) continue;
-      if (std::abs(similarity.angle) > options_.max_alpha) continue;
-      const View& view = views_[p.view];
-      const cv::Point2d reference = similarity.apply(view.reference);
-      // The reference point may lie a little outside the image (an object at
-      // the border), not far.
-      if (reference.x < -0.25 * grey.cols || reference.x > 1.25 * grey.cols || reference.y < -0.25 * grey.rows ||
-          reference.y > 1.25 * grey.rows)
-        continue;
-      PoseVote vote;
-      vote.theta = view.vote.label.theta;
-      vote.phi = view.vote.label.phi;
-      vote.alpha = similarity.angle;
-      vote.u = reference.x;
-      vote.v = reference.y;
-      vote.log_scale = log_scale;
-      vote.view = p.view;
-      vote.feature = k;
-      vote.weight = options_.weigh_matches ? 1.0 - double(distance2) / max_distance2 : 1.0;
-      if (!(vote.weight > 0)) continue;
-      out.push_back(vote);
-    }
-  }
+  // The doublets matched in parallel (oneTBB), their votes joined in the
+  // doublets' order: the same votes as one after another.
+  std::vector<std::vector<PoseVote>> votes_of(doublets.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, doublets.size()),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+      std::vector<std::pair<std::size_t, float>> matches;
+      for (std::size_t k = range.begin(); k != range.end(); ++k) {
+        std::vector<PoseVote>& out = votes_of[k];
+        const features::TensorDoublet& d = doublets[k];
+        const DoubletDescriptor descriptor = doublet_descriptor(d);
+        index_.nearest(descriptor.data(), std::size_t(options_.matches), float(options_.max_match_distance), matches);
+        for (const auto& [row, distance2] : matches) {
+          const Prototype& p = prototypes_[row / 2];
+          const bool swapped = row % 2 == 1;
+          const cv::Point2d a(p.x1, p.y1), b(p.x2, p.y2);
+          const Similarity2D similarity =
+              similarity_from_pairs(swapped ? b : a, swapped ? a : b, d.first_position, d.second_position);
+          if (!(similarity.scale > 0)) continue;
+          const double log_scale = std::log(similarity.scale);
+          if (log_scale < min_log || log_scale > max_log) continue;
+          if (std::abs(similarity.angle) > options_.max_alpha) continue;
+          const View& view = views_[p.view];
+          const cv::Point2d reference = similarity.apply(view.reference);
+          // The reference point may lie a little outside the image (an object at
+          // the border), not far.
+          if (reference.x < -0.25 * grey.cols || reference.x > 1.25 * grey.cols || reference.y < -0.25 * grey.rows ||
+              reference.y > 1.25 * grey.rows)
+            continue;
+          PoseVote vote;
+          vote.theta = view.vote.label.theta;
+          vote.phi = view.vote.label.phi;
+          vote.alpha = similarity.angle;
+          vote.u = reference.x;
+          vote.v = reference.y;
+          vote.log_scale = log_scale;
+          vote.view = p.view;
+          vote.feature = k;
+          vote.weight = options_.weigh_matches ? 1.0 - double(distance2) / max_distance2 : 1.0;
+          if (!(vote.weight > 0)) continue;
+          out.push_back(vote);
+        }
+      }
+                    });
+  for (const std::vector<PoseVote>& v : votes_of) out.insert(out.end(), v.begin(), v.end());
   return out;
 }
 
