@@ -17,11 +17,22 @@ struct ProjectedGrid {
   std::vector<cv::Point2d> projected;
   std::vector<signed char> facing;
 
+  // i within [0, azimuths]: the last is the first again (no division: this
+  // runs for every quad of every extraction).
   std::size_t at(int i, int j) const {
     const int n1 = grid->azimuths();
-    return std::size_t(j) * n1 + std::size_t((i + n1) % n1);
+    return std::size_t(j) * n1 + std::size_t(i == n1 ? 0 : i);
   }
 };
+
+// std::lround without the library call (it runs for every vertex and edge
+// sample): x - trunc(x) is exact, so ties go away from zero as there.
+long rounded(double x) {
+  if (!(std::abs(x) < 4e18)) return std::lround(x);
+  const long whole = long(x);
+  const double fraction = x - double(whole);
+  return whole + (fraction >= 0.5) - (fraction <= -0.5);
+}
 
 // Whether filling the quad with these corners (pixels << kShift) could still
 // change `mask`: cv::fillConvexPoly draws a quad's edges and the spans
@@ -70,8 +81,8 @@ ProjectedGrid project_and_fill(const SurfaceGrid& surface, const CameraModel& ca
   std::vector<cv::Point> vertex(g.in_camera.size());
   for (std::size_t k = 0; k < vertex.size(); ++k)
     if (in_front[k])
-      vertex[k] = cv::Point(int(std::lround(g.projected[k].x * (1 << kShift))),
-                            int(std::lround(g.projected[k].y * (1 << kShift))));
+      vertex[k] =
+          cv::Point(int(rounded(g.projected[k].x * (1 << kShift))), int(rounded(g.projected[k].y * (1 << kShift))));
   std::vector<cv::Point> corners_of(std::size_t(n1) * (n2 - 1) * 4);
   for (int j = 0; j + 1 < n2; ++j)
     for (int i = 0; i < n1; ++i) {
@@ -143,7 +154,7 @@ ModelSilhouette extract_silhouette(const std::vector<SurfaceGrid>& surfaces, con
       for (int s = 0; s < samples; ++s) {
         const Eigen::Vector3d point = a + (b - a) * ((s + 0.5) / samples);
         const cv::Point2d p = camera.project(point);
-        const int u = int(std::lround(p.x)), v = int(std::lround(p.y));
+        const int u = int(rounded(p.x)), v = int(rounded(p.y));
         if (!in_band(u, v)) continue;
         out.points.push_back(r.transpose() * (point - t));
         out.image_points.push_back(p);
@@ -154,7 +165,7 @@ ModelSilhouette extract_silhouette(const std::vector<SurfaceGrid>& surfaces, con
         const signed char f = g.facing[std::size_t(j) * n1 + i];
         if (f == 0) continue;
         // Edge shared with the next quad in azimuth: vertices (i+1, j), (i+1, j+1).
-        const signed char next_azimuth = g.facing[std::size_t(j) * n1 + (i + 1) % n1];
+        const signed char next_azimuth = g.facing[std::size_t(j) * n1 + (i + 1 == n1 ? 0 : i + 1)];
         if (next_azimuth != 0 && next_azimuth != f) sample_edge(g.at(i + 1, j), g.at(i + 1, j + 1));
         // Edge shared with the next quad in polar angle: vertices (i, j+1), (i+1, j+1).
         if (j + 2 < n2) {
