@@ -1,4 +1,4 @@
-visatec_test(visatec_pose_tests SOURCES test_pose_errors.cpp test_hypotheses_json.cpp
+visatec_test(visatec_pose_tests SOURCES test_pose_errors.cpp test_hypotheses_json.cpp test_location_ranking.cpp
     test_log_polar_estimator.cpp test_two_d_estimator.cpp
   LIBS visatec_pose visatec_pose_nodes visatec_builtin_nodes nlohmann_json::nlohmann_json)
 visatec_test(visatec_pose_rendered_tests SOURCES test_pose_estimators_rendered.cpp

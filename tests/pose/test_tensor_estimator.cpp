@@ -205,6 +205,30 @@ TEST_CASE("the tensor estimator on its training views returns their labels, alph
   }
 }
 
+TEST_CASE("two objects in one image: the tensor estimator's first two hypotheses are one on each") {
+  // Two training views side by side (theta 20, phi 60 and theta 40, phi 120),
+  // the second's reference point 128 px right of where it was trained.
+  const auto estimator = knowledge::load_estimator(socket_base(), TensorEstimator::kName, pose_estimators());
+  const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(socket_base());
+  auto& tensor = dynamic_cast<TensorEstimator&>(*estimator);
+  CHECK(!tensor.ranks_by_location());
+  tensor.set_rank_by_location(true);
+  CHECK(tensor.object_radius() > 10);
+  CHECK(tensor.object_radius() < 64);
+  cv::Mat pair;
+  cv::hconcat(view_image(5), view_image(10), pair);
+  const ObjectHypotheses h = estimator->estimate(pair, base.camera, 5);
+  REQUIRE(h.ranked.size() >= 2);
+  const cv::Point2d left = base.camera.project(base.views[5].cMo.translation);
+  const cv::Point2d right = base.camera.project(base.views[10].cMo.translation) + cv::Point2d(128, 0);
+  auto near = [](const ObjectHypothesis& x, cv::Point2d p) { return std::hypot(x.u - p.x, x.v - p.y) < 3; };
+  CHECK(((near(h.ranked[0], left) && near(h.ranked[1], right)) || (near(h.ranked[0], right) && near(h.ranked[1], left))));
+  for (const ObjectHypothesis& x : {h.ranked[0], h.ranked[1]}) {
+    const bool on_left = near(x, left);
+    CHECK(std::abs(x.theta - (on_left ? 20 : 40) * kDegree) < 1 * kDegree);
+  }
+}
+
 TEST_CASE("the tensor estimator follows an in-plane rotation and a scale of the image") {
   const auto estimator = knowledge::load_estimator(socket_base(), TensorEstimator::kName, pose_estimators());
   const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(socket_base());

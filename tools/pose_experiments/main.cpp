@@ -11,7 +11,8 @@
 //   light_2, background_2..4, clutter_1, clutter_2, scale_0.8, scale_1.25
 //                 robustness (seed 6.3, fig. 4.11) on a subset of off-grid views
 //   three_sockets three sockets in one image: do the first three hypotheses
-//                 fall on three different sockets (fig. 4.10)?
+//                 fall on three different sockets (fig. 4.10)? At 0.45 m, and
+//                 three_sockets_0.6m: further apart at 0.6 m
 //   empty         no object: is any hypothesis above --threshold?
 //
 // Writes per estimator and set a CSV (one row a view), per estimator a plot of
@@ -19,6 +20,7 @@
 // --optimal-view chooses the optimal view (seed 6.1.2, optimal_view.hpp) and
 // records it in the knowledge base.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -35,6 +37,7 @@
 #include "visatec/knowledge/render_views.hpp"
 #include "visatec/knowledge/training.hpp"
 #include "visatec/plot/plot.hpp"
+#include "visatec/pose/log_polar_estimator.hpp"
 #include "visatec/pose/optimal_view.hpp"
 #include "visatec/pose/pose_errors.hpp"
 #include "visatec/pose/pose_estimators.hpp"
@@ -50,6 +53,12 @@ constexpr double kDegree = M_PI / 180.0;
 
 enum class Kind { pose, three_objects, empty };
 
+// The sockets of sim/scenes/three_sockets_close.pov and three_sockets.pov: x,
+// y (metres), yaw (degrees).
+using Placements = std::array<std::array<double, 3>, 3>;
+const Placements kThreeSocketsClose = {{{0.015, 0.085, -10}, {0.06, -0.015, -15}, {-0.065, -0.055, -50}}};
+const Placements kThreeSocketsApart = {{{-0.09, 0.05, 20}, {0.1, 0.04, -35}, {0, -0.06, 80}}};
+
 struct TestSet {
   std::string name;
   std::string description;
@@ -57,12 +66,10 @@ struct TestSet {
   fs::path scene;                               // empty: the knowledge base's
   std::map<std::string, double> declarations;  // over the knowledge base's
   bool light_b = true;
+  Placements objects{};  // three_objects: where the scene's objects are
   std::vector<ViewLabel> views;
   std::vector<cv::Mat> images;
 };
-
-// The sockets of sim/scenes/three_sockets.pov: x, y (metres), yaw (degrees).
-const double kThreeSockets[3][3] = {{-0.09, 0.05, 20}, {0.1, 0.04, -35}, {0, -0.06, 80}};
 
 std::vector<ViewLabel> grid_labels(std::vector<double> thetas, std::vector<double> phis, double distance) {
   std::vector<ViewLabel> out;
@@ -108,10 +115,19 @@ std::vector<TestSet> test_sets(double distance, const fs::path& scenes) {
       grid_labels({15, 25, 35}, range(15, 165, 30), distance / 0.8));
   add("scale_1.25", "scale 1.25 (camera at 0.8 x the training distance)",
       grid_labels({15, 25, 35}, range(15, 165, 30), distance / 1.25));
-  TestSet& three = add("three_sockets", "three sockets in one image (fig. 4.10), camera at 0.6 m",
-                       grid_labels({0, 15, 30}, {0, 60, 120}, 0.6));
+  // Fig. 4.10 at the trained size (0.45 m: 0.89 times the training size,
+  // inside the tensor estimator's trained sizes 0.87-1.15), and the sockets
+  // further apart at 0.6 m (0.67 times, outside them).
+  TestSet& three = add("three_sockets", "three sockets close together in one image (fig. 4.10), camera at 0.45 m",
+                       grid_labels({0, 15, 30}, {0, 60, 120}, 0.45));
   three.kind = Kind::three_objects;
-  three.scene = scenes / "three_sockets.pov";
+  three.scene = scenes / "three_sockets_close.pov";
+  three.objects = kThreeSocketsClose;
+  TestSet& apart = add("three_sockets_0.6m", "three sockets apart in one image, camera at 0.6 m (scale 0.67)",
+                       grid_labels({0, 15, 30}, {0, 60, 120}, 0.6));
+  apart.kind = Kind::three_objects;
+  apart.scene = scenes / "three_sockets.pov";
+  apart.objects = kThreeSocketsApart;
   TestSet& empty = add("empty", "no object on black velvet", grid_labels({0, 20, 40}, {0, 90}, distance));
   empty.kind = Kind::empty;
   empty.declarations["Object"] = 0;
@@ -187,6 +203,7 @@ struct Summary {
   double milliseconds = 0;
   double success = NAN;         // three sockets: share of images with three different sockets first; empty: share clean
   double max_confidence = NAN;  // empty
+  double all_found = NAN;       // three sockets: share of images with every socket among the hypotheses
   std::vector<double> theta, phi;  // estimates, degrees (half_way plot)
 };
 
@@ -197,10 +214,17 @@ Summary evaluate(const TrainableEstimator& estimator, const std::string& label, 
   s.set = set.name;
   s.views = set.views.size();
   std::ofstream csv(csv_file);
+  std::ofstream hypotheses_csv;
+  if (set.kind == Kind::three_objects) {
+    fs::path file = csv_file;
+    hypotheses_csv.open(file.replace_filename(set.name + "_hypotheses.csv"));
+    hypotheses_csv << "view,rank,u,v,theta_deg,phi_deg,alpha_deg,scale,confidence,closest_socket,closest_socket_px,"
+                      "on_socket\n";
+  }
   csv << "view,theta_deg,phi_deg,distance_m,hypotheses,est_theta_deg,est_phi_deg,est_alpha_deg,est_scale,est_u,est_v,"
          "confidence,theta_error_deg,phi_error_deg,angular_error_deg,position_error_mm,ms\n";
   std::vector<double> angular, position, scale_errors;
-  std::size_t within = 0, off_pole = 0, successes = 0;
+  std::size_t within = 0, off_pole = 0, successes = 0, all_found = 0;
   double total_ms = 0;
   s.max_confidence = 0;
   for (std::size_t i = 0; i < set.views.size(); ++i) {
@@ -218,21 +242,29 @@ Summary evaluate(const TrainableEstimator& estimator, const std::string& label, 
     }
     if (set.kind == Kind::three_objects) {
       // Each of the first three hypotheses within 15 % of the image width of a
-      // socket's reference point, and all three on different sockets.
+      // socket's reference point, and all three on different sockets; every
+      // hypothesis, the socket it is on and how far, in the hypotheses CSV.
       const Pose cMw = wMc.inverse();
-      std::set<int> hit;
-      for (std::size_t k = 0; k < std::min<std::size_t>(3, h.ranked.size()); ++k) {
-        int nearest = -1;
-        double best = 0.15 * base.camera.width;
+      std::set<int> hit, anywhere;
+      for (std::size_t k = 0; k < h.ranked.size(); ++k) {
+        const ObjectHypothesis& x = h.ranked[k];
+        int nearest = -1, closest = 0;
+        double best = 0.15 * base.camera.width, closest_px = INFINITY;
         for (int o = 0; o < 3; ++o) {
-          const Eigen::Vector3d world = base.wMo.to_isometry() * Eigen::Vector3d(kThreeSockets[o][0], kThreeSockets[o][1], 0);
+          const Eigen::Vector3d world = base.wMo.to_isometry() * Eigen::Vector3d(set.objects[o][0], set.objects[o][1], 0);
           const cv::Point2d p = base.camera.project(cMw.to_isometry() * world);
-          const double d = std::hypot(h.ranked[k].u - p.x, h.ranked[k].v - p.y);
+          const double d = std::hypot(x.u - p.x, x.v - p.y);
           if (d < best) best = d, nearest = o;
+          if (d < closest_px) closest_px = d, closest = o;
         }
-        if (nearest >= 0) hit.insert(nearest);
+        if (nearest >= 0 && k < 3) hit.insert(nearest);
+        if (nearest >= 0) anywhere.insert(nearest);
+        hypotheses_csv << i << "," << k << "," << x.u << "," << x.v << "," << x.theta / kDegree << "," << x.phi / kDegree
+                       << "," << x.alpha / kDegree << "," << x.scale << "," << x.confidence << "," << closest << ","
+                       << closest_px << "," << nearest << "\n";
       }
       successes += hit.size() == 3;
+      all_found += anywhere.size() == 3;
     }
     if (h.empty()) {
       csv << ",,,,,,,,,,,," << ms << "\n";
@@ -280,6 +312,7 @@ Summary evaluate(const TrainableEstimator& estimator, const std::string& label, 
     s.scale_error_median = median(scale_errors);
   } else {
     s.success = double(successes) / n;
+    s.all_found = double(all_found) / n;
   }
   return s;
 }
@@ -302,7 +335,7 @@ int main(int argc, char** argv) {
   std::string povray = "povray", estimators_text, sets_text, retrain_text;
   int width = 320, height = 240, antialias = 0;
   double fov_deg = 40, distance = 0.4, threshold = 0.5;
-  bool optimal_view = false;
+  bool optimal_view = false, rank_by_location = true;
   double tensor_max_alpha_deg = 0;
   const pose::OptimalViewCriterion criterion = pose::OptimalViewCriterion::error;
   app.add_option("-o,--output", output, "output folder: results.md, CSVs, plots, the knowledge base and the test views");
@@ -317,6 +350,9 @@ int main(int argc, char** argv) {
                  "also run the tensor estimator with in-plane rotations limited to +-DEG (an upright object, as the "
                  "test views are), as the row 'tensor_upright'")
       ->check(CLI::Range(0.0, 180.0));
+  app.add_flag("--rank-by-location,!--no-rank-by-location", rank_by_location,
+               "rank the tensor and log-polar estimators' hypotheses by location (pose::rank_by_location, the "
+               "default here; the estimators' own default is off)");
   app.add_option("--scene", scene, "the workplace scene")->check(CLI::ExistingFile);
   app.add_option("--povray", povray, "the povray program");
   app.add_option("--width", width, "image width, pixels")->check(CLI::Range(32, 4096));
@@ -371,12 +407,21 @@ int main(int argc, char** argv) {
     for (const auto& name : names) {
       estimators.push_back(load_estimator(s.knowledge, name, catalog));
       labels.push_back(name);
+      if (auto* t = dynamic_cast<pose::TensorEstimator*>(estimators.back().get())) {
+        t->set_rank_by_location(rank_by_location);
+        spdlog::info("tensor: object radius {:.1f} px at the training size", t->object_radius());
+      }
+      if (auto* l = dynamic_cast<pose::LogPolarEstimator*>(estimators.back().get())) {
+        l->set_rank_by_location(rank_by_location);
+        spdlog::info("log_polar: object radius {:.1f} px at the training size", l->object_radius());
+      }
       if (name == pose::TensorEstimator::kName && tensor_max_alpha_deg > 0) {
         auto upright = load_estimator(s.knowledge, name, catalog);
         auto& tensor = dynamic_cast<pose::TensorEstimator&>(*upright);
         pose::TensorEstimatorOptions o = tensor.options();
         o.max_alpha = tensor_max_alpha_deg * kDegree;
         tensor.set_options(o);
+        tensor.set_rank_by_location(rank_by_location);
         estimators.push_back(std::move(upright));
         labels.push_back("tensor_upright");
       }
@@ -415,7 +460,8 @@ int main(int argc, char** argv) {
       const std::string what = r.set == "empty"
                                    ? fixed(100 * r.success, 0) + " % without a hypothesis of confidence >= " +
                                          fixed(threshold, 2) + " (highest " + fixed(r.max_confidence, 2) + ")"
-                                   : fixed(100 * r.success, 0) + " % with the first three hypotheses on three different sockets";
+                                   : fixed(100 * r.success, 0) + " % with the first three hypotheses on three different sockets (" +
+                                         fixed(100 * r.all_found, 0) + " % with every socket among the hypotheses)";
       md += "| " + r.estimator + " | " + r.set + " | " + std::to_string(r.views) + " | " + what + " |\n";
     }
     md += "\nTest sets:\n\n";

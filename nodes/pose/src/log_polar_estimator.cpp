@@ -10,6 +10,7 @@
 #include "visatec/features/point_feature_input.hpp"
 #include "visatec/knowledge/database_file.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
+#include "visatec/pose/location_ranking.hpp"
 #include "visatec/pose/similarity_2d.hpp"
 #include "estimator_database.hpp"
 
@@ -133,6 +134,14 @@ void LogPolarEstimator::train(const std::vector<knowledge::LabelledView>& views)
   }
   positions_.insert(positions_.end(), positions.begin(), positions.end());
   view_of_.insert(view_of_.end(), view_of.begin(), view_of.end());
+  measure_object();
+}
+
+void LogPolarEstimator::measure_object() {
+  std::vector<std::vector<double>> distances(views_.size());
+  for (std::size_t i = 0; i < positions_.size(); ++i)
+    distances[view_of_[i]].push_back(cv::norm(positions_[i] - views_[view_of_[i]].reference));
+  object_radius_ = object_image_radius(distances);
 }
 
 void LogPolarEstimator::save(const std::filesystem::path& file) const {
@@ -237,6 +246,7 @@ void LogPolarEstimator::load(const std::filesystem::path& file) {
   samples_ = Eigen::Map<const RowMatrix>(samples.ptr<float>(), samples.rows, count ? samples.cols : 0);
   positions_ = std::move(positions);
   view_of_ = std::move(view_of);
+  measure_object();
 }
 
 void LogPolarEstimator::refine_scale(PoseVoteMode& mode, const std::vector<PoseVote>& votes,
@@ -320,13 +330,18 @@ ObjectHypotheses LogPolarEstimator::estimate(const cv::Mat& image, const CameraM
   std::vector<VoteView> vote_views;
   vote_views.reserve(views_.size());
   for (const View& v : views_) vote_views.push_back(v.vote);
-  for (PoseVoteMode mode :
-       cluster_pose_votes(votes, options_.bandwidths, count, std::size_t(options_.min_votes), options_.view_power)) {
+  // More modes than hypotheses when ranked by location (location_ranking.hpp):
+  // with several objects in the image, each one's best mode comes before any
+  // second mode of one of them.
+  const double radius = rank_by_location_ ? object_radius_ : 0.0;
+  for (PoseVoteMode mode : cluster_pose_votes(votes, options_.bandwidths, radius > 0 ? 8 * count : count,
+                                              std::size_t(options_.min_votes), options_.view_power)) {
     refine_scale(mode, votes, voters, query);
     const double confidence = double(mode.features) / double(n) * (1.0 - std::exp(-mode.support / 5.0));
     out.ranked.push_back(mode_hypothesis(mode, vote_views, camera, object_, kName, confidence));
   }
-  out.rank();
+  rank_by_location(out, radius);
+  if (out.ranked.size() > count) out.ranked.resize(count);
   return out;
 }
 

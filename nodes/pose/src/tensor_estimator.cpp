@@ -15,6 +15,7 @@
 #include "visatec/knowledge/database_file.hpp"
 #include "visatec/knowledge/grey_image.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
+#include "visatec/pose/location_ranking.hpp"
 #include "visatec/pose/similarity_2d.hpp"
 #include "visatec/pose/view_interpolation.hpp"
 
@@ -230,6 +231,13 @@ void TensorEstimator::build_index() {
     patch_views.push_back({v.vote.label, v.cMo, v.patch});
   }
   appearances_ = view_appearances(patch_views, options_.patches);
+  std::vector<std::vector<double>> distances(views_.size());
+  for (const Prototype& p : prototypes_) {
+    const cv::Point2d reference = views_[p.view].reference;
+    distances[p.view].push_back(std::hypot(p.x1 - reference.x, p.y1 - reference.y));
+    distances[p.view].push_back(std::hypot(p.x2 - reference.x, p.y2 - reference.y));
+  }
+  object_radius_ = object_image_radius(distances);
 }
 
 void TensorEstimator::save(const std::filesystem::path& file) const {
@@ -493,19 +501,38 @@ PoseVoteMode TensorEstimator::refine(const PoseVoteMode& mode, const cv::Mat& im
 ObjectHypotheses TensorEstimator::estimate(const cv::Mat& image, const CameraModel& camera, std::size_t count) const {
   ObjectHypotheses out;
   if (views_.empty() || count == 0) return out;
-  // More modes than hypotheses: some fall to min_separation.
-  const std::size_t modes = options_.min_separation > 0 ? 8 * count : count;
   cv::Mat grey;
   if (options_.refine_views) grey = blurred_patch_source(knowledge::grey_image(image, kName), 0.0);
-  for (PoseVoteMode mode : cluster_tensor_votes(votes(image), options_, modes)) {
-    if (out.ranked.size() == count) break;
-    const bool apart = std::all_of(out.ranked.begin(), out.ranked.end(), [&](const ObjectHypothesis& h) {
-      return std::hypot(h.u - mode.u, h.v - mode.v) >= options_.min_separation;
-    });
-    if (!apart) continue;
-    if (options_.refine_views) mode = refine(mode, grey, camera, out.ranked.empty());
-    const double confidence = mode.support / (mode.support + options_.half_confidence_votes);
-    out.ranked.push_back(mode_hypothesis(mode, vote_views_, camera, object_, kName, confidence));
+  auto confidence = [this](const PoseVoteMode& mode) { return mode.support / (mode.support + options_.half_confidence_votes); };
+  if (!rank_by_location_) {
+    // More modes than hypotheses: some fall to min_separation.
+    const std::size_t modes = options_.min_separation > 0 ? 8 * count : count;
+    for (PoseVoteMode mode : cluster_tensor_votes(votes(image), options_, modes)) {
+      if (out.ranked.size() == count) break;
+      const bool apart = std::all_of(out.ranked.begin(), out.ranked.end(), [&](const ObjectHypothesis& h) {
+        return std::hypot(h.u - mode.u, h.v - mode.v) >= options_.min_separation;
+      });
+      if (!apart) continue;
+      if (options_.refine_views) mode = refine(mode, grey, camera, out.ranked.empty());
+      out.ranked.push_back(mode_hypothesis(mode, vote_views_, camera, object_, kName, confidence(mode)));
+    }
+    return out;
+  }
+  // Eight modes a hypothesis, ranked by location (location_ranking.hpp): with
+  // several objects in the image, each one's best mode before any second mode
+  // of one of them; only the modes that become hypotheses are refined.
+  const double radius = options_.min_separation > 0 ? std::max(options_.min_separation, object_radius_) : 0.0;
+  const std::vector<PoseVoteMode> modes = cluster_tensor_votes(votes(image), options_, 8 * count);
+  std::vector<ObjectHypothesis> places(modes.size());
+  for (std::size_t i = 0; i < modes.size(); ++i) {
+    places[i].u = modes[i].u, places[i].v = modes[i].v, places[i].scale = modes[i].scale;
+    places[i].confidence = confidence(modes[i]);
+  }
+  const std::vector<std::size_t> order = location_order(places, radius);
+  for (std::size_t k = 0; k < std::min(count, order.size()); ++k) {
+    PoseVoteMode mode = modes[order[k]];
+    if (options_.refine_views) mode = refine(mode, grey, camera, k == 0);
+    out.ranked.push_back(mode_hypothesis(mode, vote_views_, camera, object_, kName, places[order[k]].confidence));
   }
   return out;
 }

@@ -13,7 +13,10 @@
 // relative to its view's reference point these give a vote in the
 // six-dimensional space (theta, phi, alpha, u, v, log scale), whose mean-shift
 // modes are the hypotheses (pose_votes.hpp). A mode's scale is
-// then refined by a similarity fit of its dominant view's matched points.
+// then refined by a similarity fit of its dominant view's matched points. The
+// hypotheses are ranked by confidence or, with set_rank_by_location, by
+// location (location_ranking.hpp: several objects in one image each get one
+// among the first).
 //
 // Descriptor: the square roots of the magnitudes at the lowest
 // radial_frequencies x (2 angular_frequencies - 1) frequencies (the magnitude
@@ -89,6 +92,16 @@ class LogPolarEstimator : public knowledge::TrainableEstimator {
 
   const LogPolarEstimatorOptions& options() const { return options_; }
   std::size_t prototypes() const { return positions_.size(); }
+  // The object's image radius at the training size (pixels): the median over
+  // the training views of their Harris points' largest distance from the
+  // reference point (object_image_radius).
+  double object_radius() const { return object_radius_; }
+  // Whether the hypotheses are eight modes a hypothesis ranked by location with
+  // object_radius() (location_ranking.hpp: several objects in one image each
+  // get one among the first) rather than the best modes by confidence (the
+  // default). A query-side setting, not saved.
+  void set_rank_by_location(bool on) { rank_by_location_ = on; }
+  bool ranks_by_location() const { return rank_by_location_; }
 
   // The features alone (Harris points and their patches), for benchmarks.
   features::LogPolarPatches query_features(const cv::Mat& image) const;
@@ -100,6 +113,7 @@ class LogPolarEstimator : public knowledge::TrainableEstimator {
   // within inlier_distance and their residual is less than half that of the
   // best fit at the votes' scale (a fit of a few close points is noisier than
   // the votes when those are right).
+  void measure_object();  // object_radius_ from the prototypes
   void refine_scale(PoseVoteMode& mode, const std::vector<PoseVote>& votes, const std::vector<std::uint32_t>& voters,
                     const features::LogPolarPatches& query) const;
 
@@ -120,6 +134,8 @@ class LogPolarEstimator : public knowledge::TrainableEstimator {
   RowMatrix samples_;                    // the log-polar patch, row-major radial x angular
   std::vector<cv::Point2d> positions_;   // the Harris point
   std::vector<std::uint32_t> view_of_;   // index into views_
+  double object_radius_ = 0;
+  bool rank_by_location_ = false;
 };
 
 }  // namespace visatec::pose

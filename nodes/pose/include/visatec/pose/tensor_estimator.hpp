@@ -12,7 +12,8 @@
 // (u, v) is the prototype view's reference point moved by the similarity.
 // Mean-shift (cluster_tensor_votes, with alpha carried along phi so that phi
 // trades less against alpha near the pole) finds the modes; the best `count`
-// become hypotheses with cMo from labels, vote and camera (pose_votes.hpp).
+// (or, ranked by location, the first `count`: location_ranking.hpp) become
+// hypotheses with cMo from labels, vote and camera (pose_votes.hpp).
 //
 // Readings and additions:
 //  - Doublet space: (alpha1, alpha2) as they are and each beta as the point
@@ -72,8 +73,9 @@ struct TensorEstimatorOptions {
   // doublet space (false: every vote 1).
   bool weigh_matches = true;
   // A mode whose reference point lies within this of a better mode's (pixels)
-  // is no further hypothesis: the five guesses go to different places, so that
-  // several objects in one image each get one (seed fig. 4.10). 0: keep all.
+  // is no further hypothesis: the five guesses go to different places. 0: keep
+  // all. Ranked by location (set_rank_by_location) the modes are all kept and
+  // this is the location radius's lower bound.
   double min_separation = 32.0;
   // Each training view is also taken at ratio^k times its size, k = -steps..steps,
   // its doublets stored in the view's own pixels: the scene tensor's window is
@@ -140,6 +142,17 @@ class TensorEstimator : public knowledge::TrainableEstimator {
   // of a trained database must stay as they were. Throws KnowledgeError.
   void set_options(const TensorEstimatorOptions& options);
   std::size_t prototype_count() const { return prototypes_.size(); }
+  // The object's image radius at the training size (pixels): the median over
+  // the training views of their doublet points' largest distance from the
+  // reference point (object_image_radius).
+  double object_radius() const { return object_radius_; }
+  // Ranked by location (location_ranking.hpp), with the radius object_radius()
+  // (at least min_separation), the modes within it of a better location's first
+  // are kept and come after every location's first, so that several objects in
+  // one image each get one among the first (seed fig. 4.10); off (the default),
+  // they are dropped when within min_separation. A query-side setting, not saved.
+  void set_rank_by_location(bool on) { rank_by_location_ = on; }
+  bool ranks_by_location() const { return rank_by_location_; }
 
   // The votes of an image (before clustering), for experiments and tests.
   std::vector<PoseVote> votes(const cv::Mat& image) const;
@@ -174,6 +187,8 @@ class TensorEstimator : public knowledge::TrainableEstimator {
   std::vector<Prototype> prototypes_;
   std::vector<ViewAppearance> appearances_;  // per view, from the patches
   KdTree index_;  // rows 2i (as trained) and 2i + 1 (swapped) for prototype i
+  double object_radius_ = 0;
+  bool rank_by_location_ = false;
 };
 
 }  // namespace visatec::pose
