@@ -172,3 +172,28 @@ TEST_CASE("log-polar: a corrupt or truncated database is a clear error naming th
   CHECK_THROWS_WITH(e.load(dir / "missing.db"), Catch::Contains("missing.db"));
   CHECK(e.trained_views() == 0);  // nothing half-loaded
 }
+
+TEST_CASE("log-polar: two objects in one image, ranked by location, give one of the first two hypotheses on each") {
+  const auto views = two_views();
+  LogPolarEstimator estimator("pattern");
+  estimator.train(views);
+  CHECK(estimator.object_radius() > 10);
+  CHECK(estimator.object_radius() < 60);
+  cv::Mat pair;
+  cv::hconcat(views[0].image, views[1].image, pair);
+  const cv::Point2d left(views[0].camera.cx(), views[0].camera.cy()), right = left + cv::Point2d(kWidth, 0);
+  auto near = [](const ObjectHypothesis& x, cv::Point2d p) { return std::hypot(x.u - p.x, x.v - p.y) < 2; };
+
+  // By confidence (the default) the hypotheses come best first.
+  CHECK_FALSE(estimator.ranks_by_location());
+  const ObjectHypotheses plain = estimator.estimate(pair, views[0].camera, 5);
+  for (std::size_t k = 1; k < plain.ranked.size(); ++k) CHECK(plain.ranked[k].confidence <= plain.ranked[k - 1].confidence);
+
+  estimator.set_rank_by_location(true);
+  const ObjectHypotheses h = estimator.estimate(pair, views[0].camera, 5);
+  REQUIRE(h.ranked.size() >= 2);
+  CHECK(h.ranked[0].confidence == plain.ranked[0].confidence);
+  CHECK(((near(h.ranked[0], left) && near(h.ranked[1], right)) || (near(h.ranked[0], right) && near(h.ranked[1], left))));
+  for (const ObjectHypothesis& x : {h.ranked[0], h.ranked[1]})
+    CHECK(std::abs(x.theta - (near(x, left) ? views[0] : views[1]).label.theta) < 0.5 * kDegree);
+}
