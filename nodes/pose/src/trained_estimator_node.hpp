@@ -18,16 +18,25 @@
 
 namespace visatec::pose {
 
+// Estimators that can rank their hypotheses by location (location_ranking.hpp).
+template <class Estimator>
+concept RanksByLocation = requires(Estimator& e) { e.set_rank_by_location(true); };
+
 template <class Estimator>
 struct TrainedEstimatorOptions {
   std::filesystem::path knowledge;
   int hypotheses = 5;
+  bool rank_by_location = false;
 
   template <class Schema>
   static void describe(Schema& s) {
     using O = TrainedEstimatorOptions;
     s.field("knowledge", &O::knowledge, "the knowledge base's folder (knowledge.Train)").required().existing_path();
     s.field("hypotheses", &O::hypotheses, "hypotheses per image (seed 4.5.1: five)").range(1, 100);
+    if constexpr (RanksByLocation<Estimator>)
+      s.field("rank_by_location", &O::rank_by_location,
+              "each object location's best hypothesis first, then the alternatives (several objects in one image, "
+              "seed fig. 4.10); false: by confidence");
     s.check([](const O& o, OptionsCheck& c) {
       std::error_code missing;
       if (!std::filesystem::exists(o.knowledge, missing)) return;  // said by existing_path()
@@ -67,6 +76,8 @@ class TrainedEstimatorNode : public Node {
   void open(const OpenContext& c) override {
     const auto& o = c.template options<Options>();
     estimator_ = knowledge::load_estimator(o.knowledge, Traits::Estimator::kName, pose_estimators());
+    if constexpr (RanksByLocation<typename Traits::Estimator>)
+      dynamic_cast<typename Traits::Estimator&>(*estimator_).set_rank_by_location(o.rank_by_location);
     count_ = std::size_t(o.hypotheses);
   }
   void process(ProcessContext& c) override { kHypotheses.send(c, estimator_->estimate(kImage(c), kCamera(c), count_)); }

@@ -19,7 +19,7 @@ nodes:
     inputs: {state: robot.state, estimate: blob.estimate, camera: camera.camera}
   log_polar:
     type: pose.LogPolar
-    params: {knowledge: data/knowledge/power_socket, hypotheses: 5}
+    params: {knowledge: data/knowledge/power_socket, hypotheses: 5, rank_by_location: true}
     inputs: {image: camera.image, camera: camera.camera}
   two_d:
     type: pose.TwoD

@@ -1,6 +1,7 @@
 # pose.Tensor in the servo loop over the tiny committed knowledge base
 # (data/knowledge: four 40x30 views of the power socket, trained with every
-# estimator of the catalog), its hypotheses drawn and written as JSON.
+# estimator of the catalog), its hypotheses ranked by location, drawn and
+# written as JSON.
 graph: pose_tensor_in_loop
 nodes:
   robot:
@@ -18,7 +19,7 @@ nodes:
     inputs: {state: robot.state, estimate: blob.estimate, camera: camera.camera}
   tensor:
     type: pose.Tensor
-    params: {knowledge: data/knowledge/power_socket, hypotheses: 5}
+    params: {knowledge: data/knowledge/power_socket, hypotheses: 5, rank_by_location: true}
     inputs: {image: camera.image, camera: camera.camera}
   overlay:
     type: pose.Overlay
