@@ -57,11 +57,27 @@ bool adds_to(const cv::Mat& mask, const cv::Point* corners, cv::Rect& box) {
   return false;
 }
 
+// Whether every corner (pixels << kShift) lies in the image and rounds to a
+// pixel of it: fillConvexPoly then clips none of its edges.
+bool inside_image(const cv::Mat& mask, const cv::Point* corners) {
+  constexpr int kHalf = 1 << (kShift - 1);
+  for (int k = 0; k < 4; ++k) {
+    if (corners[k].x < 0 || corners[k].y < 0) return false;
+    const int x = (corners[k].x + kHalf) >> kShift, y = (corners[k].y + kHalf) >> kShift;
+    if (x >= mask.cols || y >= mask.rows) return false;
+  }
+  return true;
+}
+
 // Projects the grid and fills its front-facing quads into `mask`, `drawn`
 // grown to hold every pixel set. The mask is
 // the union of the quads, whatever their order: first every quad with even
-// indices, whose corners are all the grid's vertices, then the others, most
-// of which lie on pixels set already and are skipped (adds_to).
+// indices, whose corners are all the grid's vertices, then those with one odd
+// index, then the rest; most of the later ones lie on pixels set already and
+// are skipped (adds_to). A quad within one row or column of pixels is the
+// row or column from its first to its last corner: set without
+// fillConvexPoly (which sets the pixels of its edges, a closed path through
+// its corners, and the spans between them, all within its box).
 ProjectedGrid project_and_fill(const SurfaceGrid& surface, const CameraModel& camera, const Eigen::Matrix3d& r,
                                const Eigen::Vector3d& t, cv::Mat& mask, cv::Rect& drawn) {
   const int n1 = surface.azimuths(), n2 = surface.polars();
@@ -99,15 +115,19 @@ ProjectedGrid project_and_fill(const SurfaceGrid& surface, const CameraModel& ca
       if (!front) continue;
       for (int k = 0; k < 4; ++k) corners_of[4 * q + k] = vertex[c[k]];
     }
-  for (int pass = 0; pass < 2; ++pass)
+  for (int pass = 0; pass < 3; ++pass)
     for (int j = 0; j + 1 < n2; ++j)
       for (int i = 0; i < n1; ++i) {
         const std::size_t q = std::size_t(j) * n1 + i;
-        if (g.facing[q] != 1 || (i % 2 == 0 && j % 2 == 0) != (pass == 0)) continue;
+        if (g.facing[q] != 1 || (i % 2) + (j % 2) != pass) continue;
         const cv::Point* corners = &corners_of[4 * q];
         cv::Rect box;
         if (!adds_to(mask, corners, box)) continue;
-        cv::fillConvexPoly(mask, corners, 4, cv::Scalar(255), cv::LINE_8, kShift);
+        if ((box.width == 1 || box.height == 1) && inside_image(mask, corners)) {
+          for (int y = box.y; y < box.y + box.height; ++y)
+            std::fill_n(mask.ptr<uchar>(y) + box.x, box.width, uchar(255));
+        } else
+          cv::fillConvexPoly(mask, corners, 4, cv::Scalar(255), cv::LINE_8, kShift);
         drawn = drawn.empty() ? box : drawn | box;
       }
   return g;
