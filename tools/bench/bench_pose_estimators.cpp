@@ -157,6 +157,22 @@ void BM_TensorEstimate200ViewsVotesOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_TensorEstimate200ViewsVotesOnly)->Unit(benchmark::kMillisecond);
 
+// The whole estimate ranked by location (location_ranking.hpp: eight modes a
+// hypothesis ranked, the first five refined), beside BM_TensorEstimate200Views.
+void BM_TensorEstimate200ViewsByLocation(benchmark::State& state) {
+  static const std::unique_ptr<pose::TensorEstimator> ranked = [] {
+    auto e = std::make_unique<pose::TensorEstimator>(tensor());
+    e->set_rank_by_location(true);
+    return e;
+  }();
+  OneThread one;
+  for (auto _ : state) {
+    const ObjectHypotheses h = ranked->estimate(data().query, data().camera, 5);
+    benchmark::DoNotOptimize(h.ranked.data());
+  }
+}
+BENCHMARK(BM_TensorEstimate200ViewsByLocation)->Unit(benchmark::kMillisecond);
+
 // The log-polar estimator's features alone: Harris points and their log-polar patches (with spectra).
 void BM_LogPolarFeatures(benchmark::State& state) {
   const pose::LogPolarEstimator& estimator = log_polar();
@@ -182,6 +198,23 @@ void BM_LogPolarEstimate200Views(benchmark::State& state) {
   state.counters["views"] = double(estimator.trained_views());
 }
 BENCHMARK(BM_LogPolarEstimate200Views)->Unit(benchmark::kMillisecond);
+
+// The same ranked by location (eight modes a hypothesis, each scale-refined).
+void BM_LogPolarEstimate200ViewsByLocation(benchmark::State& state) {
+  static const std::unique_ptr<pose::LogPolarEstimator> ranked = [] {
+    OneThread one;
+    auto e = std::make_unique<pose::LogPolarEstimator>("power_socket");
+    e->train(data().training);
+    e->set_rank_by_location(true);
+    return e;
+  }();
+  OneThread one;
+  for (auto _ : state) {
+    const ObjectHypotheses h = ranked->estimate(data().query, data().camera, 5);
+    benchmark::DoNotOptimize(h.ranked.data());
+  }
+}
+BENCHMARK(BM_LogPolarEstimate200ViewsByLocation)->Unit(benchmark::kMillisecond);
 
 // The 2D algorithm's features alone: Harris points, their Cartesian invariants and the structure multivector.
 void BM_TwoDFeatures(benchmark::State& state) {
