@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "visatec/cluster/grid_index.hpp"
 #include "visatec/cluster/mean_shift.hpp"
 
 using namespace visatec::cluster;
@@ -42,6 +43,30 @@ TEST_CASE("Votes of weight zero neither move nor count", "[cluster]") {
   CHECK(modes[0].votes.size() == 3);
   const std::vector<Mode> none = MeanShift(kSpace).cluster(votes, Eigen::Vector3d::Zero());
   for (const Mode& mode : none) CHECK(mode.confidence == 0.0);
+}
+
+TEST_CASE("Votes beyond any cell number, as a corrupt file's, form their own mode", "[cluster]") {
+  // 1e196 bandwidths is past int64's range: a cell number is saturated there
+  // (UBSan found the undefined conversion through a fuzzed two_d database).
+  Eigen::MatrixXd votes(8, 3);
+  for (int i = 0; i < 5; ++i) votes.row(i) << 0.5, 1.0, 2.0;
+  for (int i = 5; i < 8; ++i) votes.row(i) << 1e196, 1.0, -1e196;
+  for (Search search : {Search::grid, Search::brute_force}) {
+    MeanShiftOptions options;
+    options.search = search;
+    const std::vector<Mode> modes = MeanShift(kSpace, options).cluster(votes);
+    REQUIRE(modes.size() == 2);
+    CHECK(modes[0].votes == std::vector<std::size_t>{0, 1, 2, 3, 4});
+    CHECK(modes[0].position[0] == Approx(0.5));
+    CHECK(modes[0].position[2] == Approx(2.0));
+    CHECK(modes[1].votes == std::vector<std::size_t>{5, 6, 7});
+    CHECK(modes[1].position[0] == Approx(1e196));
+    CHECK(modes[1].position[2] == Approx(-1e196));
+  }
+  CHECK(cell_number(1e196) == cell_number(1e300));
+  CHECK(cell_number(-1e196) == -cell_number(1e196));
+  CHECK(cell_number(std::numeric_limits<double>::quiet_NaN()) == 0);
+  CHECK(cell_number(-2.5) == -3);
 }
 
 TEST_CASE("min_votes and max_modes keep the best modes", "[cluster]") {

@@ -30,7 +30,7 @@ GridIndex::GridIndex(const Eigen::MatrixXd& points, const std::vector<double>& p
   for (Eigen::Index row = 0; row < dims && n > 0; ++row) {
     const double period = periods[std::size_t(row)];
     if (period > 0.0) {
-      const auto count = std::int64_t(std::floor(period / width));
+      const auto count = cell_number(period / width);
       if (count >= 2) candidates.push_back({{int(row), period / double(count), count}, double(count)});
     } else {
       const double extent = points.row(row).maxCoeff() - points.row(row).minCoeff();
@@ -81,7 +81,7 @@ GridIndex::GridIndex(const Eigen::MatrixXd& points, const std::vector<double>& p
 }
 
 std::int64_t GridIndex::cell_of(const Axis& axis, double value) const {
-  const auto cell = std::int64_t(std::floor(value / axis.width));
+  const auto cell = cell_number(value / axis.width);
   return axis.count > 0 ? std::clamp<std::int64_t>(cell, 0, axis.count - 1) : cell;
 }
 

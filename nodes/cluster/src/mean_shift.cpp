@@ -173,9 +173,9 @@ class Ends {
   std::uint64_t key(const double* y) const {
     std::uint64_t hash = 0x9E3779B97F4A7C15ull;
     for (int j = 0; j < space_.dims; ++j) {
-      auto cell = std::int64_t(std::floor(y[j] / radius_));
+      auto cell = cell_number(y[j] / radius_);
       if (space_.periods[j] > 0.0) {
-        const auto count = std::max<std::int64_t>(1, std::int64_t(std::floor(space_.periods[j] / radius_)));
+        const auto count = std::max<std::int64_t>(1, cell_number(space_.periods[j] / radius_));
         cell = std::clamp<std::int64_t>(cell, 0, count - 1);
       }
       hash ^= std::uint64_t(cell) + 0x9E3779B97F4A7C15ull + (hash << 6) + (hash >> 2);

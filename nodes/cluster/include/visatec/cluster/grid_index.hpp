@@ -8,6 +8,7 @@
 // support) again and again, which a grid answers with a handful of hash look-ups
 // and no descent; periodic axes are a modulo on the cell number, where a tree
 // needs its boxes tested against wrapped intervals or a query per image.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -16,6 +17,17 @@
 #include <Eigen/Core>
 
 namespace visatec::cluster {
+
+// floor(x) as a cell number, saturated at +-2^52 (NaN: 0). Converting a double
+// beyond int64's range to an integer is undefined behaviour, and a vote may lie
+// that far out (a corrupt database's 1e196); cells past the bound share a
+// number, which costs look-ups, not correctness: every user of a cell tests the
+// distance of what it holds.
+inline std::int64_t cell_number(double x) {
+  constexpr double kFarthest = 4503599627370496.0;  // 2^52
+  const double cell = std::floor(x);
+  return std::isnan(cell) ? 0 : std::int64_t(std::clamp(cell, -kFarthest, kFarthest));
+}
 
 class GridIndex {
  public:
@@ -76,8 +88,8 @@ void GridIndex::for_each_range(const double* at, Visit&& visit) const {
   for (std::size_t a = 0; a < m; ++a) {
     const Axis& axis = axes_[a];
     const double v = at[axis.row];
-    std::int64_t lo = std::int64_t(std::floor((v - radius_ - margin) / axis.width));
-    std::int64_t hi = std::int64_t(std::floor((v + radius_ + margin) / axis.width));
+    std::int64_t lo = cell_number((v - radius_ - margin) / axis.width);
+    std::int64_t hi = cell_number((v + radius_ + margin) / axis.width);
     int count = 0;
     if (axis.count > 0) {
       if (hi - lo + 1 >= axis.count) lo = 0, hi = axis.count - 1;
