@@ -8,6 +8,7 @@
 #include "support/scratch_files.hpp"
 #include "synthetic_views.hpp"
 #include "visatec/features/point_feature_input.hpp"
+#include "visatec/knowledge/database_file.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
 #include "visatec/pose/similarity_2d.hpp"
 #include "visatec/pose/two_d_estimator.hpp"
@@ -156,6 +157,23 @@ TEST_CASE("2D: a saved and loaded database gives identical estimates; a broken o
   CHECK_THROWS_WITH(e.load(file), Catch::Contains(file.string()) && Catch::Contains("checksum"));
   std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
   CHECK_THROWS_WITH(e.load(file), Catch::Contains(file.string()) && Catch::Contains("truncated"));
+  CHECK(e.trained_views() == 0);
+}
+
+TEST_CASE("two_d: a database whose Harris options are outside their ranges is refused naming the file") {
+  // nms_radius 22020 (a fuzzed database) made OpenCV fill a 1.9 GB structuring element.
+  const auto dir = test::scratch_folder("pose/two_d_harris_range_" + std::to_string(::getpid()));
+  const auto file = dir / "two_d.db";
+  TwoDEstimator e("pattern");
+  for (const std::uint32_t nms_radius : {22020u, 0u}) {
+    knowledge::DatabaseWriter w;
+    w.text("pattern");
+    for (double x : {1.0, 2.0, 0.04, 0.01}) w.f64(x);
+    for (std::uint32_t x : {nms_radius, 1u, 100u, 0u, 3u}) w.u32(x);
+    knowledge::write_database(file, e.name(), e.database_version(), w);
+    CHECK_THROWS_WITH(e.load(file), Catch::Contains(file.string()) && Catch::Contains("nms_radius") &&
+                                        Catch::Contains("outside 1"));
+  }
   CHECK(e.trained_views() == 0);
 }
 
