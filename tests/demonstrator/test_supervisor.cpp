@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -274,6 +275,44 @@ TEST_CASE("an estimate lost during the survey does not steer its return: the sur
     returned = surveying && supervisor.state() == SupervisorState::TangentPlane;
   }
   REQUIRE(returned);
+  const Pose wMc = robot.wMt * world.tMc;
+  CHECK(rotation_distance(wMc, goal) < 1e-6);
+  CHECK(translation_distance(wMc, goal) < 1e-6);
+}
+
+TEST_CASE("ring views that find nothing do not end the survey: it goes round and returns to its centre") {
+  World world;
+  SupervisorOptions o = options();
+  o.survey_views = 4;
+  o.survey_angle = 12 * kDegree;
+  Supervisor supervisor(o);
+  RobotState robot;
+  robot.wMt = Pose::from_array({-0.2, 0.2, 0.5, M_PI, 0, 0});
+  const Pose goal = supervisor.optimal_camera_pose(world.wMo, 0.35);
+  int blind_ring_views = 0;
+  bool returned = false;
+  std::vector<SupervisorState> states;
+  for (int i = 0; i < 60 && !returned; ++i) {
+    const CameraModel camera = world.camera(robot);
+    ObjectHypotheses seen = world.see(camera);
+    // Every ring view after the survey's first image finds nothing.
+    const bool surveying = supervisor.state() == SupervisorState::Survey;
+    const bool at_centre = rotation_distance(*camera.wMc, goal) < 1e-9;
+    if (surveying && !at_centre) {
+      seen.ranked.clear();
+      ++blind_ring_views;
+    }
+    const SupervisorDecision d = supervisor.step(robot, seen, camera);
+    states.push_back(d.status.state);
+    if (d.command.kind == RobotCommand::Kind::MoveAbsolute) robot.wMt = d.command.target;
+    returned = surveying && supervisor.state() == SupervisorState::TangentPlane;
+  }
+  REQUIRE(returned);
+  CHECK(blind_ring_views == 4);
+  CHECK(std::find(states.begin(), states.end(), SupervisorState::Search) - states.begin() <
+        std::find(states.begin(), states.end(), SupervisorState::Survey) - states.begin());
+  CHECK(std::count(states.begin() + (std::find(states.begin(), states.end(), SupervisorState::Survey) - states.begin()),
+                   states.end(), SupervisorState::Search) == 0);
   const Pose wMc = robot.wMt * world.tMc;
   CHECK(rotation_distance(wMc, goal) < 1e-6);
   CHECK(translation_distance(wMc, goal) < 1e-6);

@@ -149,7 +149,11 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
   }
 
   // States 2-4 without an object: back to the search once it stays lost.
-  if (state_ != SupervisorState::Search && !best) {
+  // Not on the survey's ring once it is laid out: its views need no estimate,
+  // and a ring view beyond the training views may find nothing while the
+  // optimal view, where the survey returns, still does.
+  const bool on_ring = state_ == SupervisorState::Survey && surveyed_ > 0;
+  if (state_ != SupervisorState::Search && !best && !on_ring) {
     if (++lost_ < options_.lost_limit) {
       status.state = state_;
       decision.command = RobotCommand::hold();
@@ -265,10 +269,11 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
     // Back onto the optimal view, as the estimate now has it; state 4 follows.
     // An estimate that has moved further than the ring's angle from the one
     // the survey began with is taken for a lost one (ring views may lie
-    // beyond the training views), and the survey's own centre is the goal.
+    // beyond the training views), as is no estimate, and the survey's own
+    // centre is the goal.
     surveyed_ = 0;
     enter(SupervisorState::TangentPlane);
-    const bool trusted = rotation_distance(status.wMo, survey_wMo_) <= options_.survey_angle &&
+    const bool trusted = best && rotation_distance(status.wMo, survey_wMo_) <= options_.survey_angle &&
                          translation_distance(status.wMo, survey_wMo_) <=
                              options_.survey_angle * (survey_target_.translation - survey_wMo_.translation).norm();
     decision.command = tool_move(trusted ? target_wMc : survey_target_, robot, camera);

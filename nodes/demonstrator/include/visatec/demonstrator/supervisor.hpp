@@ -13,7 +13,8 @@
 //      (tangent to the sphere at the optimal view) and turns about the optical
 //      axis to align the roll with the optimal view's;
 //   then done. A run that loses the object for `lost_limit` iterations in
-//   states 2-4 goes back to state 1.
+//   states 2-4 goes back to state 1, except on the survey's ring (laid out at
+//   its start, so its views need no estimate).
 // Each state ends when its moves are small (operation; at most
 // `max_state_iterations` moves, as estimates jitter), or after a fixed
 // number of iterations (`iterations_per_state`, the seed's experiments, 6.2.4:
