@@ -20,8 +20,9 @@ set(CMAKE_BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
 
 option(VISATEC_BUILD_TESTS "Build the Catch2 tests" ON)
 option(VISATEC_BUILD_BENCHMARKS "Build visatec-bench (Google Benchmark)" ON)
-# libFuzzer targets (tools/fuzz/README.md): clang only, in a build folder of
-# their own; the whole project is then instrumented for coverage, ASan and UBSan.
+# libFuzzer targets (tools/fuzz/README.md): clang only; the whole project is
+# then instrumented for coverage, ASan and UBSan. The asan preset turns it on
+# (CMakePresets.json), so that one build runs the ctest suite and the fuzzers.
 option(VISATEC_FUZZ "Build the libFuzzer targets (clang; tools/fuzz)" OFF)
 if(VISATEC_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined

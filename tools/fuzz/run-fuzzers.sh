@@ -1,20 +1,24 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang, ASan + UBSan) in build-fuzz/ and runs
-# them (tools/fuzz/README.md). Outside CI: a run takes minutes to hours.
+# Builds the libFuzzer targets (clang, ASan + UBSan) in the asan preset's
+# build-asan/ (CMakePresets.json; the same build runs the whole ctest suite
+# under the sanitizers) and runs them (tools/fuzz/README.md). Outside CI: a run
+# takes minutes to hours.
 #
 #   tools/fuzz/run-fuzzers.sh [--build-only | --no-build] [--time SECONDS] [--runs N] [--jobs J] [TARGET...]
 #
 # Each target starts from its seed corpus (tools/fuzz/seeds/TARGET.txt, written
-# to build-fuzz/corpus/TARGET/, where the corpus the run grows is kept) and runs
+# to build-asan/corpus/TARGET/, where the corpus the run grows is kept) and runs
 # until --time seconds (default 1800) or --runs executions, whichever comes
 # first, with -timeout=1 (an input slower than 1 s is a finding) and the
 # target's dictionary (tools/fuzz/dictionaries/TARGET.dict) if any. Targets run
-# one after the other at nice 19; logs in build-fuzz/logs/TARGET.log, findings
-# (crash-*, timeout-*, oom-*, leak-*) in build-fuzz/findings/TARGET/. A finding
+# one after the other at nice 19; logs in build-asan/logs/TARGET.log, findings
+# (crash-*, timeout-*, oom-*, leak-*) in build-asan/findings/TARGET/. A finding
 # is kept in tests/fuzz/regressions/TARGET/ once fixed, where ctest replays it.
+# VISATEC_FUZZ_BUILD=DIR runs (with --no-build) the binaries of a copy of
+# build-asan's bin/ and lib/ in DIR, so that build-asan can be rebuilt meanwhile.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-build_dir=${VISATEC_FUZZ_BUILD:-$root/build-fuzz}
+build_dir=${VISATEC_FUZZ_BUILD:-$root/build-asan}
 time_s=1800 runs=-1 build_only=0 rebuild=1 jobs=${VISATEC_FUZZ_JOBS:-2}
 targets=()
 while [ $# -gt 0 ]; do
@@ -35,15 +39,17 @@ fi
 
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-# RelWithDebInfo at -O1 without NDEBUG (the project's and Eigen's asserts stay on);
-# line tables only (CMakeLists.txt): enough for the sanitizers' stack traces.
+# The asan preset: clang, RelWithDebInfo at -O1 without NDEBUG (the project's
+# and Eigen's asserts stay on), VISATEC_FUZZ=ON; line tables only
+# (CMakeLists.txt): enough for the sanitizers' stack traces.
 if [ $rebuild = 1 ]; then
-  CC=clang CXX=clang++ cmake -S "$root" -B "$build_dir" -G Ninja "${launcher[@]}" -DVISATEC_FUZZ=ON \
-    -DVISATEC_BUILD_TESTS=OFF -DVISATEC_BUILD_BENCHMARKS=OFF \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1" > /dev/null
+  [ "$build_dir" = "$root/build-asan" ] || { echo "VISATEC_FUZZ_BUILD needs --no-build" >&2; exit 2; }
+  (cd "$root" && cmake --preset asan "${launcher[@]}" > /dev/null)
   nice -n 10 cmake --build "$build_dir" -j "$jobs" --target visatec-fuzz-seeds "${targets[@]/#/visatec-fuzz-}"
 fi
 [ $build_only = 1 ] && exit 0
+# The libraries beside the binaries run (ahead of the build's RUNPATH).
+export LD_LIBRARY_PATH=$build_dir/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 
 mkdir -p "$build_dir/logs"
 for target in "${targets[@]}"; do
