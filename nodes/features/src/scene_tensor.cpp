@@ -91,11 +91,14 @@ struct FoldedKernel {
 constexpr int kBlock = 64;
 using Lanes = float __attribute__((vector_size(32)));
 // Eight floats at any float-aligned address (GCC vector extension, an unaligned load or store).
-using UnalignedLanes = float __attribute__((vector_size(32), aligned(4)));
+typedef float UnalignedLanes __attribute__((vector_size(32), aligned(4)));  // typedef: see UnalignedWideLanes
 
 // Sixteen floats (one AVX-512 register, two AVX2 registers), aligned or not.
 using WideLanes = float __attribute__((vector_size(64)));
-using UnalignedWideLanes = float __attribute__((vector_size(64), aligned(4)));
+// A typedef, not a using: clang ignores aligned(4) on an alias declaration
+// (alignof 64 there, so every load and store here was undefined behaviour,
+// UBSan in the asan preset's scene-tensor tests); gcc honours both (alignof 4).
+typedef float UnalignedWideLanes __attribute__((vector_size(64), aligned(4)));
 constexpr int kWide = 16;
 constexpr int kWideGroups = kBlock / kWide;
 

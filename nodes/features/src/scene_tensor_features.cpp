@@ -39,7 +39,7 @@ void atomic_max(std::atomic<double>& value, double candidate) {
 // Sixteen floats as two AVX registers (GCC vector extension); the unaligned variant
 // loads from any float address.
 using Lanes = float __attribute__((vector_size(32)));
-using UnalignedLanes = float __attribute__((vector_size(32), aligned(4)));
+typedef float UnalignedLanes __attribute__((vector_size(32), aligned(4)));  // a typedef: clang ignores aligned(4) on a using (scene_tensor.cpp)
 
 // S22 of a block of kChunk pixels of one row (from x0), entry by entry: the 60
 // products of table 2.2, each entry's terms (consecutive in `terms`) summed in
