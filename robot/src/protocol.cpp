@@ -73,6 +73,9 @@ Message decode(std::string_view line) {
   if (high < 0 || low < 0) garbled("checksum is not two hex digits", line);
   const std::string_view body = line.substr(0, star);
   if (checksum(body) != high * 16 + low) garbled("wrong checksum", line);
+  // A field never holds '*' (PROTOCOL.md): encode refuses one, so a line with
+  // two would decode to a message that does not encode.
+  if (body.find('*') != std::string_view::npos) garbled("'*' before the checksum", line);
 
   Message message;
   std::vector<std::string> words;

@@ -81,6 +81,9 @@ TEST_CASE("protocol: garbage lines are rejected with the reason", "[robot][proto
   rejects(with_checksum("STATE x1"), "request id is not a number");
   rejects(with_checksum("STATE  5"), "empty field");
   rejects(with_checksum("STATE 5 "), "empty field");
+  // Found by the robot_protocol fuzz target: a '*' inside a field, which
+  // encode refuses, so the decoded message could not be sent back.
+  rejects(with_checksum("STAROBOT 2 0*4TIMEOUT"), "'*' before the checksum");
   // The good line itself still decodes.
   REQUIRE(protocol::decode(body).id == 5);
 }
