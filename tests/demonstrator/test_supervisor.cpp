@@ -91,6 +91,27 @@ std::vector<SupervisorState> state_order(const Run& r) {
   return order;
 }
 
+// Drives the supervisor from the standard start until its survey returns
+// onto state 4 (false if it does not within 60 iterations). `in_survey` may
+// change what the estimator reports while the supervisor surveys; `states`
+// gets each iteration's state.
+template <class InSurvey>
+bool until_survey_returns(World& world, Supervisor& supervisor, RobotState& robot, InSurvey in_survey,
+                          std::vector<SupervisorState>* states = nullptr) {
+  robot.wMt = Pose::from_array({-0.2, 0.2, 0.5, M_PI, 0, 0});
+  for (int i = 0; i < 60; ++i) {
+    const CameraModel camera = world.camera(robot);
+    ObjectHypotheses seen = world.see(camera);
+    const bool surveying = supervisor.state() == SupervisorState::Survey;
+    if (surveying) in_survey(seen, camera);
+    const SupervisorDecision d = supervisor.step(robot, seen, camera);
+    if (states) states->push_back(d.status.state);
+    if (d.command.kind == RobotCommand::Kind::MoveAbsolute) robot.wMt = d.command.target;
+    if (surveying && supervisor.state() == SupervisorState::TangentPlane) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 TEST_CASE("with exact estimates the supervisor passes states 1 to 4 and stops at the optimal view") {
@@ -257,23 +278,14 @@ TEST_CASE("an estimate lost during the survey does not steer its return: the sur
   o.survey_angle = 12 * kDegree;
   Supervisor supervisor(o);
   RobotState robot;
-  robot.wMt = Pose::from_array({-0.2, 0.2, 0.5, M_PI, 0, 0});
   const Pose goal = supervisor.optimal_camera_pose(world.wMo, 0.35);
-  bool returned = false;
-  for (int i = 0; i < 60 && !returned; ++i) {
-    const CameraModel camera = world.camera(robot);
-    ObjectHypotheses seen = world.see(camera);
-    // On the ring, the estimator confuses the object with one turned by 180 deg.
-    if (supervisor.state() == SupervisorState::Survey && !seen.ranked.empty()) {
-      Eigen::Isometry3d flipped = seen.ranked[0].cMo.to_isometry();
-      flipped.linear() = flipped.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      seen.ranked[0].cMo = Pose::from_isometry(flipped);
-    }
-    const bool surveying = supervisor.state() == SupervisorState::Survey;
-    const SupervisorDecision d = supervisor.step(robot, seen, camera);
-    if (d.command.kind == RobotCommand::Kind::MoveAbsolute) robot.wMt = d.command.target;
-    returned = surveying && supervisor.state() == SupervisorState::TangentPlane;
-  }
+  // On the ring, the estimator confuses the object with one turned by 180 deg.
+  const bool returned = until_survey_returns(world, supervisor, robot, [](ObjectHypotheses& seen, const CameraModel&) {
+    if (seen.ranked.empty()) return;
+    Eigen::Isometry3d flipped = seen.ranked[0].cMo.to_isometry();
+    flipped.linear() = flipped.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    seen.ranked[0].cMo = Pose::from_isometry(flipped);
+  });
   REQUIRE(returned);
   const Pose wMc = robot.wMt * world.tMc;
   CHECK(rotation_distance(wMc, goal) < 1e-6);
@@ -287,26 +299,18 @@ TEST_CASE("ring views that find nothing do not end the survey: it goes round and
   o.survey_angle = 12 * kDegree;
   Supervisor supervisor(o);
   RobotState robot;
-  robot.wMt = Pose::from_array({-0.2, 0.2, 0.5, M_PI, 0, 0});
   const Pose goal = supervisor.optimal_camera_pose(world.wMo, 0.35);
   int blind_ring_views = 0;
-  bool returned = false;
   std::vector<SupervisorState> states;
-  for (int i = 0; i < 60 && !returned; ++i) {
-    const CameraModel camera = world.camera(robot);
-    ObjectHypotheses seen = world.see(camera);
-    // Every ring view after the survey's first image finds nothing.
-    const bool surveying = supervisor.state() == SupervisorState::Survey;
-    const bool at_centre = rotation_distance(*camera.wMc, goal) < 1e-9;
-    if (surveying && !at_centre) {
-      seen.ranked.clear();
-      ++blind_ring_views;
-    }
-    const SupervisorDecision d = supervisor.step(robot, seen, camera);
-    states.push_back(d.status.state);
-    if (d.command.kind == RobotCommand::Kind::MoveAbsolute) robot.wMt = d.command.target;
-    returned = surveying && supervisor.state() == SupervisorState::TangentPlane;
-  }
+  // Every ring view after the survey's first image finds nothing.
+  const bool returned = until_survey_returns(
+      world, supervisor, robot,
+      [&](ObjectHypotheses& seen, const CameraModel& camera) {
+        if (rotation_distance(*camera.wMc, goal) < 1e-9) return;
+        seen.ranked.clear();
+        ++blind_ring_views;
+      },
+      &states);
   REQUIRE(returned);
   CHECK(blind_ring_views == 4);
   CHECK(std::find(states.begin(), states.end(), SupervisorState::Search) - states.begin() <
