@@ -105,6 +105,16 @@ const pose::TwoDEstimator& two_d() {
   return *estimator;
 }
 
+// Times estimator.estimate on the query view (five hypotheses); the caller
+// holds OneThread.
+template <class Estimator>
+void time_estimates(benchmark::State& state, const Estimator& estimator) {
+  for (auto _ : state) {
+    const ObjectHypotheses h = estimator.estimate(data().query, data().camera, 5);
+    benchmark::DoNotOptimize(h.ranked.data());
+  }
+}
+
 // The tensor estimator's features alone: scene-tensor features and doublets.
 void BM_TensorFeatures(benchmark::State& state) {
   const cv::Mat& query = data().query;
@@ -129,10 +139,7 @@ void BM_TensorEstimate200Views(benchmark::State& state) {
   const pose::TensorEstimator& estimator = tensor();
   OneThread one;
   std::size_t votes = estimator.votes(data().query).size();
-  for (auto _ : state) {
-    const ObjectHypotheses h = estimator.estimate(data().query, data().camera, 5);
-    benchmark::DoNotOptimize(h.ranked.data());
-  }
+  time_estimates(state, estimator);
   state.counters["prototypes"] = double(estimator.prototype_count());
   state.counters["votes"] = double(votes);
   state.counters["views"] = double(estimator.trained_views());
@@ -150,10 +157,7 @@ void BM_TensorEstimate200ViewsVotesOnly(benchmark::State& state) {
     return e;
   }();
   OneThread one;
-  for (auto _ : state) {
-    const ObjectHypotheses h = votes_only->estimate(data().query, data().camera, 5);
-    benchmark::DoNotOptimize(h.ranked.data());
-  }
+  time_estimates(state, *votes_only);
 }
 BENCHMARK(BM_TensorEstimate200ViewsVotesOnly)->Unit(benchmark::kMillisecond);
 
@@ -166,10 +170,7 @@ void BM_TensorEstimate200ViewsByLocation(benchmark::State& state) {
     return e;
   }();
   OneThread one;
-  for (auto _ : state) {
-    const ObjectHypotheses h = ranked->estimate(data().query, data().camera, 5);
-    benchmark::DoNotOptimize(h.ranked.data());
-  }
+  time_estimates(state, *ranked);
 }
 BENCHMARK(BM_TensorEstimate200ViewsByLocation)->Unit(benchmark::kMillisecond);
 
@@ -190,10 +191,7 @@ BENCHMARK(BM_LogPolarFeatures)->Unit(benchmark::kMillisecond);
 void BM_LogPolarEstimate200Views(benchmark::State& state) {
   const pose::LogPolarEstimator& estimator = log_polar();
   OneThread one;
-  for (auto _ : state) {
-    const ObjectHypotheses h = estimator.estimate(data().query, data().camera, 5);
-    benchmark::DoNotOptimize(h.ranked.data());
-  }
+  time_estimates(state, estimator);
   state.counters["prototypes"] = double(estimator.prototypes());
   state.counters["views"] = double(estimator.trained_views());
 }
@@ -209,10 +207,7 @@ void BM_LogPolarEstimate200ViewsByLocation(benchmark::State& state) {
     return e;
   }();
   OneThread one;
-  for (auto _ : state) {
-    const ObjectHypotheses h = ranked->estimate(data().query, data().camera, 5);
-    benchmark::DoNotOptimize(h.ranked.data());
-  }
+  time_estimates(state, *ranked);
 }
 BENCHMARK(BM_LogPolarEstimate200ViewsByLocation)->Unit(benchmark::kMillisecond);
 
