@@ -233,7 +233,7 @@ class Reader {
     json root;
     try {
       root = json::parse(text_stream.str());
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       fail(std::string("is not valid JSON: ") + e.what());
     }
     if (!root.is_object() || !root.contains("visatec_manifest")) fail("is not a visatec module manifest (no 'visatec_manifest')");

@@ -61,7 +61,7 @@ Trace read_trace(const std::filesystem::path& file) {
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw std::runtime_error(file.string() + ": not a JSON trace: " + e.what());
   }
   const json* events = nullptr;
@@ -79,8 +79,10 @@ Trace read_trace(const std::filesystem::path& file) {
       ev.category = e.value("cat", "");
       ev.start_us = e.at("ts").get<double>();
       ev.duration_us = e.value("dur", 0.0);
-      ev.thread = e.contains("tid") && e["tid"].is_number() ? e["tid"].get<int>() : 0;
-      if (e.contains("args") && e["args"].is_object() && e["args"].contains("tick"))
+      // Integers only: nlohmann's get<int>() of a float out of range is undefined behaviour.
+      ev.thread = e.contains("tid") && e["tid"].is_number_integer() ? e["tid"].get<int>() : 0;
+      if (e.contains("args") && e["args"].is_object() && e["args"].contains("tick") &&
+          e["args"]["tick"].is_number_integer())
         ev.tick = e["args"]["tick"].get<std::int64_t>();
       if (!any || ev.start_us < first) first = ev.start_us;
       if (!any || ev.start_us + ev.duration_us > last) last = ev.start_us + ev.duration_us;

@@ -68,6 +68,8 @@ TEST_CASE("classify: a corrupt model file is a clear error", "[classify][model]"
   using Catch::Matchers::Contains;
   CHECK_THAT(error_of(good.substr(0, good.size() / 2)), Contains("model file 'm.json'") && Contains("is not JSON"));
   CHECK_THAT(error_of(""), Contains("is not JSON"));
+  // A number beyond double is nlohmann's out_of_range, not a parse_error (json_readers fuzz target).
+  CHECK_THAT(error_of("{\"format\": 1e999}"), Contains("model file 'm.json'") && Contains("is not JSON"));
   CHECK_THAT(error_of("[1, 2]"), Contains("is not an object"));
   CHECK_THAT(error_of(replaced(good, "\"visatec-classifier\"", "\"other\"")),
              Contains("format: is 'other', expected 'visatec-classifier'"));

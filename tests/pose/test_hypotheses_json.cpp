@@ -31,6 +31,10 @@ TEST_CASE("hypotheses JSON has the documented fields and round-trips") {
   CHECK(back.ranked[1].confidence == 0.5);
   CHECK(translation_distance(back.ranked[0].cMo, a.cMo) < 1e-15);
   CHECK_THROWS_WITH(pose::hypotheses_from_json("{\"tick\": 1}", "bad.json"), Catch::Contains("bad.json"));
+  // A tick beyond int64 written as a float (json_readers fuzz target): an error, not a cast out of range.
+  std::int64_t ignored = 0;
+  CHECK_THROWS_WITH(pose::hypotheses_from_json("{\"tick\": 1e300, \"hypotheses\": []}", "big.json", &ignored),
+                    Catch::Contains("big.json") && Catch::Contains("tick is not a whole number"));
 }
 
 TEST_CASE("rank() orders hypotheses by confidence, best first") {

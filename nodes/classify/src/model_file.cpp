@@ -114,7 +114,7 @@ Classifier model_from_json(const std::string& text, const std::string& source) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number beyond double
     r.fail("", std::string("is not JSON (") + e.what() + ")");
   }
   const std::string format = r.string(r.at(j, "", "format"), "format");

@@ -32,7 +32,11 @@ ObjectHypotheses hypotheses_from_json(const std::string& text, const std::string
   ObjectHypotheses out;
   try {
     const auto root = nlohmann::json::parse(text);
-    if (tick) *tick = root.at("tick").get<std::int64_t>();
+    if (tick) {
+      // A float read as an integer is undefined behaviour in nlohmann's get<>() when out of range.
+      if (!root.at("tick").is_number_integer()) fail("tick is not a whole number");
+      *tick = root.at("tick").get<std::int64_t>();
+    }
     for (const auto& h : root.at("hypotheses")) {
       ObjectHypothesis o;
       o.object = h.at("object").get<std::string>();
