@@ -180,6 +180,13 @@ TEST_CASE("broken knowledge base files are one clear error naming the file") {
   CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("knowledge.yaml") && Catch::Contains("not valid YAML"));
   test::write_file(dir / "base/knowledge.yaml", "format: visatec-knowledge\nversion: 9\n");
   CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("knowledge.yaml") && Catch::Contains("version: 9"));
+  // A scalar where a section belongs (found by the knowledge_files fuzz target).
+  const std::size_t camera = manifest.find("\ncamera:");
+  REQUIRE(camera != std::string::npos);
+  test::write_file(dir / "base/knowledge.yaml", manifest.substr(0, camera) + "\ncamera: 3\nunused:" +
+                                                    manifest.substr(camera + std::string("\ncamera:").size()));
+  CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("knowledge.yaml") && Catch::Contains("camera") &&
+                                                Catch::Contains("is not a map"));
   test::write_file(dir / "base/knowledge.yaml", manifest);
 
   test::write_file(dir / "base/scene_gt.json", gt.substr(0, gt.size() / 2));

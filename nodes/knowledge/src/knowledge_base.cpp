@@ -92,6 +92,14 @@ YAML::Node yaml_child(const YAML::Node& node, const char* key, const std::string
   return child;
 }
 
+// A section looked up by key (object, camera, render): a scalar written there
+// would make yaml-cpp throw BadSubscript, naming no file.
+YAML::Node yaml_map(const YAML::Node& node, const char* key, const std::string& source) {
+  YAML::Node map = yaml_child(node, key, source, "");
+  if (!map.IsMap()) fail(source, key, "is not a map");
+  return map;
+}
+
 // A list of maps (grids, estimators, views): yaml-cpp throws its own
 // InvalidNode or BadSubscript, naming no file, for an entry looked up in a map
 // written where the list belongs or for a key looked up in a scalar entry.
@@ -274,19 +282,19 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
   if (version != kKnowledgeVersion)
     fail(source, "version", std::to_string(version) + ", this build reads version " + std::to_string(kKnowledgeVersion));
   KnowledgeBase base;
-  const YAML::Node object = yaml_child(root, "object", source, "");
+  const YAML::Node object = yaml_map(root, "object", source);
   base.object = yaml_value<std::string>(object["name"], source, "object.name");
   base.object_id = yaml_value<int>(object["id"], source, "object.id");
   const auto wMo = yaml_value<std::vector<double>>(object["wMo"], source, "object.wMo");
   if (wMo.size() != 6) fail(source, "object.wMo", "is not 6 numbers");
   base.wMo = Pose::from_array({wMo[0], wMo[1], wMo[2], wMo[3], wMo[4], wMo[5]});
-  const YAML::Node camera = yaml_child(root, "camera", source, "");
+  const YAML::Node camera = yaml_map(root, "camera", source);
   base.camera.width = yaml_value<int>(camera["width"], source, "camera.width");
   base.camera.height = yaml_value<int>(camera["height"], source, "camera.height");
   const auto K = yaml_value<std::vector<double>>(camera["camera_matrix"], source, "camera.camera_matrix");
   if (K.size() != 9) fail(source, "camera.camera_matrix", "is not 9 numbers");
   base.camera.camera_matrix = cv::Matx33d(K[0], K[1], K[2], K[3], K[4], K[5], K[6], K[7], K[8]);
-  const YAML::Node render = yaml_child(root, "render", source, "");
+  const YAML::Node render = yaml_map(root, "render", source);
   base.render.scene = yaml_value<std::string>(render["scene"], source, "render.scene");
   if (base.render.scene.is_relative())
     base.render.scene = (std::filesystem::absolute(folder) / base.render.scene).lexically_normal();
