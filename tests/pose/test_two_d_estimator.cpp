@@ -177,6 +177,26 @@ TEST_CASE("two_d: a database whose Harris options are outside their ranges is re
   CHECK(e.trained_views() == 0);
 }
 
+TEST_CASE("two_d: a database whose structure multivector options are outside their ranges is refused naming the file") {
+  // A negative orientation_sigma (a fuzzed database) made the first estimate throw std::invalid_argument.
+  const auto dir = test::scratch_folder("pose/two_d_multivector_range_" + std::to_string(::getpid()));
+  const auto file = dir / "two_d.db";
+  TwoDEstimator e("pattern");
+  for (const double orientation_sigma : {-1.0, 21.0}) {
+    knowledge::DatabaseWriter w;
+    w.text("pattern");
+    for (double x : {1.0, 2.0, 0.04, 0.01}) w.f64(x);
+    for (std::uint32_t x : {3u, 1u, 100u, 0u, 3u}) w.u32(x);
+    w.u32(1);
+    w.f64(2.0);  // one invariant scale
+    for (double x : {1.0, 2.0, orientation_sigma, 5e-4, 2.0}) w.f64(x);
+    knowledge::write_database(file, e.name(), e.database_version(), w);
+    CHECK_THROWS_WITH(e.load(file), Catch::Contains(file.string()) && Catch::Contains("orientation_sigma") &&
+                                        Catch::Contains("outside 0"));
+  }
+  CHECK(e.trained_views() == 0);
+}
+
 TEST_CASE("the least-squares similarity fit recovers a known similarity, and with scale fixed the rigid part") {
   const Similarity2D truth{1.3, 0.7, {12.0, -4.0}};
   std::vector<std::pair<cv::Point2d, cv::Point2d>> pairs;

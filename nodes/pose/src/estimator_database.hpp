@@ -2,6 +2,7 @@
 // Fields that several pose estimators' databases hold (knowledge/database_file.hpp).
 #include <cstdint>
 #include <initializer_list>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -37,6 +38,8 @@ class DatabaseOptionsCheck {
                     std::to_string(low) + ".." + std::to_string(high) + " (corrupt)");
       return *this;
     }
+    Field& minimum(double low) { return range(low, std::numeric_limits<double>::max()); }
+    Field& maximum(double high) { return range(std::numeric_limits<double>::lowest(), high); }
   };
   template <class T>
   Field<T> field(const char* name, T Options::*member, const char*) {

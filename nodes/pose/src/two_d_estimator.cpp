@@ -166,6 +166,8 @@ void TwoDEstimator::load(const std::filesystem::path& file) {
   m.orientation_sigma = r.f64();
   m.threshold = r.f64();
   m.energy_sigma = r.f64();
+  DatabaseOptionsCheck<features::StructureMultivectorOptions> multivector_check(m, r);
+  features::StructureMultivectorOptions::describe(multivector_check);
   o.alpha_bandwidth = r.f64();
   o.position_bandwidth = r.f64();
   o.inlier_distance = r.f64();
