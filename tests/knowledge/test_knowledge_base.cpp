@@ -187,6 +187,12 @@ TEST_CASE("broken knowledge base files are one clear error naming the file") {
                                                     manifest.substr(camera + std::string("\ncamera:").size()));
   CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("knowledge.yaml") && Catch::Contains("camera") &&
                                                 Catch::Contains("is not a map"));
+  // Another object id than scene_gt.json holds: both files are named (knowledge_files fuzz target).
+  const std::size_t id = manifest.find("  id: ");
+  REQUIRE(id != std::string::npos);
+  test::write_file(dir / "base/knowledge.yaml", manifest.substr(0, id) + "  id: 77\n  unused: " + manifest.substr(id + 6));
+  CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("scene_gt.json") && Catch::Contains("obj_id 77") &&
+                                                Catch::Contains("the object.id of") && Catch::Contains("knowledge.yaml"));
   test::write_file(dir / "base/knowledge.yaml", manifest);
 
   test::write_file(dir / "base/scene_gt.json", gt.substr(0, gt.size() / 2));

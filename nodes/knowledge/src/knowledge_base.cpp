@@ -164,7 +164,8 @@ std::string scene_camera_json(const KnowledgeBase& base) {
   return j.dump(1) + "\n";
 }
 
-std::map<std::size_t, Pose> read_scene_gt(const std::string& text, const std::string& source, int obj_id) {
+std::map<std::size_t, Pose> read_scene_gt(const std::string& text, const std::string& source, int obj_id,
+                                          const std::string& obj_id_origin) {
   std::map<std::size_t, Pose> poses;
   const json root = parse_json(text, source);
   for (const auto& [key, entries] : root.items()) {
@@ -188,7 +189,10 @@ std::map<std::size_t, Pose> read_scene_gt(const std::string& text, const std::st
       poses[id] = Pose::from_isometry(m);
       found = true;
     }
-    if (!found) fail(source, "view " + key, "has no entry for obj_id " + std::to_string(obj_id));
+    if (!found)
+      fail(source, "view " + key,
+           "has no entry for obj_id " + std::to_string(obj_id) +
+               (obj_id_origin.empty() ? std::string() : " (" + obj_id_origin + ")"));
   }
   return poses;
 }
@@ -333,7 +337,8 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
 
   const std::string gt_source = (folder / "scene_gt.json").string();
   const std::string camera_source = (folder / "scene_camera.json").string();
-  const auto poses = read_scene_gt(read_text(folder / "scene_gt.json"), gt_source, base.object_id);
+  const auto poses = read_scene_gt(read_text(folder / "scene_gt.json"), gt_source, base.object_id,
+                                   "the object.id of " + source);
   const auto cameras = read_scene_camera(read_text(folder / "scene_camera.json"), camera_source);
   const YAML::Node views = yaml_list(root, "views", source);
   for (std::size_t i = 0; i < views.size(); ++i) {

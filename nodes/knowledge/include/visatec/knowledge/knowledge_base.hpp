@@ -80,7 +80,9 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder);
 std::string scene_gt_json(const KnowledgeBase& base);
 std::string scene_camera_json(const KnowledgeBase& base);
 // Poses cMo by view id from scene_gt.json text; `source` names it in errors.
-std::map<std::size_t, Pose> read_scene_gt(const std::string& text, const std::string& source, int obj_id);
+// obj_id_origin says where obj_id comes from, for the error when a view lacks it.
+std::map<std::size_t, Pose> read_scene_gt(const std::string& text, const std::string& source, int obj_id,
+                                          const std::string& obj_id_origin = "");
 // cam_K by view id from scene_camera.json text.
 std::map<std::size_t, cv::Matx33d> read_scene_camera(const std::string& text, const std::string& source);
 
