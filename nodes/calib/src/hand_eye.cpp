@@ -6,6 +6,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
+#include "visatec/engine/formats/opencv_yaml.hpp"
+
 namespace visatec::calib {
 
 HandEyeMethod hand_eye_method(const std::string& name) {
@@ -87,21 +89,23 @@ void write_hand_eye(const std::filesystem::path& file, const Pose& tMc, HandEyeM
 
 Pose read_hand_eye(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) throw CalibrationError(file.string() + ": hand-eye file does not exist");
-  {  // OpenCV's YAML parser loops for ever on some files holding a NUL byte (camera_model.cpp)
-    std::ifstream in(file, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (text.find('\0') != std::string::npos)
-      throw CalibrationError(file.string() + ": not a hand-eye file: it holds a NUL byte");
-  }
   std::vector<double> values;
-  try {
-    cv::FileStorage fs(file.string(), cv::FileStorage::READ);
-    if (!fs.isOpened()) throw CalibrationError(file.string() + ": cannot open hand-eye file");
-    fs["tMc"] >> values;
-  } catch (const CalibrationError&) {
-    throw;
-  } catch (const std::exception& e) {  // OpenCV's parser throws more than cv::Exception (camera_model.cpp)
-    throw CalibrationError(file.string() + ": not a hand-eye file: " + e.what());
+  if (is_opencv_yaml_file(file)) {
+    try {
+      values = OpenCvYamlFile::read(file, "a hand-eye file").numbers("tMc");
+    } catch (const std::runtime_error& e) {
+      throw CalibrationError(e.what());
+    }
+  } else {
+    try {
+      cv::FileStorage fs(file.string(), cv::FileStorage::READ);
+      if (!fs.isOpened()) throw CalibrationError(file.string() + ": cannot open hand-eye file");
+      fs["tMc"] >> values;
+    } catch (const CalibrationError&) {
+      throw;
+    } catch (const std::exception& e) {  // OpenCV's parser throws more than cv::Exception
+      throw CalibrationError(file.string() + ": not a hand-eye file: " + e.what());
+    }
   }
   if (values.size() != 6) throw CalibrationError(file.string() + ": tMc must be 6 numbers [x, y, z, rx, ry, rz]");
   return Pose::from_array({values[0], values[1], values[2], values[3], values[4], values[5]});
