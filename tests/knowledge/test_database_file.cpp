@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 #include <sys/resource.h>
 
 #include <climits>
@@ -137,4 +139,20 @@ TEST_CASE("an empty matrix reads back empty") {
   CHECK(m.empty());
   CHECK(r.u32() == 5);
   CHECK(r.at_end());
+}
+
+// Found by the knowledge_files fuzz target: a two_d database with a NaN in its
+// descriptors gave a NaN vote weight, and mean shift threw std::invalid_argument.
+TEST_CASE("a number that is not finite is refused as corrupt, naming the file") {
+  const auto dir = test::scratch_folder("knowledge/database_not_finite");
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()}) {
+    DatabaseWriter w;
+    w.f64(2.5);
+    w.f64(bad);
+    write_database(dir / "n.db", "test_kind", 3, w);
+    DatabaseReader r = read_database(dir / "n.db", "test_kind", 3);
+    CHECK(r.f64() == 2.5);
+    CHECK_THROWS_WITH(r.f64(), Catch::Contains("n.db") && Catch::Contains("not finite"));
+  }
 }

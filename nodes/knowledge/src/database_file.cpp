@@ -1,5 +1,6 @@
 #include "visatec/knowledge/database_file.hpp"
 
+#include <cmath>
 #include <climits>
 #include <cstring>
 #include <fstream>
@@ -76,6 +77,9 @@ std::uint64_t DatabaseReader::u64() {
 double DatabaseReader::f64() {
   double v;
   take(&v, sizeof v);
+  // No database holds a NaN or an infinity; one read would reach the
+  // algorithms (a NaN vote weight stopped mean shift: knowledge_files fuzz target).
+  if (!std::isfinite(v)) fail("holds a number that is not finite (corrupt)");
   return v;
 }
 std::string DatabaseReader::text() {

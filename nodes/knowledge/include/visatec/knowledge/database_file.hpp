@@ -38,7 +38,7 @@ class DatabaseReader {
   DatabaseReader(std::vector<char> bytes, std::string source) : bytes_(std::move(bytes)), source_(std::move(source)) {}
   std::uint32_t u32();
   std::uint64_t u64();
-  double f64();
+  double f64();  // finite: a NaN or an infinity is refused as corrupt
   std::string text();
   cv::Mat matrix();
   bool at_end() const { return offset_ == bytes_.size(); }
