@@ -20,8 +20,10 @@
 #include <arpa/inet.h>
 #include <spdlog/spdlog.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -174,12 +176,20 @@ constexpr std::size_t kControllerInput = 4096;
 
 void fuzz_controller(std::string_view input) {
   input = input.substr(0, kControllerInput);
-  UniqueFd fd(::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0));
+  UniqueFd fd;
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_port = htons(std::uint16_t(controller().port));
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::connect(fd.get(), reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) finding("cannot connect");
+  // Hundreds of loopback connections a second leave this side's ports in
+  // TIME_WAIT (it closes first); EADDRNOTAVAIL is the fuzzing machine running
+  // out of them, not the controller refusing, so it is tried again.
+  for (int attempt = 0;; ++attempt) {
+    fd = UniqueFd(::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0));
+    if (::connect(fd.get(), reinterpret_cast<sockaddr*>(&address), sizeof address) == 0) break;
+    if (errno != EADDRNOTAVAIL || attempt == 50) finding(std::string("cannot connect: ") + std::strerror(errno));
+    ::usleep(10000);
+  }
   // The client wakes only for 64 KiB of replies or the end of the link, not
   // for every reply: two hand-overs between the threads for most inputs, not
   // two a line, which on a loaded machine would make any long input slow.
