@@ -2,7 +2,9 @@
 # a missing include guard shows too) with only the include roots its layer may
 # use, and fails when one does not compile or pulls in oneTBB or yaml-cpp.
 # Those live in /usr/include on Debian, reachable whatever -I says, so the
-# check reads the compiler's list of headers each one includes.
+# check reads the headers the compiler opened (-H). Not a -MD depfile: clang
+# lists there every header a __has_include found, and libstdc++'s c++config.h
+# asks __has_include(<tbb/tbb.h>) in every translation unit.
 #
 # registry.hpp, plugin.hpp, graph_loader.hpp and testing/node_harness.hpp (which
 # includes registry.hpp) are left out while registry.hpp still includes
@@ -37,19 +39,24 @@ function(check root)
     endif()
     string(MAKE_C_IDENTIFIER "${header}" stem)
     file(WRITE ${WORK}/${stem}.cpp "#include \"${header}\"\n#include \"${header}\"\n")
-    execute_process(COMMAND ${CXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic ${flags}
-                            -MD -MF ${WORK}/${stem}.d ${WORK}/${stem}.cpp
+    execute_process(COMMAND ${CXX} -std=c++20 -fsyntax-only -Wall -Wextra -Wpedantic -H ${flags}
+                            ${WORK}/${stem}.cpp
                     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
     math(EXPR checked "${checked} + 1")
+    # -H writes one ". path" line (a dot per include depth) to stderr for each
+    # header opened; gcc then lists the headers without include guards.
+    string(REGEX REPLACE "Multiple include guards may be useful for:.*" "" err "${err}")
+    string(REGEX MATCHALL "(^|\n)\\.+ [^\n]*" opened "${err}")
+    string(REGEX REPLACE "(^|\n)\\.+ [^\n]*" "" diagnostics "${err}")
+    string(STRIP "${diagnostics}" diagnostics)
     if(NOT rc EQUAL 0)
-      string(APPEND failures "\n${header} does not compile alone with ${ARGN}:\n${out}${err}")
+      string(APPEND failures "\n${header} does not compile alone with ${ARGN}:\n${out}${diagnostics}")
       continue()
     endif()
-    if(err)
-      message(WARNING "${header}:\n${err}")
+    if(diagnostics)
+      message(WARNING "${header}:\n${diagnostics}")
     endif()
-    file(READ ${WORK}/${stem}.d deps)
-    string(REGEX MATCHALL "[^ \\\n]*(${forbidden})[^ \\\n]*" bad "${deps}")
+    string(REGEX MATCHALL "[^ \n]*(${forbidden})[^ \n]*" bad "${opened}")
     if(bad)
       list(REMOVE_DUPLICATES bad)
       list(LENGTH bad count)
