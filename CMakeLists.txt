@@ -18,6 +18,14 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
 
+# A library records only the shared libraries it uses (DT_NEEDED), whatever
+# the compiler's default (Debian's gcc links --as-needed, clang does not): a
+# module's transitive link interface names libraries such as OpenCV's image
+# codecs that `visatec validate` must not map (tests/engine/test_modules.cpp).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_link_options(LINKER:--as-needed)
+endif()
+
 option(VISATEC_BUILD_TESTS "Build the Catch2 tests" ON)
 option(VISATEC_BUILD_BENCHMARKS "Build visatec-bench (Google Benchmark)" ON)
 # libFuzzer targets (tools/fuzz/README.md): clang only; the whole project is
