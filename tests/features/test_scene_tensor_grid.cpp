@@ -19,7 +19,12 @@ cv::Mat polygon_scene(cv::Size size, int polygons, std::uint64_t seed) {
   cv::Mat out(size, CV_8U, cv::Scalar(90));
   for (int n = 0; n < polygons; ++n) {
     std::vector<cv::Point> polygon;
-    const cv::Point centre(rng.uniform(0, size.width), rng.uniform(0, size.height));
+    // One draw a statement: a call's arguments are evaluated in an unspecified
+    // order (gcc right to left, clang left to right), and the scene must not
+    // depend on the compiler. y first: the scene the shares below were measured on.
+    const int y = rng.uniform(0, size.height);
+    const int x = rng.uniform(0, size.width);
+    const cv::Point centre(x, y);
     const int corners = rng.uniform(3, 7), radius = rng.uniform(6, 40);
     for (int k = 0; k < corners; ++k) {
       const double angle = 2 * CV_PI * (k + rng.uniform(0.0, 0.7)) / corners;
