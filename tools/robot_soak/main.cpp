@@ -41,7 +41,26 @@ namespace fs = std::filesystem;
 using namespace visatec::soak;
 using Clock = std::chrono::steady_clock;
 
+#if defined(__SANITIZE_ADDRESS__)
+#define VISATEC_SOAK_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VISATEC_SOAK_ASAN 1
+#endif
+#endif
+
 namespace {
+
+// Under AddressSanitizer robotd's RSS is no measure of a leak: its fake stacks
+// (detect_stack_use_after_return, the asan preset) are touched frame by frame
+// and add about 5 MB over the first seconds of a short soak, then stay flat.
+// LeakSanitizer checks robotd at its SIGTERM exit instead, and a leak is a
+// non-zero exit, a failed check.
+#ifdef VISATEC_SOAK_ASAN
+constexpr bool kRssShowsLeaks = false;
+#else
+constexpr bool kRssShowsLeaks = true;
+#endif
 
 struct Options {
   fs::path visatec;
@@ -375,7 +394,7 @@ LinkReport soak_link(const Options& o, const std::string& link, std::uint64_t se
   if (report.robotd_end.fds > report.robotd_start.fds)
     report.problems.push_back(link + ": robotd's open files grew from " + std::to_string(report.robotd_start.fds) +
                               " to " + std::to_string(report.robotd_end.fds));
-  if (report.robotd_end.rss_kib > report.robotd_start.rss_kib + 2048)
+  if (kRssShowsLeaks && report.robotd_end.rss_kib > report.robotd_start.rss_kib + 2048)
     report.problems.push_back(link + ": robotd's memory grew from " + std::to_string(report.robotd_start.rss_kib) +
                               " to " + std::to_string(report.robotd_end.rss_kib) + " KiB");
   if (report.client_early.fds > 0 && report.client_end.fds > report.client_early.fds)
@@ -418,7 +437,8 @@ std::string table(const Options& o, const std::vector<LinkReport>& reports) {
   row("clear errors", [](const LinkReport& r) { return counts(r.errors); });
   row("executed motions, outside the limits", [](const LinkReport& r) { return std::to_string(r.executed) + ", 0"; });
   row("robotd RSS start -> end (KiB)", [](const LinkReport& r) {
-    return std::to_string(r.robotd_start.rss_kib) + " -> " + std::to_string(r.robotd_end.rss_kib);
+    return std::to_string(r.robotd_start.rss_kib) + " -> " + std::to_string(r.robotd_end.rss_kib) +
+           (kRssShowsLeaks ? "" : " (ASan: not checked, LeakSanitizer is)");
   });
   row("robotd open files start -> end", [](const LinkReport& r) {
     return std::to_string(r.robotd_start.fds) + " -> " + std::to_string(r.robotd_end.fds);
