@@ -8,6 +8,7 @@
 #include "support/scratch_files.hpp"
 #include "synthetic_views.hpp"
 #include "visatec/features/point_feature_input.hpp"
+#include "visatec/knowledge/database_file.hpp"
 #include "visatec/knowledge/knowledge_error.hpp"
 #include "visatec/pose/log_polar_estimator.hpp"
 
@@ -171,6 +172,28 @@ TEST_CASE("log-polar: a corrupt or truncated database is a clear error naming th
   }
   CHECK_THROWS_WITH(e.load(dir / "missing.db"), Catch::Contains("missing.db"));
   CHECK(e.trained_views() == 0);  // nothing half-loaded
+}
+
+TEST_CASE("log-polar: a database whose frequency count would overflow is refused naming the file") {
+  // angular_frequencies 2^30 + 1 (a fuzzed database): 2 * n - 1 overflowed int in the check itself (UBSan).
+  const auto dir = test::scratch_folder("pose/log_polar_frequencies_" + std::to_string(::getpid()));
+  const fs::path file = dir / "log_polar.db";
+  LogPolarEstimator e("pattern");
+  knowledge::DatabaseWriter w;
+  w.text("pattern");
+  for (double x : {1.0, 2.0, 0.04, 0.01}) w.f64(x);
+  for (std::uint32_t x : {3u, 1u, 100u, 0u, 3u}) w.u32(x);  // Harris
+  w.u32(32);
+  w.u32(64);
+  w.f64(2.0);
+  w.f64(20.0);
+  w.u32(4);
+  w.u32((1u << 30) + 1);  // angular_frequencies
+  for (std::uint32_t x : {5u, 3u}) w.u32(x);
+  for (double x : {0.5, 1.0, 3.0, 0.1, 0.2, 5.0, 0.1}) w.f64(x);
+  knowledge::write_database(file, e.name(), e.database_version(), w);
+  CHECK_THROWS_WITH(e.load(file), Catch::Contains(file.string()) && Catch::Contains("angular_frequencies"));
+  CHECK(e.trained_views() == 0);
 }
 
 TEST_CASE("log-polar: two objects in one image, ranked by location, give one of the first two hypotheses on each") {

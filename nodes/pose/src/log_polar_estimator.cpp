@@ -28,7 +28,8 @@ void check_options(const LogPolarEstimatorOptions& o) {
   if (!(o.grid.min_radius > 0) || !(o.grid.max_radius > o.grid.min_radius)) fail("need 0 < min_radius < max_radius");
   if (o.radial_frequencies < 1 || o.radial_frequencies > o.grid.radial_samples / 2 + 1)
     fail("radial_frequencies must be within 1..radial_samples/2+1");
-  if (o.angular_frequencies < 1 || 2 * o.angular_frequencies - 1 > o.grid.angular_samples)
+  // Not 2 * angular_frequencies - 1 > angular_samples: a database's count could overflow it.
+  if (o.angular_frequencies < 1 || o.angular_frequencies > (o.grid.angular_samples + 1) / 2)
     fail("angular_frequencies must be within 1..(angular_samples+1)/2");
   if (o.radial_frequencies * (2 * o.angular_frequencies - 1) < 3) fail("the descriptor needs at least 3 frequencies");
   if (o.neighbours < 1 || o.neighbours > 100) fail("neighbours must be within 1..100");
