@@ -50,7 +50,10 @@ class TcpTransport : public Transport {
     if (::connect(fd.get(), reinterpret_cast<const sockaddr*>(&address_), sizeof address_) != 0) {
       if (errno != EINPROGRESS) throw RobotError(ErrorCode::LinkLost, describe() + ": connect failed: " + std::strerror(errno));
       pollfd p{fd.get(), POLLOUT, 0};
-      const int ready = ::poll(&p, 1, milliseconds_until(deadline));
+      int ready = 0;
+      do {  // a signal handled meanwhile (SIGINT's, a timer's) is no link failure
+        ready = ::poll(&p, 1, milliseconds_until(deadline));
+      } while (ready < 0 && errno == EINTR);
       if (ready == 0) throw RobotError(ErrorCode::Timeout, describe() + ": connect timed out");
       int error = 0;
       socklen_t length = sizeof error;

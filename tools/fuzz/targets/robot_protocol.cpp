@@ -181,13 +181,15 @@ void fuzz_controller(std::string_view input) {
   address.sin_family = AF_INET;
   address.sin_port = htons(std::uint16_t(controller().port));
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  // Hundreds of loopback connections a second leave this side's ports in
-  // TIME_WAIT (it closes first); EADDRNOTAVAIL is the fuzzing machine running
-  // out of them, not the controller refusing, so it is tried again.
+  // libFuzzer's timer for -timeout (SIGALRM every second, no SA_RESTART)
+  // interrupts a blocking connect now and then: EINTR, found after 100 000
+  // executions; EADDRNOTAVAIL would be this side's loopback ports all in
+  // TIME_WAIT. Neither is the controller refusing, so both are tried again.
   for (int attempt = 0;; ++attempt) {
     fd = UniqueFd(::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0));
     if (::connect(fd.get(), reinterpret_cast<sockaddr*>(&address), sizeof address) == 0) break;
-    if (errno != EADDRNOTAVAIL || attempt == 50) finding(std::string("cannot connect: ") + std::strerror(errno));
+    if ((errno != EINTR && errno != EADDRNOTAVAIL) || attempt == 50)
+      finding(std::string("cannot connect: ") + std::strerror(errno));
     ::usleep(10000);
   }
   // The client wakes only for 64 KiB of replies or the end of the link, not
