@@ -21,6 +21,7 @@
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/executor.hpp"
 #include "visatec/engine/graph_loader.hpp"
+#include "visatec/engine/parallel_for.hpp"
 
 using namespace visatec;
 
@@ -213,7 +214,7 @@ class ThreadProbeNode : public Node {
   }
   void process(ProcessContext& c) override {
     g_review.record("probe", c.tick(), 0);
-    cv::parallel_for_(cv::Range(0, 32), [](const cv::Range& r) {
+    visatec::parallel_for(cv::Range(0, 32), [](const cv::Range& r) {
       for (int i = r.start; i < r.end; ++i) {
         {
           std::lock_guard<std::mutex> lock(g_review.mutex);

@@ -13,6 +13,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "cpu_dispatch.hpp"
+#include "visatec/engine/parallel_for.hpp"
+
 namespace visatec::features {
 namespace {
 
@@ -158,11 +161,9 @@ template <int Outputs>
   for (int x = 0; x < whole; x += kWide) correlate_group<Outputs>(taps, radius, half, odd, out, x);
 }
 
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void correlate_folded(const float* const* taps, int radius,
-                                                                                  int count,
-                                                                                  const FoldedKernel* const* kernels,
-                                                                                  float* const* out, int outputs,
-                                                                                  float* scratch) {
+VISATEC_TARGET_CLONES void correlate_folded(const float* const* taps, int radius, int count,
+                                            const FoldedKernel* const* kernels, float* const* out,
+                                            int outputs, float* scratch) {
   // Whole groups of sixteen outputs in registers, up to six kernels at a time.
   const int whole = count / kWide * kWide;
   for (int first = 0; first < outputs && whole > 0; first += 6) {
@@ -283,7 +284,7 @@ template <int Groups>
   }
 }
 
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void compute_tile_channel(
+VISATEC_TARGET_CLONES void compute_tile_channel(
     const float* patch, int height, int width, int radius, const TileChannel& channel,
     const float (*vertical)[kTileLanes], const float (*const*horizontal)[kTileLanes],
     const std::array<cv::Mat, 37>& images) {
@@ -502,7 +503,7 @@ void SceneTensorMoments::compute(const std::array<cv::Mat, 3>& planes, cv::Rect 
   const int phase_width = (padded_width + step - 1) / step;
 
   // The channels are independent: OpenCV's thread pool may run them at once.
-  cv::parallel_for_(cv::Range(0, 3), [&](const cv::Range& range) {
+  parallel_for(cv::Range(0, 3), [&](const cv::Range& range) {
     for (int channel = range.start; channel < range.end; ++channel) {
       ChannelPlan& plan = *plans_[std::size_t(channel)];
       const int first_count = int(plan.first_kernels.size());

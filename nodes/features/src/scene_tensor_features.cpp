@@ -16,7 +16,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "cpu_dispatch.hpp"
 #include "scene_tensor_detail.hpp"
+#include "visatec/engine/parallel_for.hpp"
 #include "visatec/features/scene_tensor.hpp"
 
 namespace visatec::features {
@@ -46,7 +48,7 @@ typedef float UnalignedLanes __attribute__((vector_size(32), aligned(4)));  // a
 // registers. The moment rows are read whole (SceneTensorMoments pads them to
 // kRowPadding floats with zeros).
 static_assert(kChunk == SceneTensorMoments::kRowPadding, "blocks are read whole from padded rows");
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void assemble_block(
+VISATEC_TARGET_CLONES void assemble_block(
     const std::vector<SceneTensorMoments::AssemblyTerm>& terms, const float* const* moment_rows, int x0,
     float block[36][kChunk]) {
   static_assert(kChunk == 16, "two lanes of eight floats");
@@ -109,7 +111,7 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
 // |S22| and the response bound for one row. Blocks whose norm bound from 13 moments
 // (SceneTensorMoments::norm_bound_terms) is below `skip_below` everywhere cannot
 // reach the cut: their norm is left at zero and their bound is that norm bound.
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void norm_and_bound(
+VISATEC_TARGET_CLONES void norm_and_bound(
     const std::vector<SceneTensorMoments::AssemblyTerm>& terms,
     const std::vector<SceneTensorMoments::NormBoundTerm>& norm_bound_terms, const float* const* moment_rows,
     int cols, float skip_below, float* norm_row, float* bound_row) {
@@ -374,7 +376,7 @@ SceneTensorFeatures SceneTensorDetector::detect_on_planes(const std::array<cv::M
   // peaks within a few per cent of the threshold, which are fragile anyway.)
   // Grid pixels whose response may pass the final threshold, with their 37 moments.
   std::vector<std::vector<Candidate>> strip_candidates(static_cast<std::size_t>(strips));
-  cv::parallel_for_(cv::Range(0, strips), [&](const cv::Range& range) {
+  parallel_for(cv::Range(0, strips), [&](const cv::Range& range) {
     std::unique_ptr<SceneTensorMoments> moments =
         work.strip_moments.take([&] { return std::make_unique<SceneTensorMoments>(window); });
     alignas(64) float block[36][kChunk];

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <opencv2/core.hpp>
 
+#include "cpu_dispatch.hpp"
 #include "scene_tensor_detail.hpp"
 
 namespace visatec::features {
@@ -148,7 +149,7 @@ using Doubles = double __attribute__((vector_size(32)));
 // energy x, energy y, a, b, c) to `sums`. Per row only the columns that can be within
 // the band (with a pixel of margin; the exact tests decide) are tested, four at a
 // time, branch-free.
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void accumulate_band(
+VISATEC_TARGET_CLONES void accumulate_band(
     const std::array<cv::Mat, 3>& planes, int x_min, int x_max, int y_min, int y_max, cv::Vec2d normal,
     double distance, cv::Vec2d along, cv::Point2d crossing, double exclusion, double reach, double band,
     double dominance, double sums[6]) {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <utility>
 
+#include "cpu_dispatch.hpp"
 #include "scene_tensor_detail.hpp"
 
 namespace visatec::features::detail {
@@ -21,10 +22,8 @@ namespace {
 // pairs, |N B - B H| (Frobenius), is at most 1e-7 |H|: every Ritz value is then
 // within 1e-7 |H| of an eigenvalue (sigma_3 to about 3e-4 sigma_1, as the scalar
 // form). `count` lanes are used; the singular values go to out[lane][0..2].
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void singular_values_impl(const PixelDoubles m[36],
-                                                                                           PixelDoubles basis[18],
-                                                                                           int count,
-                                                                                           double out[kPixelLanes][3]) {
+VISATEC_TARGET_CLONES void singular_values_impl(const PixelDoubles m[36], PixelDoubles basis[18], int count,
+                                                double out[kPixelLanes][3]) {
   PixelDoubles n[36];
   for (int i = 0; i < 6; ++i)
     for (int j = i; j < 6; ++j) {
