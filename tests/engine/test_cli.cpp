@@ -137,9 +137,12 @@ nodes:
     ::execl(VISATEC_CLI, VISATEC_CLI, "run", graph.c_str(), "--trace", trace.c_str(), nullptr);
     ::_exit(127);
   }
-  // Long enough for the program to start and install its handler on a loaded
-  // machine; the run is endless, so waiting longer only adds trace events.
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Once its handler is in place (the graph is loaded, the run starts), and then a
+  // few ticks: the run is endless, so waiting longer only adds trace events.
+  const bool handler_installed = visatec::test::wait_for_signal_handler(pid, VISATEC_CLI, SIGINT);
+  if (!handler_installed) ::kill(pid, SIGKILL), ::waitpid(pid, nullptr, 0);
+  REQUIRE(handler_installed);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ::kill(pid, SIGINT);
   int status = 0;
   const auto start = std::chrono::steady_clock::now();
