@@ -262,3 +262,62 @@ TEST_CASE("a knowledge.yaml with a map where a list belongs is one error naming 
     CHECK_THAT(with(key, "[5]"), Catch::Contains("knowledge.yaml") && Catch::Contains(key + "[0]: is not a map"));
   }
 }
+
+TEST_CASE("the optimal view between the training views goes round knowledge.yaml; version 1's is dropped") {
+  const auto dir = test::scratch_folder("knowledge/optimal_view");
+  fs::copy(fs::path(VISATEC_SOURCE_DIR) / "tests/graphs/valid/data/knowledge/power_socket", dir / "base",
+           fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  KnowledgeBase base = read_knowledge_base(dir / "base");
+  REQUIRE(!base.optimal_view);
+  base.optimal_view = OptimalView{{5 * kDegree, 365 * kDegree, -0.2, 0.41}, "optimal_view.png"};
+  write_knowledge_files(dir / "base", base);
+  const std::string manifest = test::read_file(dir / "base/knowledge.yaml");
+  CHECK(manifest.find("version: 2\n") != std::string::npos);
+  const KnowledgeBase read = read_knowledge_base(dir / "base");
+  REQUIRE(read.optimal_view);
+  CHECK(read.optimal_view->label.theta == base.optimal_view->label.theta);
+  CHECK(read.optimal_view->label.phi == base.optimal_view->label.phi);
+  CHECK(read.optimal_view->label.roll == base.optimal_view->label.roll);
+  CHECK(read.optimal_view->label.distance == base.optimal_view->label.distance);
+  CHECK(read.optimal_view->image == "optimal_view.png");
+  CHECK(rotation_distance(read.optimal_wMc(), base.wMo * half_sphere_view(base.optimal_view->label)) < 1e-12);
+  write_knowledge_files(dir / "base", read);
+  CHECK(test::read_file(dir / "base/knowledge.yaml") == manifest);  // byte for byte
+  KnowledgeBase none = read;
+  none.optimal_view.reset();
+  CHECK_THROWS_WITH(none.optimal_wMc(), Catch::Contains("no optimal view"));
+
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string text = manifest;
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+    test::write_file(dir / "base/knowledge.yaml", text);
+  };
+  const std::string line = manifest.substr(manifest.find("optimal_view:"),
+                                           manifest.find('\n', manifest.find("optimal_view:")) - manifest.find("optimal_view:"));
+  // Version 1 named a training view: read as not chosen yet.
+  with("version: 2\n", "version: 1\n");
+  {
+    std::string text = test::read_file(dir / "base/knowledge.yaml");
+    text.replace(text.find(line), line.size(), "optimal_view: 2");
+    test::write_file(dir / "base/knowledge.yaml", text);
+  }
+  CHECK(!read_knowledge_base(dir / "base").optimal_view);
+  CHECK(read_knowledge_base(dir / "base").views.size() == 4);
+  // Version 2 with a view's number, or a broken view: one error naming the file and the field.
+  with(line, "optimal_view: 2");
+  CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("knowledge.yaml") && Catch::Contains("optimal_view: is not a map"));
+  with(line, "optimal_view: {theta: 2.0, phi: 0, roll: 0, distance: 0.4, image: optimal_view.png}");
+  CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("knowledge.yaml") && Catch::Contains("optimal_view.theta"));
+  with(line, "optimal_view: {theta: 0.1, phi: .nan, roll: 0, distance: 0.4, image: optimal_view.png}");
+  CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("optimal_view.phi"));
+  with(line, "optimal_view: {theta: 0.1, phi: 0, roll: 0, distance: 0, image: optimal_view.png}");
+  CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("optimal_view.distance"));
+  with(line, "optimal_view: {theta: 0.1, phi: 0, roll: 0, distance: 0.4, image: ../elsewhere.png}");
+  CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("optimal_view.image"));
+  with(line, "optimal_view: {theta: 0.1, phi: 0, distance: 0.4, image: optimal_view.png}");
+  CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("optimal_view.roll: is missing"));
+  with("version: 2\n", "version: 3\n");
+  CHECK_THAT(knowledge_error(dir / "base"), Catch::Contains("knowledge.yaml") && Catch::Contains("version: 3"));
+}

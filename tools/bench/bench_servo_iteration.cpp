@@ -133,7 +133,7 @@ IterationCase make_case() {
   // The demonstrator's object and camera (camera.Sim: 320x240, fov 40 deg,
   // antialias 0), its optimal view and the survey's ring (supervisor.cpp).
   c.wMo = Pose::from_array({0.08, -0.05, 0, 0, 0, 0.4}) * base.wMo;
-  const Pose optimal = c.wMo * knowledge::half_sphere_view(base.views.at(*base.optimal_view).label);
+  const Pose optimal = c.wMo * knowledge::half_sphere_view(base.optimal_view->label);
   std::vector<Pose> wMc;
   const Eigen::Matrix3d r = optimal.rotation_matrix();
   for (int k = 0; k < 6; ++k) {

@@ -74,7 +74,7 @@ int run_noise_experiment(const NoiseSettings& s) {
   const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(s.knowledge);
   if (!base.optimal_view) throw std::runtime_error("the knowledge base '" + s.knowledge.string() + "' has no optimal view");
   fs::create_directories(s.output);
-  knowledge::ViewLabel label = base.views.at(*base.optimal_view).label;
+  knowledge::ViewLabel label = base.optimal_view->label;
   label.theta += s.offset_deg * kDegree;
   label.phi += s.offset_deg * kDegree;
   label.roll = s.roll_deg * kDegree;

@@ -344,7 +344,7 @@ int main(int argc, char** argv) {
   app.add_option("--retrain", retrain_text, "comma-separated estimators whose database is rebuilt from the views");
   app.add_option("--threshold", threshold, "confidence an empty image's hypotheses must stay below")->check(CLI::Range(0.0, 1.0));
   app.add_flag("--optimal-view", optimal_view,
-               "choose the optimal view (seed 6.1.2, lowest angular error on test views beside each training view) "
+               "choose the optimal view (seed 6.1.2, lowest angular error on test views between the training views) "
                "and record it in the knowledge base");
   app.add_option("--tensor-max-alpha", tensor_max_alpha_deg,
                  "also run the tensor estimator with in-plane rotations limited to +-DEG (an upright object, as the "
@@ -499,30 +499,31 @@ int main(int argc, char** argv) {
     }
 
     if (optimal_view) {
-      // Test views beside every training view (3 deg further in theta and phi):
-      // the training view's own image would be a trivial best.
-      TestSet beside;
-      beside.name = "optimal_view_tests";
-      for (const KnowledgeView& v : base.views)
-        beside.views.push_back({v.label.theta + 3 * kDegree, v.label.phi + 3 * kDegree, v.label.roll, v.label.distance});
-      load_or_render(beside, base, s.render, cache);
+      // The candidates between the training views (the middle of every grid
+      // cell), as knowledge.Train's optimal view search.
+      TestSet between;
+      between.name = "optimal_view_tests";
+      between.views = pose::views_between_training_views(base);
+      load_or_render(between, base, s.render, cache);
       std::vector<pose::ViewTrial> trials;
       std::vector<const TrainableEstimator*> pointers;
       for (std::size_t e = 0; e < estimators.size(); ++e)
         if (labels[e] == estimators[e]->name()) pointers.push_back(estimators[e].get());
       std::vector<pose::TestView> tests;
-      for (std::size_t i = 0; i < beside.views.size(); ++i)
-        tests.push_back({i, beside.images[i], (base.wMo * half_sphere_view(beside.views[i])).inverse() * base.wMo});
+      for (std::size_t i = 0; i < between.views.size(); ++i)
+        tests.push_back({i, between.images[i], (base.wMo * half_sphere_view(between.views[i])).inverse() * base.wMo});
       const pose::OptimalViews chosen = pose::choose_optimal_views(pose::run_view_trials(pointers, tests, base.camera), criterion);
-      pose::record_optimal_view(s.knowledge, chosen.overall.view);
-      md += "\n### Optimal view (seed 6.1.2)\n\nEach estimator on a test view 3 deg beside every training view; the "
-            "optimal view has the lowest angular error of cMo (ties: the higher confidence); overall: the best "
-            "estimator's. Recorded in knowledge.yaml.\n\n| estimator | optimal view | theta (deg) | phi (deg) | "
+      knowledge::record_optimal_view(s.knowledge, between.views.at(chosen.overall.view),
+                                     between.images.at(chosen.overall.view));
+      md += "\n### Optimal view (seed 6.1.2)\n\nEach estimator on a test view in the middle of every cell of the "
+            "training grid (half a step off in theta and phi); the optimal view has the lowest angular error of cMo "
+            "(ties: the higher confidence); overall: the best estimator's. Recorded in knowledge.yaml with its "
+            "render.\n\n| estimator | candidate | theta (deg) | phi (deg) | "
             "angular error (deg) | confidence |\n|---|---|---|---|---|---|\n";
-      auto row = [&base](const std::string& who, const pose::OptimalViewChoice& c) {
-        const KnowledgeView& v = base.views.at(c.view);
-        return "| " + who + " | " + std::to_string(c.view) + " | " + fixed(v.label.theta / kDegree, 0) + " | " +
-               fixed(v.label.phi / kDegree, 0) + " | " + fixed(c.error / kDegree, 2) + " | " + fixed(c.confidence, 2) + " |\n";
+      auto row = [&between](const std::string& who, const pose::OptimalViewChoice& c) {
+        const ViewLabel& v = between.views.at(c.view);
+        return "| " + who + " | " + std::to_string(c.view) + " | " + fixed(v.theta / kDegree, 0) + " | " +
+               fixed(v.phi / kDegree, 0) + " | " + fixed(c.error / kDegree, 2) + " | " + fixed(c.confidence, 2) + " |\n";
       };
       for (const auto& [name, c] : chosen.per_estimator) md += row(name, c);
       md += row("overall (" + chosen.overall.estimator + ")", chosen.overall);

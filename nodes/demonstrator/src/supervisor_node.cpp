@@ -57,7 +57,7 @@ struct SupervisorNodeOptions {
     s.confidence_threshold = confidence_threshold;
     if (!knowledge.empty()) {
       const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(knowledge);
-      const knowledge::ViewLabel& label = base.views.at(*base.optimal_view).label;
+      const knowledge::ViewLabel& label = base.optimal_view.value().label;
       s.optimal_view = {label.theta, label.phi, label.roll, label.distance};
     } else {
       s.optimal_view = {optimal_view_deg[0] * kDegree, optimal_view_deg[1] * kDegree, optimal_view_deg[2] * kDegree,

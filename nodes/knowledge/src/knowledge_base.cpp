@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
 #include "visatec/knowledge/knowledge_error.hpp"
@@ -132,6 +133,11 @@ const KnowledgeView* KnowledgeBase::nearest_view(double theta, double phi) const
   return best;
 }
 
+Pose KnowledgeBase::optimal_wMc() const {
+  if (!optimal_view) throw KnowledgeError("the knowledge base of '" + object + "' has no optimal view yet");
+  return wMo * half_sphere_view(optimal_view->label);
+}
+
 std::filesystem::path manifest_file(const std::filesystem::path& folder) { return folder / "knowledge.yaml"; }
 
 std::filesystem::path view_image_file(const std::filesystem::path& folder, std::size_t id) {
@@ -252,10 +258,14 @@ void write_knowledge_files(const std::filesystem::path& folder, const KnowledgeB
       << YAML::Value << e.version << YAML::Key << "database" << YAML::Value << e.database << YAML::EndMap;
   y << YAML::EndSeq;
   y << YAML::Key << "optimal_view" << YAML::Value;
-  if (base.optimal_view)
-    y << *base.optimal_view;
-  else
+  if (base.optimal_view) {
+    const OptimalView& o = *base.optimal_view;
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "theta" << YAML::Value << o.label.theta << YAML::Key << "phi"
+      << YAML::Value << o.label.phi << YAML::Key << "roll" << YAML::Value << o.label.roll << YAML::Key << "distance"
+      << YAML::Value << o.label.distance << YAML::Key << "image" << YAML::Value << o.image << YAML::EndMap;
+  } else {
     y << YAML::Null;
+  }
   y << YAML::Key << "views" << YAML::Value << YAML::BeginSeq;
   for (const auto& v : base.views)
     y << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << v.id << YAML::Key << "theta"
@@ -283,8 +293,8 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
   if (yaml_value<std::string>(root["format"], source, "format") != kKnowledgeFormat)
     fail(source, "format", std::string("is not ") + kKnowledgeFormat);
   const int version = yaml_value<int>(root["version"], source, "version");
-  if (version != kKnowledgeVersion)
-    fail(source, "version", std::to_string(version) + ", this build reads version " + std::to_string(kKnowledgeVersion));
+  if (version != kKnowledgeVersion && version != 1)
+    fail(source, "version", std::to_string(version) + ", this build reads versions 1 and " + std::to_string(kKnowledgeVersion));
   KnowledgeBase base;
   const YAML::Node object = yaml_map(root, "object", source);
   base.object = yaml_value<std::string>(object["name"], source, "object.name");
@@ -332,8 +342,33 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
     if (e.database.find('/') != std::string::npos) fail(source, where + ".database", "must be a file name in the folder");
     base.estimators.push_back(e);
   }
-  if (root["optimal_view"] && !root["optimal_view"].IsNull())
-    base.optimal_view = yaml_value<std::size_t>(root["optimal_view"], source, "optimal_view");
+  if (root["optimal_view"] && !root["optimal_view"].IsNull()) {
+    const YAML::Node o = root["optimal_view"];
+    if (version == 1) {
+      // A training view's number: the optimal view lay on the grid then.
+      yaml_value<std::size_t>(o, source, "optimal_view");
+      spdlog::warn("knowledge base file '{}': version 1's optimal view is a training view; this build chooses it "
+                   "between the training views and reads it as not chosen yet (train with optimal_view: true again)",
+                   source);
+    } else {
+      if (!o.IsMap()) fail(source, "optimal_view", "is not a map (theta, phi, roll, distance, image) or ~");
+      OptimalView view;
+      view.label.theta = yaml_value<double>(o["theta"], source, "optimal_view.theta");
+      view.label.phi = yaml_value<double>(o["phi"], source, "optimal_view.phi");
+      view.label.roll = yaml_value<double>(o["roll"], source, "optimal_view.roll");
+      view.label.distance = yaml_value<double>(o["distance"], source, "optimal_view.distance");
+      view.image = yaml_value<std::string>(o["image"], source, "optimal_view.image");
+      if (!(view.label.theta >= 0 && view.label.theta <= M_PI / 2 + 1e-12))
+        fail(source, "optimal_view.theta", "must be within [0, 90] deg (the upper half-sphere)");
+      if (!std::isfinite(view.label.phi)) fail(source, "optimal_view.phi", "is not a finite number");
+      if (!std::isfinite(view.label.roll)) fail(source, "optimal_view.roll", "is not a finite number");
+      if (!(view.label.distance > 0 && std::isfinite(view.label.distance)))
+        fail(source, "optimal_view.distance", "must be a positive number");
+      if (view.image.empty() || view.image.find('/') != std::string::npos)
+        fail(source, "optimal_view.image", "must be a file name in the folder");
+      base.optimal_view = view;
+    }
+  }
 
   const std::string gt_source = (folder / "scene_gt.json").string();
   const std::string camera_source = (folder / "scene_camera.json").string();
@@ -360,8 +395,6 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
   if (poses.size() != base.views.size())
     fail(gt_source, "top level", "has " + std::to_string(poses.size()) + " views, " + source + " lists " +
                                      std::to_string(base.views.size()));
-  if (base.optimal_view && *base.optimal_view >= base.views.size())
-    fail(source, "optimal_view", "names no view");
   return base;
 }
 

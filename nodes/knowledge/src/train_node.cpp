@@ -112,8 +112,9 @@ struct TrainOptions {
             "the estimators to train, comma-separated; empty: every trainable estimator");
     s.field("contact_sheet", &TrainOptions::contact_sheet, "write contact_sheet.png of the views into the base");
     s.field("optimal_view", &TrainOptions::optimal_view,
-            "then choose the optimal view (seed 6.1.2: every 3D estimator on a test view beside each training view, "
-            "the lowest angular error) and record it in the base; again only when this run added views");
+            "then choose the optimal view (seed 6.1.2: every 3D estimator on a test view in the middle of each cell of "
+            "the training grid, the lowest angular error) and record it in the base; again only when this run added "
+            "views");
     // The grid and the estimators as train_object() checks them, each at its parameter's line.
     s.check([](const TrainOptions& o, OptionsCheck& c) {
       std::string which;
@@ -156,10 +157,10 @@ class TrainNode : public Node {
       search.povray = options_.povray;
       search.progress = [&views](std::size_t done, std::size_t total) { views.update(done, total); };
       const pose::OptimalViews chosen = pose::find_optimal_view(options_.knowledge, pose::pose_estimators(), search);
-      const knowledge::KnowledgeBase base = knowledge::read_knowledge_base(options_.knowledge);
-      const knowledge::ViewLabel& label = base.views.at(chosen.overall.view).label;
-      spdlog::info("optimal view of {}: view {} (theta {:.1f} deg, phi {:.1f} deg) by {}, angular error {:.2f} deg",
-                   options_.object, chosen.overall.view, label.theta / kDegree, label.phi / kDegree,
+      const knowledge::ViewLabel& label = chosen.overall.label;
+      spdlog::info("optimal view of {}: theta {:.1f} deg, phi {:.1f} deg (between the training views, candidate {}) "
+                   "by {}, angular error {:.2f} deg",
+                   options_.object, label.theta / kDegree, label.phi / kDegree, chosen.overall.view,
                    chosen.overall.estimator, chosen.overall.error / kDegree);
     }
     kKnowledge.send(c, options_.knowledge.string());

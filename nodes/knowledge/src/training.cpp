@@ -58,8 +58,23 @@ LabelledView labelled(const KnowledgeBase& base, const KnowledgeView& v, cv::Mat
   l.camera.wMc = v.wMc;
   l.cMo = v.cMo;
   l.label = v.label;
-  l.optimal = base.optimal_view && *base.optimal_view == v.id;
   return l;
+}
+
+// The render at the base's optimal view, for the in-plane estimators (seed
+// 6.2: the 2D algorithm is trained there); none while no view is chosen. Its
+// id is the number after the last training view's: it is none of them.
+std::vector<LabelledView> optimal_view_of(const KnowledgeBase& base, const std::filesystem::path& folder) {
+  if (!base.optimal_view) return {};
+  LabelledView l;
+  l.id = base.views.size();
+  l.image = read_png(folder / base.optimal_view->image);
+  l.camera = base.camera;
+  l.camera.wMc = base.optimal_wMc();
+  l.cMo = l.camera.wMc->inverse() * base.wMo;
+  l.label = base.optimal_view->label;
+  l.optimal = true;
+  return {l};
 }
 
 }  // namespace
@@ -116,6 +131,7 @@ void retrain_estimators(const std::filesystem::path& folder, const std::vector<s
       throw KnowledgeError("knowledge base '" + folder.string() + "' has no database of estimator '" + name + "'");
     auto estimator = catalog.make(name, base.object);
     estimator->train(views);
+    if (estimator->in_plane_only()) estimator->train(optimal_view_of(base, folder));
     const std::filesystem::path file = folder / estimator->database_file();
     const std::filesystem::path partial = folder / (estimator->database_file() + ".partial");
     estimator->save(partial);
@@ -123,6 +139,26 @@ void retrain_estimators(const std::filesystem::path& folder, const std::vector<s
     found->version = estimator->database_version();
     found->database = estimator->database_file();
   }
+  write_knowledge_files(folder, base);
+}
+
+void record_optimal_view(const std::filesystem::path& folder, const ViewLabel& view, const cv::Mat& image) {
+  KnowledgeBase base = read_knowledge_base(folder);
+  if (!(view.theta >= 0 && view.theta <= M_PI / 2 + 1e-12) || !std::isfinite(view.phi) || !std::isfinite(view.roll) ||
+      !(view.distance > 0 && std::isfinite(view.distance)))
+    throw KnowledgeError("knowledge base '" + folder.string() +
+                         "': the optimal view must lie on the upper half-sphere (theta within [0, 90] deg, a "
+                         "positive distance)");
+  if (image.empty())
+    throw KnowledgeError("knowledge base '" + folder.string() + "': the optimal view's render is empty");
+  OptimalView optimal;
+  optimal.label = view;
+  // The image is whole in place before the manifest names it.
+  const std::filesystem::path file = folder / optimal.image;
+  const std::filesystem::path partial = folder / (optimal.image + ".partial.png");
+  write_png(partial, image);
+  std::filesystem::rename(partial, file);
+  base.optimal_view = optimal;
   write_knowledge_files(folder, base);
 }
 
@@ -218,6 +254,9 @@ TrainingReport train_object(const TrainingSettings& s) {
       for (const auto& v : base.views) old.push_back(labelled(base, v, read_png(view_image_file(folder, v.id))));
     for (const auto& trained : base.estimators) {
       auto estimator = s.catalog.make(trained.name, base.object);
+      // An in-plane estimator trained on the optimal view keeps it (the copy
+      // holds its database) until the optimal view is chosen again.
+      if (estimator->in_plane_only() && base.optimal_view) continue;
       estimator->load(folder / trained.database);
       estimator->train(fresh);
       estimator->save(temporary / trained.database);
@@ -226,6 +265,7 @@ TrainingReport train_object(const TrainingSettings& s) {
       auto estimator = s.catalog.make(name, base.object);
       estimator->train(old);
       estimator->train(fresh);
+      if (estimator->in_plane_only()) estimator->train(optimal_view_of(base, folder));
       estimator->save(temporary / estimator->database_file());
       base.estimators.push_back({name, estimator->database_version(), estimator->database_file()});
     }

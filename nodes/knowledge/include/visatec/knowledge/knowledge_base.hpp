@@ -8,6 +8,9 @@
 //   knowledge.yaml        the manifest: object, scene, camera, render settings, the
 //                         grids trained, the views' labels, the estimators and
 //                         their database files, the optimal view once chosen
+//   optimal_view.png      the render at the optimal view, once chosen (a view
+//                         between the training views: the in-plane estimators
+//                         are trained on it)
 //   <estimator>.db        each estimator's versioned database (database_file.hpp)
 //   contact_sheet.png     the training views at a glance
 //
@@ -28,13 +31,24 @@
 namespace visatec::knowledge {
 
 inline constexpr const char* kKnowledgeFormat = "visatec-knowledge";
-inline constexpr int kKnowledgeVersion = 1;
+// Version 2: the optimal view is a pose between the training views (theta,
+// phi, roll, distance and its render), no longer a training view's number.
+// A version 1 manifest is read with its optimal view dropped (a warning says
+// so): choose it again (knowledge.Train optimal_view: true).
+inline constexpr int kKnowledgeVersion = 2;
 
 struct KnowledgeView {
   std::size_t id = 0;
   ViewLabel label;
   Pose cMo;  // the object in the camera
   Pose wMc;  // the camera in the world
+};
+
+// The optimal view of seed 6.1.2: a view on the half-sphere between the
+// training views (pose::find_optimal_view), with its render.
+struct OptimalView {
+  ViewLabel label;
+  std::string image = "optimal_view.png";  // file name in the knowledge base's folder
 };
 
 struct TrainedEstimator {
@@ -61,9 +75,12 @@ struct KnowledgeBase {
   std::vector<ViewGrid> grids;   // one per training run that added views
   std::vector<KnowledgeView> views;
   std::vector<TrainedEstimator> estimators;
-  std::optional<std::size_t> optimal_view;
+  std::optional<OptimalView> optimal_view;
 
   const TrainedEstimator* find_estimator(const std::string& name) const;
+  // The camera at the optimal view (wMc = wMo * half_sphere_view(label)).
+  // Throws KnowledgeError when the base has none.
+  Pose optimal_wMc() const;
   // The view whose (theta, phi) is nearest on the sphere; nullptr when empty.
   const KnowledgeView* nearest_view(double theta, double phi) const;
 };

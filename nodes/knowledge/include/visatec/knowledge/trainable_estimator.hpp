@@ -29,7 +29,8 @@ struct LabelledView {
   CameraModel camera;   // intrinsics and wMc
   Pose cMo;             // the object in the camera
   ViewLabel label;      // theta, phi, roll, distance
-  bool optimal = false; // the knowledge base's optimal view (seed 6.1.2), once chosen
+  bool optimal = false; // the render at the knowledge base's optimal view (seed 6.1.2; between the
+                        // training views, id = their count), given to in-plane estimators only
 };
 
 class TrainableEstimator {

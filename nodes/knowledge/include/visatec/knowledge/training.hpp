@@ -55,11 +55,18 @@ std::string check_training_settings(const TrainingSettings& settings, std::strin
 TrainingReport train_object(const TrainingSettings& settings);
 
 // Trains the estimators `names` of the base in `folder` again, from all its
-// views (each database is replaced atomically, the manifest updated): after
-// the optimal view was chosen, the in-plane estimators learn it. Throws
+// views, and an in-plane estimator then from the render at the optimal view
+// (LabelledView::optimal; each database is replaced atomically, the manifest
+// updated): after the optimal view was chosen, the in-plane estimators learn
+// it. Throws
 // KnowledgeError for a base, view image or name it cannot use.
 void retrain_estimators(const std::filesystem::path& folder, const std::vector<std::string>& names,
                         const EstimatorCatalog& catalog);
+
+// Sets optimal_view in the knowledge base's knowledge.yaml and writes its
+// render (optimal_view.png). Throws KnowledgeError for a base that cannot be
+// read or written, a view off the upper half-sphere or an empty image.
+void record_optimal_view(const std::filesystem::path& folder, const ViewLabel& view, const cv::Mat& image);
 
 // The estimator of `name`, made by `catalog` and loaded from the knowledge
 // base in `folder`.

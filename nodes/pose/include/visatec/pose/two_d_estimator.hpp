@@ -6,17 +6,14 @@
 // query gives only the in-plane rotation alpha and the image position of the
 // object's reference point, with a fit value (table 6.1: roll, x, y).
 //
-// Which view: the one of id `options.view_id` when set; otherwise the
-// knowledge base's optimal view when the views hold it (LabelledView::optimal,
-// set once the optimal view is chosen: pose::find_optimal_view trains this
-// estimator again then); otherwise the view
-// nearest theta = 0 among all views it was trained with (smallest theta, then
-// smallest phi, then smallest id: the same choice whether the views came in one
-// training run or several). The knowledge base's optimal view (seed 6.1.2,
-// knowledge.yaml `optimal_view`) is what view_id is for; while a base has none,
-// the view straight above the object is the natural stand-in (the demonstrator's
-// state 4 looks at the object along its optimal view, near the pole for the
-// power socket).
+// Which view: the one of id `options.view_id` when set; otherwise the render
+// at the knowledge base's optimal view when the views hold it
+// (LabelledView::optimal: a view between the training views, chosen after
+// training; pose::find_optimal_view trains this estimator again on it);
+// otherwise the view nearest theta = 0 among all views it was trained with
+// (smallest theta, then smallest phi, then smallest id: the same choice
+// whether the views came in one training run or several). While a base has no
+// optimal view, the view straight above the object is the natural stand-in.
 //
 // Descriptor of a point (rotation invariant): at each of `sigmas`, the
 // invariants IR3..IR9 in their gauge form divided by the gradient's powers and

@@ -1,6 +1,6 @@
 # The object knowledge base (visatec nodes/knowledge/README.md); angles in radians, metres.
 format: visatec-knowledge
-version: 1
+version: 2
 object:
   name: power_socket
   id: 1
