@@ -236,15 +236,19 @@ TEST_CASE("the survey looks at the object from a ring around the optimal view, t
                                               SupervisorState::Done});
   // The survey's images: the first at the optimal view, then the four ring
   // views, each 12 deg from it as seen from the object, 90 deg apart around
-  // it, and looking at the object's reference point.
+  // it, and looking at the object's reference point; then the optimal view
+  // again, whose estimate sets the return.
   const Pose goal = supervisor.optimal_camera_pose(world.wMo, 0.35);
   const Eigen::Vector3d centre = (world.wMo.inverse() * goal).translation.normalized();
   std::vector<Eigen::Vector3d> ring;
+  int at_centre = 0;
   for (const auto& s : r.statuses) {
     if (s.state != SupervisorState::Survey) continue;
     const Eigen::Vector3d direction = (world.wMo.inverse() * s.wMc).translation.normalized();
-    if (ring.empty() && std::acos(std::clamp(direction.dot(centre), -1.0, 1.0)) < 1e-6) {
-      ring.push_back(direction);  // the optimal view, where the survey starts
+    if (std::acos(std::clamp(direction.dot(centre), -1.0, 1.0)) < 1e-6) {
+      CHECK(rotation_distance(s.wMc, goal) < 1e-6);
+      if (ring.empty()) ring.push_back(direction);  // the optimal view, where the survey starts
+      ++at_centre;
       continue;
     }
     CHECK(std::acos(std::clamp(direction.dot(centre), -1.0, 1.0)) == Approx(12 * kDegree).margin(1e-6));
@@ -253,6 +257,9 @@ TEST_CASE("the survey looks at the object from a ring around the optimal view, t
     ring.push_back(direction);
   }
   REQUIRE(ring.size() == 5);
+  CHECK(at_centre == 2);
+  CHECK(r.statuses.back().state == SupervisorState::Done);
+  CHECK(r.statuses[r.statuses.size() - 2].state == SupervisorState::Survey);  // the centre again
   for (std::size_t k = 2; k < ring.size(); ++k) {
     const Eigen::Vector3d a = (ring[k - 1] - centre).normalized(), b = (ring[k] - centre).normalized();
     CHECK(std::acos(std::clamp(a.dot(b), -1.0, 1.0)) == Approx(90 * kDegree).margin(1.0 * kDegree));

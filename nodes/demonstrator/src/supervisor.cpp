@@ -266,11 +266,19 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
       decision.command = tool_move(Pose::from_isometry(turn * survey_target_.to_isometry()), robot, camera);
       return decision;
     }
-    // Back onto the optimal view, as the estimate now has it; state 4 follows.
-    // An estimate that has moved further than the ring's angle from the one
-    // the survey began with is taken for a lost one (ring views may lie
-    // beyond the training views), as is no estimate, and the survey's own
-    // centre is the goal.
+    // Back to the ring's centre first, a pose that needs no estimate: there
+    // the estimate starts from the optimal view, where the estimators are at
+    // their best (seed 6.1.2), and fits the whole ring's views with it. From
+    // the last ring view it started there, up to half a degree worse.
+    if (surveyed_ == options_.survey_views) {
+      ++surveyed_;
+      decision.command = tool_move(survey_target_, robot, camera);
+      return decision;
+    }
+    // Onto the optimal view as that estimate has it; state 4 follows. An
+    // estimate that has moved further than the ring's angle from the one the
+    // survey began with is taken for a lost one, as is no estimate, and the
+    // survey's own centre is the goal.
     surveyed_ = 0;
     enter(SupervisorState::TangentPlane);
     const bool trusted = best && rotation_distance(status.wMo, survey_wMo_) <= options_.survey_angle &&

@@ -70,7 +70,8 @@ struct SupervisorOptions {
   bool keep_distance = false;
   int lost_limit = 1;                 // iterations without an object before state 1 again
   // At the end of state 3, views on a ring `survey_angle` around the optimal
-  // view, then back onto it: the object seen from several directions, for
+  // view, then back to the ring's centre and from there onto the optimal view
+  // as the estimate at the centre has it: the object seen from several directions, for
   // estimators that fit over views (silhouette.Pose history_views). Each view
   // constrains the tilt across its line of sight weakly; the ring's views
   // constrain one another's. 0: none (the seed's state 3).
