@@ -268,8 +268,8 @@ SupervisorDecision Supervisor::step(const RobotState& robot, const ObjectHypothe
     }
     // Back to the ring's centre first, a pose that needs no estimate: there
     // the estimate starts from the optimal view, where the estimators are at
-    // their best (seed 6.1.2), and fits the whole ring's views with it. From
-    // the last ring view it started there, up to half a degree worse.
+    // their best (seed 6.1.2), and fits the whole ring's views with it (from
+    // the last ring view it would start from that view's hypotheses).
     if (surveyed_ == options_.survey_views) {
       ++surveyed_;
       decision.command = tool_move(survey_target_, robot, camera);
