@@ -32,10 +32,16 @@ option(VISATEC_BUILD_BENCHMARKS "Build visatec-bench (Google Benchmark)" ON)
 # then instrumented for coverage, ASan and UBSan. The asan preset turns it on
 # (CMakePresets.json), so that one build runs the ctest suite and the fuzzers.
 option(VISATEC_FUZZ "Build the libFuzzer targets (clang; tools/fuzz)" OFF)
+# VISATEC_SANITIZER_*_FLAGS: also what tests/engine's out-of-tree build passes
+# on, so a program it links against these libraries resolves their runtime.
+set(VISATEC_SANITIZER_COMPILE_FLAGS "")
+set(VISATEC_SANITIZER_LINK_FLAGS "")
 if(VISATEC_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -gline-tables-only)
-  add_link_options(-fsanitize=address,undefined)
+  set(VISATEC_SANITIZER_COMPILE_FLAGS -fsanitize=fuzzer-no-link,address,undefined
+      -fno-sanitize-recover=undefined -fno-omit-frame-pointer -gline-tables-only)
+  set(VISATEC_SANITIZER_LINK_FLAGS -fsanitize=address,undefined)
+  add_compile_options(${VISATEC_SANITIZER_COMPILE_FLAGS})
+  add_link_options(${VISATEC_SANITIZER_LINK_FLAGS})
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)

@@ -2,6 +2,8 @@
 # with find_package(visatec), and runs the plugin in a graph with the
 # installed CLI; builds a program that links visatec::visatec_formats only.
 # Any failing step fails the test.
+# -DCXX_COMPILER= -DCXX_FLAGS= -DEXE_LINKER_FLAGS= -DMODULE_LINKER_FLAGS=: the
+# installed build's compiler and flags (a sanitizer's among them).
 set(work ${BINARY_DIR}/out_of_tree)
 file(REMOVE_RECURSE ${work})
 function(step)
@@ -12,8 +14,10 @@ function(step)
   set(step_output "${out}${err}" PARENT_SCOPE)
 endfunction()
 step(${CMAKE_COMMAND} --install ${BINARY_DIR} --prefix ${work}/prefix)
+set(toolchain "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}" "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}"
+    "-DCMAKE_EXE_LINKER_FLAGS=${EXE_LINKER_FLAGS}" "-DCMAKE_MODULE_LINKER_FLAGS=${MODULE_LINKER_FLAGS}")
 step(${CMAKE_COMMAND} -S ${SOURCE_DIR}/nodes/sample_plugin -B ${work}/build -G ${GENERATOR}
-     -DCMAKE_PREFIX_PATH=${work}/prefix -DCMAKE_BUILD_TYPE=Release)
+     -DCMAKE_PREFIX_PATH=${work}/prefix -DCMAKE_BUILD_TYPE=Release ${toolchain})
 step(${CMAKE_COMMAND} --build ${work}/build)
 set(plugin ${work}/build/libvisatec_sample_plugin.so)
 if(NOT EXISTS ${work}/build/libvisatec_sample_plugin.json)
@@ -35,7 +39,7 @@ if(NOT EXISTS ${work}/images/inverted_0.png)
 endif()
 # An algorithm library's use: visatec::visatec_formats alone.
 step(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/engine/out_of_tree/formats_only -B ${work}/formats_only -G ${GENERATOR}
-     -DCMAKE_PREFIX_PATH=${work}/prefix -DCMAKE_BUILD_TYPE=Release)
+     -DCMAKE_PREFIX_PATH=${work}/prefix -DCMAKE_BUILD_TYPE=Release ${toolchain})
 step(${CMAKE_COMMAND} --build ${work}/formats_only)
 step(${work}/formats_only/formats_only)
 if(NOT step_output MATCHES "^\\[0.1, 0.2, 0.5, 0, 0, 0\\] 319.5 239.5")
