@@ -79,6 +79,24 @@ TEST_CASE("a killed povray is one clear error and the next view starts a new one
   CHECK(cv::norm(before, after, cv::NORM_INF) == 0);
 }
 
+TEST_CASE("a view asked for long after povray was stopped comes from a new povray, the same image",
+          "[sim][persistent]") {
+  auto options = tiny_options();
+  options.antialias_depth = 0;
+  const Pose pose = look_at({0.0, -0.3, 0.35}, {0, 0, 0.02});
+  sim::PersistentRenderer renderer(scene_path("workplace.pov"), options);
+  const cv::Mat before = renderer.render(kTiny, pose);
+  const pid_t pid = renderer.process_id();
+  REQUIRE(pid > 0);
+  // Stopped in its wait loop by now; a POV-Ray stopped 20 s there aborted.
+  std::this_thread::sleep_for(sim::PersistentRenderer::kLongestStop + std::chrono::seconds(1));
+  const cv::Mat after = renderer.render(kTiny, pose);
+  CHECK(renderer.process_id() != pid);
+  CHECK(renderer.views_in_process() == 1);
+  CHECK_FALSE(process_exists(pid));  // the old one ended and was reaped
+  CHECK(cv::norm(before, after, cv::NORM_INF) == 0);
+}
+
 TEST_CASE("a hanging or failing scene in the persistent renderer is a clear error", "[sim][persistent][errors]") {
   sim::TemporaryDirectory folder;
   const auto endless = folder.path() / "endless.pov";

@@ -17,7 +17,11 @@
 // (tests/sim/test_persistent_renderer.cpp), provided the scene does not read
 // `clock` or `frame_number` (here clock is 0 and frame_number counts views).
 // The scene, options and image size stay fixed for a process's life: a view
-// of another size starts a new process. Not thread-safe: one view at a time.
+// of another size starts a new process, and so does a view asked for more
+// than kLongestStop after povray was stopped: POV-Ray 3.7 does not survive a
+// long stop in its wait loop (the loop's file_exists goes to its front end as
+// a message; after a 20 s stop povray aborts on its message queue or fails
+// with "Operation timed out"; 8 s stops passed). Not thread-safe: one view at a time.
 #include <chrono>
 #include <atomic>
 #include <cstdint>
@@ -39,6 +43,8 @@ class TemporaryDirectory;
 
 class PersistentRenderer {
  public:
+  static constexpr std::chrono::seconds kLongestStop{5};
+
   // Checks the scene (SimError); povray starts with the first view.
   PersistentRenderer(const std::filesystem::path& scene, const RenderOptions& options = {});
   // Stops povray (SIGTERM, then SIGKILL after 0.25 s), reaps it and removes the folder.
@@ -74,9 +80,12 @@ class PersistentRenderer {
   // Forked povray and lives until it is reaped (its PR_SET_PDEATHSIG).
   std::thread owner_;
   std::atomic<bool> owner_cancel_{false};
-  // Stops povray once it waits for the next view (between render calls).
+  // Stops povray once it waits for the next view (between render calls), and
+  // says when (read after the watcher is joined).
   std::thread watcher_;
   std::atomic<bool> watcher_cancel_{false};
+  bool stopped_ = false;
+  std::chrono::steady_clock::time_point stopped_at_;
 };
 
 }  // namespace visatec::sim
