@@ -110,7 +110,8 @@ TEST_CASE("a hanging or failing scene in the persistent renderer is a clear erro
 
   const auto broken = folder.path() / "broken.pov";
   std::ofstream(broken) << "sphere { <0, 0, 0>, 1 pigment { colour rgb 1 }\n";  // unclosed brace
-  sim::PersistentRenderer failing(broken, options);
+  // Its own timeout: at load 19 povray took over 1 s to start and report the parse error.
+  sim::PersistentRenderer failing(broken, tiny_options());
   CHECK_THROWS_WITH(failing.render(kTiny, pose), Catch::Contains("exited with status") && Catch::Contains("Parse Error"));
   CHECK_THROWS_WITH(sim::PersistentRenderer(folder.path() / "absent.pov"), Catch::Contains("does not exist"));
   options.povray = "/nonexistent/bin/povray";
