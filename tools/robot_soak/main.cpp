@@ -48,6 +48,13 @@ using Clock = std::chrono::steady_clock;
 #define VISATEC_SOAK_ASAN 1
 #endif
 #endif
+#if defined(__SANITIZE_THREAD__)
+#define VISATEC_SOAK_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define VISATEC_SOAK_TSAN 1
+#endif
+#endif
 
 namespace {
 
@@ -56,10 +63,18 @@ namespace {
 // and add about 5 MB over the first seconds of a short soak, then stay flat.
 // LeakSanitizer checks robotd at its SIGTERM exit instead, and a leak is a
 // non-zero exit, a failed check.
-#ifdef VISATEC_SOAK_ASAN
+// Under ThreadSanitizer neither: its shadow memory and clocks grow with every
+// page and lock robotd touches (3.4 MB in the 30 s of the short soak, tsan preset);
+// the asan preset checks leaks.
+#if defined(VISATEC_SOAK_ASAN)
 constexpr bool kRssShowsLeaks = false;
+constexpr const char* kRssNotChecked = " (ASan: not checked, LeakSanitizer is)";
+#elif defined(VISATEC_SOAK_TSAN)
+constexpr bool kRssShowsLeaks = false;
+constexpr const char* kRssNotChecked = " (TSan: not checked, the asan build is)";
 #else
 constexpr bool kRssShowsLeaks = true;
+constexpr const char* kRssNotChecked = "";
 #endif
 
 struct Options {
@@ -438,7 +453,7 @@ std::string table(const Options& o, const std::vector<LinkReport>& reports) {
   row("executed motions, outside the limits", [](const LinkReport& r) { return std::to_string(r.executed) + ", 0"; });
   row("robotd RSS start -> end (KiB)", [](const LinkReport& r) {
     return std::to_string(r.robotd_start.rss_kib) + " -> " + std::to_string(r.robotd_end.rss_kib) +
-           (kRssShowsLeaks ? "" : " (ASan: not checked, LeakSanitizer is)");
+           (kRssShowsLeaks ? "" : kRssNotChecked);
   });
   row("robotd open files start -> end", [](const LinkReport& r) {
     return std::to_string(r.robotd_start.fds) + " -> " + std::to_string(r.robotd_end.fds);
