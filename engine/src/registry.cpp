@@ -242,6 +242,22 @@ void Registry::load_module_of(std::string_view node_type) {
   if (it != node_modules_.end()) load_module(*it->second);
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define VISATEC_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define VISATEC_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifdef VISATEC_ADDRESS_SANITIZER
+// LeakSanitizer looks at the heap at exit, after the registry has closed its
+// modules: what a module's globals or thread-locals still held would read as
+// leaked from an "<unknown module>". Under ASan modules stay mapped.
+constexpr int kKeepModulesMapped = RTLD_NODELETE;
+#else
+constexpr int kKeepModulesMapped = 0;
+#endif
+
 void Registry::load_module(Module& m) {
   std::lock_guard<std::recursive_mutex> lock(load_mutex_);
   if (m.loaded) return;
@@ -249,7 +265,7 @@ void Registry::load_module(Module& m) {
   const auto started = std::chrono::steady_clock::now();
   std::error_code ec;
   if (!std::filesystem::exists(m.library, ec)) throw RegistryError(m.describe() + " does not exist");
-  void* handle = ::dlopen(m.library.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* handle = ::dlopen(m.library.c_str(), RTLD_NOW | RTLD_LOCAL | kKeepModulesMapped);
   if (!handle) throw RegistryError("cannot load plugin '" + name + "': " + ::dlerror());
   std::shared_ptr<void> owner(handle, [](void* h) { ::dlclose(h); });
   using Entry = int (*)(Registry*, int);
