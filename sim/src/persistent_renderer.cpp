@@ -197,7 +197,7 @@ void PersistentRenderer::stop_watching() {
 
 void PersistentRenderer::stop() {
   stop_watching();
-  stopped_ = false;
+  stopped_at_.reset();
   if (pid_ > 0) {
     ::kill(-pid_, SIGTERM);  // its process group: anything it started, too
     ::kill(-pid_, SIGCONT);  // a stopped process acts on SIGTERM only when it runs
@@ -239,7 +239,7 @@ cv::Mat PersistentRenderer::render(const CameraModel& camera, const Pose& wMc) {
 
 cv::Mat PersistentRenderer::render_ideal(const CameraModel& ideal_camera, const Pose& wMc) {
   stop_watching();
-  const bool stopped_long = stopped_ && std::chrono::steady_clock::now() - stopped_at_ > kLongestStop;
+  const bool stopped_long = stopped_at_ && std::chrono::steady_clock::now() - *stopped_at_ > kLongestStop;
   if (pid_ > 0 && (ideal_camera.width != width_ || ideal_camera.height != height_ || frame_ > kLastFrame ||
                    stopped_long))
     stop();
@@ -289,14 +289,13 @@ cv::Mat PersistentRenderer::render_ideal(const CameraModel& ideal_camera, const 
   // povray goes on to the next frame's wait loop; once there it would spin
   // until the next view, so the watcher stops it (SIGSTOP) when it says it is ready.
   watcher_cancel_ = false;
-  stopped_ = false;
+  stopped_at_.reset();
   watcher_ = std::thread([this, ready = dir / ("ready_" + std::to_string(frame + 1)), pid = pid_] {
     std::error_code error;
     while (!watcher_cancel_) {
       if (std::filesystem::exists(ready, error)) {
         ::kill(-pid, SIGSTOP);
         stopped_at_ = std::chrono::steady_clock::now();
-        stopped_ = true;
         return;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(1));

@@ -23,6 +23,7 @@
 // a message; after a 20 s stop povray aborts on its message queue or fails
 // with "Operation timed out"; 8 s stops passed). Not thread-safe: one view at a time.
 #include <chrono>
+#include <optional>
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -84,8 +85,7 @@ class PersistentRenderer {
   // says when (read after the watcher is joined).
   std::thread watcher_;
   std::atomic<bool> watcher_cancel_{false};
-  bool stopped_ = false;
-  std::chrono::steady_clock::time_point stopped_at_;
+  std::optional<std::chrono::steady_clock::time_point> stopped_at_;  // set while the watcher has povray stopped
 };
 
 }  // namespace visatec::sim
