@@ -278,14 +278,23 @@ TEST_CASE("the survey looks at the object from a ring around the optimal view, t
   CHECK_THROWS_WITH(Supervisor(bad), Catch::Contains("survey_angle"));
 }
 
-TEST_CASE("an estimate lost during the survey does not steer its return: the survey's centre does") {
+namespace {
+// A supervisor with a survey of four views 12 deg around the optimal view.
+struct SurveyOfFour {
+  static SupervisorOptions survey_options() {
+    SupervisorOptions o = options();
+    o.survey_views = 4;
+    o.survey_angle = 12 * kDegree;
+    return o;
+  }
   World world;
-  SupervisorOptions o = options();
-  o.survey_views = 4;
-  o.survey_angle = 12 * kDegree;
-  Supervisor supervisor(o);
+  Supervisor supervisor{survey_options()};
   RobotState robot;
   const Pose goal = supervisor.optimal_camera_pose(world.wMo, 0.35);
+};
+}  // namespace
+
+TEST_CASE_METHOD(SurveyOfFour, "an estimate lost during the survey does not steer its return: the survey's centre does") {
   // On the ring, the estimator confuses the object with one turned by 180 deg.
   const bool returned = until_survey_returns(world, supervisor, robot, [](ObjectHypotheses& seen, const CameraModel&) {
     if (seen.ranked.empty()) return;
@@ -299,14 +308,7 @@ TEST_CASE("an estimate lost during the survey does not steer its return: the sur
   CHECK(translation_distance(wMc, goal) < 1e-6);
 }
 
-TEST_CASE("ring views that find nothing do not end the survey: it goes round and returns to its centre") {
-  World world;
-  SupervisorOptions o = options();
-  o.survey_views = 4;
-  o.survey_angle = 12 * kDegree;
-  Supervisor supervisor(o);
-  RobotState robot;
-  const Pose goal = supervisor.optimal_camera_pose(world.wMo, 0.35);
+TEST_CASE_METHOD(SurveyOfFour, "ring views that find nothing do not end the survey: it goes round and returns to its centre") {
   int blind_ring_views = 0;
   std::vector<SupervisorState> states;
   // Every ring view after the survey's first image finds nothing.

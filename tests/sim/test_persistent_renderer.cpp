@@ -59,13 +59,23 @@ TEST_CASE("the persistent renderer gives sim::render's images from one process",
   CHECK(renderer.views_in_process() == 3);
 }
 
-TEST_CASE("a killed povray is one clear error and the next view starts a new one", "[sim][persistent][errors]") {
-  auto options = tiny_options();
-  options.antialias_depth = 0;
+namespace {
+// A persistent renderer of the workplace that has rendered one tiny view.
+struct OneViewRendered {
+  static sim::RenderOptions options() {
+    auto o = tiny_options();
+    o.antialias_depth = 0;
+    return o;
+  }
   const Pose pose = look_at({0.0, -0.3, 0.35}, {0, 0, 0.02});
-  sim::PersistentRenderer renderer(scene_path("workplace.pov"), options);
+  sim::PersistentRenderer renderer{scene_path("workplace.pov"), options()};
   const cv::Mat before = renderer.render(kTiny, pose);
   const pid_t pid = renderer.process_id();
+};
+}  // namespace
+
+TEST_CASE_METHOD(OneViewRendered, "a killed povray is one clear error and the next view starts a new one",
+                 "[sim][persistent][errors]") {
   REQUIRE(pid > 0);
   REQUIRE(::kill(pid, SIGKILL) == 0);
   const auto start = std::chrono::steady_clock::now();
@@ -79,14 +89,8 @@ TEST_CASE("a killed povray is one clear error and the next view starts a new one
   CHECK(cv::norm(before, after, cv::NORM_INF) == 0);
 }
 
-TEST_CASE("a view asked for long after povray was stopped comes from a new povray, the same image",
-          "[sim][persistent]") {
-  auto options = tiny_options();
-  options.antialias_depth = 0;
-  const Pose pose = look_at({0.0, -0.3, 0.35}, {0, 0, 0.02});
-  sim::PersistentRenderer renderer(scene_path("workplace.pov"), options);
-  const cv::Mat before = renderer.render(kTiny, pose);
-  const pid_t pid = renderer.process_id();
+TEST_CASE_METHOD(OneViewRendered, "a view asked for long after povray was stopped comes from a new povray, the same image",
+                 "[sim][persistent]") {
   REQUIRE(pid > 0);
   // Stopped in its wait loop by now; a POV-Ray stopped 20 s there aborted.
   std::this_thread::sleep_for(sim::PersistentRenderer::kLongestStop + std::chrono::seconds(1));
