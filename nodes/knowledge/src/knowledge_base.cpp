@@ -358,12 +358,9 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
       view.label.roll = yaml_value<double>(o["roll"], source, "optimal_view.roll");
       view.label.distance = yaml_value<double>(o["distance"], source, "optimal_view.distance");
       view.image = yaml_value<std::string>(o["image"], source, "optimal_view.image");
-      if (!(view.label.theta >= 0 && view.label.theta <= M_PI / 2 + 1e-12))
-        fail(source, "optimal_view.theta", "must be within [0, 90] deg (the upper half-sphere)");
-      if (!std::isfinite(view.label.phi)) fail(source, "optimal_view.phi", "is not a finite number");
-      if (!std::isfinite(view.label.roll)) fail(source, "optimal_view.roll", "is not a finite number");
-      if (!(view.label.distance > 0 && std::isfinite(view.label.distance)))
-        fail(source, "optimal_view.distance", "must be a positive number");
+      std::string field;
+      if (const std::string why = check_view_label(view.label, &field); !why.empty())
+        fail(source, "optimal_view." + field, why);
       if (view.image.empty() || view.image.find('/') != std::string::npos)
         fail(source, "optimal_view.image", "must be a file name in the folder");
       base.optimal_view = view;

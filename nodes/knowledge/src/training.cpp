@@ -144,11 +144,10 @@ void retrain_estimators(const std::filesystem::path& folder, const std::vector<s
 
 void record_optimal_view(const std::filesystem::path& folder, const ViewLabel& view, const cv::Mat& image) {
   KnowledgeBase base = read_knowledge_base(folder);
-  if (!(view.theta >= 0 && view.theta <= M_PI / 2 + 1e-12) || !std::isfinite(view.phi) || !std::isfinite(view.roll) ||
-      !(view.distance > 0 && std::isfinite(view.distance)))
-    throw KnowledgeError("knowledge base '" + folder.string() +
-                         "': the optimal view must lie on the upper half-sphere (theta within [0, 90] deg, a "
-                         "positive distance)");
+  std::string field;
+  if (const std::string why = check_view_label(view, &field); !why.empty())
+    throw KnowledgeError("knowledge base '" + folder.string() + "': the optimal view must lie on the upper half-sphere: " +
+                         field + " " + why);
   if (image.empty())
     throw KnowledgeError("knowledge base '" + folder.string() + "': the optimal view's render is empty");
   OptimalView optimal;

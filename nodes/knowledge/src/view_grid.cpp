@@ -63,6 +63,18 @@ std::string check_grid(const ViewGrid& g, std::string* which) {
   return "";
 }
 
+std::string check_view_label(const ViewLabel& v, std::string* which) {
+  auto fail = [which](const char* field, std::string why) {
+    if (which) *which = field;
+    return why;
+  };
+  if (!(v.theta >= 0 && v.theta <= kPi / 2 + 1e-12)) return fail("theta", "must be within [0, 90] deg (the upper half-sphere)");
+  if (!std::isfinite(v.phi)) return fail("phi", "is not a finite number");
+  if (!std::isfinite(v.roll)) return fail("roll", "is not a finite number");
+  if (!(v.distance > 0 && std::isfinite(v.distance))) return fail("distance", "must be a positive number");
+  return "";
+}
+
 bool same_view(const ViewLabel& a, const ViewLabel& b) {
   return std::abs(a.theta - b.theta) < 1e-9 && std::abs(a.phi - b.phi) < 1e-9 && std::abs(a.roll - b.roll) < 1e-9 &&
          std::abs(a.distance - b.distance) < 1e-9;

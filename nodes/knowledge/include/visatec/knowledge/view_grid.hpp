@@ -51,6 +51,9 @@ std::vector<ViewLabel> grid_views(const ViewGrid& grid);
 // distance > 0, at most 100000 views. `which` receives the offending field
 // ("theta_step", "phi_to", ...).
 std::string check_grid(const ViewGrid& grid, std::string* which = nullptr);
+// "" or why `view` is no camera pose on the upper half-sphere (theta within
+// [0, 90] deg, phi and roll finite, a positive distance); *which names the field.
+std::string check_view_label(const ViewLabel& view, std::string* which = nullptr);
 
 // Two labels name the same view (within 1e-9 rad / 1e-9 m).
 bool same_view(const ViewLabel& a, const ViewLabel& b);
