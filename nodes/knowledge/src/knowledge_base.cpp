@@ -123,10 +123,9 @@ const TrainedEstimator* KnowledgeBase::find_estimator(const std::string& name) c
 const KnowledgeView* KnowledgeBase::nearest_view(double theta, double phi) const {
   const KnowledgeView* best = nullptr;
   double best_angle = 0;
-  const Eigen::Vector3d n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+  const Eigen::Vector3d n = view_direction({theta, phi});
   for (const auto& v : views) {
-    const Eigen::Vector3d m(std::sin(v.label.theta) * std::cos(v.label.phi),
-                            std::sin(v.label.theta) * std::sin(v.label.phi), std::cos(v.label.theta));
+    const Eigen::Vector3d m = view_direction(v.label);
     const double angle = std::acos(std::clamp(n.dot(m), -1.0, 1.0));
     if (!best || angle < best_angle - 1e-12) best = &v, best_angle = angle;
   }

@@ -6,15 +6,18 @@ namespace visatec::knowledge {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+}  // namespace
 
-// from, from + step, ... up to `to` (included within a rounding tolerance).
-std::vector<double> steps(double from, double to, double step) {
+std::vector<double> grid_steps(double from, double to, double step) {
   std::vector<double> values;
   const auto count = static_cast<long long>(std::floor((to - from) / step + 1e-9)) + 1;
   for (long long i = 0; i < count; ++i) values.push_back(from + double(i) * step);
   return values;
 }
-}  // namespace
+
+Eigen::Vector3d view_direction(const ViewLabel& view) {
+  return {std::sin(view.theta) * std::cos(view.phi), std::sin(view.theta) * std::sin(view.phi), std::cos(view.theta)};
+}
 
 Pose half_sphere_view(const ViewLabel& view) {
   const double st = std::sin(view.theta), ct = std::cos(view.theta);
@@ -37,8 +40,8 @@ Pose half_sphere_view(const ViewLabel& view) {
 std::vector<ViewLabel> grid_views(const ViewGrid& grid) {
   std::vector<ViewLabel> views;
   if (!check_grid(grid).empty()) return views;
-  for (double theta : steps(grid.theta_from, grid.theta_to, grid.theta_step))
-    for (double phi : steps(grid.phi_from, grid.phi_to, grid.phi_step))
+  for (double theta : grid_steps(grid.theta_from, grid.theta_to, grid.theta_step))
+    for (double phi : grid_steps(grid.phi_from, grid.phi_to, grid.phi_step))
       views.push_back({theta, phi, grid.roll, grid.distance});
   return views;
 }

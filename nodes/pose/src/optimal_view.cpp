@@ -59,32 +59,17 @@ OptimalViews choose_optimal_views(const std::vector<ViewTrial>& trials, OptimalV
   return out;
 }
 
-namespace {
-
-// The rows (theta) or columns (phi) of a grid, as view_grid.cpp's grid_views.
-std::vector<double> grid_steps(double from, double to, double step) {
-  std::vector<double> values;
-  const auto count = static_cast<long long>(std::floor((to - from) / step + 1e-9)) + 1;
-  for (long long i = 0; i < count; ++i) values.push_back(from + double(i) * step);
-  return values;
-}
-
-Eigen::Vector3d direction(const knowledge::ViewLabel& v) {
-  return {std::sin(v.theta) * std::cos(v.phi), std::sin(v.theta) * std::sin(v.phi), std::cos(v.theta)};
-}
-
-}  // namespace
-
 double view_direction_angle(const knowledge::ViewLabel& a, const knowledge::ViewLabel& b) {
-  return std::atan2(direction(a).cross(direction(b)).norm(), direction(a).dot(direction(b)));
+  const Eigen::Vector3d u = knowledge::view_direction(a), w = knowledge::view_direction(b);
+  return std::atan2(u.cross(w).norm(), u.dot(w));
 }
 
 std::vector<knowledge::ViewLabel> views_between_training_views(const knowledge::KnowledgeBase& base) {
   std::vector<knowledge::ViewLabel> out;
   for (const knowledge::ViewGrid& g : base.grids) {
     if (!knowledge::check_grid(g).empty()) continue;
-    const std::vector<double> thetas = grid_steps(g.theta_from, g.theta_to, g.theta_step);
-    const std::vector<double> phis = grid_steps(g.phi_from, g.phi_to, g.phi_step);
+    const std::vector<double> thetas = knowledge::grid_steps(g.theta_from, g.theta_to, g.theta_step);
+    const std::vector<double> phis = knowledge::grid_steps(g.phi_from, g.phi_to, g.phi_step);
     // Round the whole circle, the last column's cell reaches the first.
     const bool round = std::abs(phis.back() + g.phi_step - (g.phi_from + 2 * M_PI)) < 1e-6;
     const std::size_t columns = round ? phis.size() : phis.size() - 1;

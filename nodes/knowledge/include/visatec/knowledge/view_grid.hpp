@@ -43,6 +43,13 @@ struct ViewGrid {
 // point is that frame's origin. wMc = wMo * oMc.
 Pose half_sphere_view(const ViewLabel& view);
 
+// from, from + step, ... up to `to` (included within a rounding tolerance):
+// a grid's rows (theta) or columns (phi).
+std::vector<double> grid_steps(double from, double to, double step);
+
+// The unit vector from the object's reference point to the camera of a view.
+Eigen::Vector3d view_direction(const ViewLabel& view);
+
 // The views of a grid, theta in the outer loop, phi in the inner.
 std::vector<ViewLabel> grid_views(const ViewGrid& grid);
 
