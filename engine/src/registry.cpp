@@ -11,6 +11,7 @@
 
 #include "visatec/engine/builtin_types.hpp"
 #include "visatec/engine/formats/camera_model.hpp"
+#include "visatec/engine/sanitizers.hpp"
 #include "visatec/engine/formats/keypoints.hpp"
 #include "visatec/engine/formats/object_estimate_2d.hpp"
 #include "visatec/engine/formats/object_hypotheses.hpp"
@@ -242,13 +243,6 @@ void Registry::load_module_of(std::string_view node_type) {
   if (it != node_modules_.end()) load_module(*it->second);
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-#define VISATEC_ADDRESS_SANITIZER 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define VISATEC_ADDRESS_SANITIZER 1
-#endif
-#endif
 #ifdef VISATEC_ADDRESS_SANITIZER
 // LeakSanitizer looks at the heap at exit, after the registry has closed its
 // modules: what a module's globals or thread-locals still held would read as

@@ -36,25 +36,11 @@
 
 #include "soak_checks.hpp"
 #include "visatec/engine/progress_bar.hpp"
+#include "visatec/engine/sanitizers.hpp"
 
 namespace fs = std::filesystem;
 using namespace visatec::soak;
 using Clock = std::chrono::steady_clock;
-
-#if defined(__SANITIZE_ADDRESS__)
-#define VISATEC_SOAK_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define VISATEC_SOAK_ASAN 1
-#endif
-#endif
-#if defined(__SANITIZE_THREAD__)
-#define VISATEC_SOAK_TSAN 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define VISATEC_SOAK_TSAN 1
-#endif
-#endif
 
 namespace {
 
@@ -66,10 +52,10 @@ namespace {
 // Under ThreadSanitizer neither: its shadow memory and clocks grow with every
 // page and lock robotd touches (3.4 MB in the 30 s of the short soak, tsan preset);
 // the asan preset checks leaks.
-#if defined(VISATEC_SOAK_ASAN)
+#if defined(VISATEC_ADDRESS_SANITIZER)
 constexpr bool kRssShowsLeaks = false;
 constexpr const char* kRssNotChecked = " (ASan: not checked, LeakSanitizer is)";
-#elif defined(VISATEC_SOAK_TSAN)
+#elif defined(VISATEC_THREAD_SANITIZER)
 constexpr bool kRssShowsLeaks = false;
 constexpr const char* kRssNotChecked = " (TSan: not checked, the asan build is)";
 #else

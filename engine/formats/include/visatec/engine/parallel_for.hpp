@@ -13,13 +13,7 @@
 
 #include <opencv2/core/utility.hpp>
 
-#if defined(__SANITIZE_THREAD__)
-#define VISATEC_THREAD_SANITIZER 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define VISATEC_THREAD_SANITIZER 1
-#endif
-#endif
+#include "visatec/engine/sanitizers.hpp"
 
 #ifdef VISATEC_THREAD_SANITIZER
 extern "C" void __tsan_acquire(void* address);
