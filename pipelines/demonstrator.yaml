@@ -32,7 +32,7 @@ params:
   object_yaw: 0.4
   iterations_per_state: 0
   history_views: 5
-  silhouette_views: 7      # views whose outlines silhouette.Pose fits together (1: each view alone)
+  silhouette_views: 8      # views whose outlines silhouette.Pose fits together (1: each view alone): the survey ring, its centre and the current view
   survey_views: 6          # end of state 3: views on a ring around the optimal view for that fit (0: none)
   survey_angle_deg: 25     # the ring's angle from the optimal view
   ignore_cues: ""          # fusion.MultiCue inputs left out, e.g. "estimates_2, in_plane" (tensor alone)

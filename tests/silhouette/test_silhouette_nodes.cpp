@@ -1,5 +1,7 @@
 // silhouette.Pose as a node: from initial_pose in the world or from incoming
 // hypotheses, out come ranked hypotheses with the silhouette overlap.
+#include <algorithm>
+
 #include <catch2/catch.hpp>
 
 #include "silhouette_test_views.hpp"
@@ -8,6 +10,7 @@
 #include "visatec/engine/testing/node_harness.hpp"
 #include "visatec/nodes/builtin_nodes.hpp"
 #include "visatec/silhouette/model_silhouette.hpp"
+#include "visatec/silhouette/silhouette_pose.hpp"
 #include "visatec/silhouette/surface_model.hpp"
 
 using namespace visatec;
@@ -82,4 +85,84 @@ TEST_CASE("silhouette.Pose with history_views fits the kept views with the curre
   unplaced.set_input("camera", no_place);
   unplaced.set_input("initial", initial);
   CHECK_THROWS_WITH(unplaced.process(), Catch::Contains("history_views > 1") && Catch::Contains("wMc"));
+}
+
+// With history_views the hypotheses out are the fits over views, one from each
+// single-view fit (this view alone would rank a single-view fit first, free in
+// its weak direction); a kept view from nearly this direction is replaced by
+// this one and leaves the fit with it.
+TEST_CASE("silhouette.Pose with history_views sends the fits over views, the nearly repeated view replaced") {
+  Registry registry;
+  register_builtin_nodes(registry);
+  const auto model = silhouette::SurfaceModel::of_object("power_socket", {144});
+  testing::NodeHarness node(registry, "silhouette.Pose",
+                            {{"levels", std::vector<double>{144}}, {"hypotheses", 2}, {"history_views", 3},
+                             {"history_spacing_deg", 5.0}});
+  const auto view_at = [](int theta, int phi) { return test::silhouette_view(160, 120, theta, phi, 0.4); };
+  const test::SilhouetteView a = view_at(25, 10), b = view_at(25, 60), b_again = view_at(27, 60);
+  const auto mask = [&](const test::SilhouetteView& v) {
+    return silhouette::extract_silhouette(model.samples(), v.camera, v.cMo).mask;
+  };
+  // Two starts a degree and two off the truth.
+  const auto starts = [](const test::SilhouetteView& v) {
+    ObjectHypotheses h;
+    h.ranked.push_back({"power_socket", "start", test::perturbed(v.cMo, 1.0 * test::kDegree, {1, 0, 0}, {0, 0, 0.02}),
+                        0, 0, 0, 1, 0, 0, 0.9});
+    h.ranked.push_back({"power_socket", "start", test::perturbed(v.cMo, 2.0 * test::kDegree, {0, 1, 1}, {0, 0, 0.02}),
+                        0, 0, 0, 1, 0, 0, 0.8});
+    return h;
+  };
+  for (const test::SilhouetteView* v : {&a, &b, &b_again}) {
+    node.set_input("image", mask(*v));
+    node.set_input("camera", v->camera);
+    node.set_input("initial", starts(*v));
+    node.process();
+  }
+  const auto& out = node.output<ObjectHypotheses>("hypotheses");
+  REQUIRE(out.ranked.size() == 2);
+
+  // The same by hand: b_again is 2 deg from b, so the fit is over a and b_again.
+  silhouette::SilhouettePoseOptions options;
+  options.levels = {144};
+  const silhouette::ImageOutline outline = silhouette::image_outline(mask(b_again), b_again.camera);
+  std::vector<Pose> single_starts;
+  for (const auto& h : starts(b_again).ranked) single_starts.push_back(h.cMo);
+  std::vector<Pose> joint_starts;
+  for (const auto& fit : silhouette::estimate_poses(outline, b_again.camera, model, single_starts, options))
+    joint_starts.push_back(b_again.wMc * fit.cMo);
+  const std::vector<silhouette::OutlineView> views{{silhouette::image_outline(mask(a), a.camera), a.camera},
+                                                   {outline, b_again.camera}};
+  auto joint = silhouette::estimate_poses(views, model, joint_starts, options);
+  std::sort(joint.begin(), joint.end(), [](const auto& x, const auto& y) { return x.fit > y.fit; });
+  for (std::size_t k = 0; k < 2; ++k) {
+    CHECK(out.ranked[k].confidence == joint[k].fit);
+    CHECK(rotation_distance(out.ranked[k].cMo, b_again.wMc.inverse() * joint[k].wMo) < 1e-12);
+    CHECK(translation_distance(out.ranked[k].cMo, b_again.wMc.inverse() * joint[k].wMo) < 1e-12);
+    CHECK(rotation_distance(out.ranked[k].cMo, b_again.cMo) < 3.0 * test::kDegree);
+  }
+}
+
+TEST_CASE("several starts fitted over the same views give what one call each gives") {
+  const auto model = silhouette::SurfaceModel::of_object("power_socket", {144});
+  std::vector<silhouette::OutlineView> views;
+  for (const auto& [theta, phi] : std::vector<std::pair<int, int>>{{20, 40}, {30, 100}}) {
+    const test::SilhouetteView v = test::silhouette_view(160, 120, theta, phi, 0.4);
+    views.push_back({silhouette::image_outline(silhouette::extract_silhouette(model.samples(), v.camera, v.cMo).mask,
+                                               v.camera),
+                     v.camera});
+  }
+  silhouette::SilhouettePoseOptions options;
+  options.levels = {144};
+  const std::vector<Pose> starts{test::perturbed(Pose{}, 2.0 * test::kDegree, {1, 0, 0}, {0, 0, 0.02}),
+                                 test::perturbed(Pose{}, 3.0 * test::kDegree, {0, 1, 0}, {0, 0, 0.02}),
+                                 test::perturbed(Pose{}, 1.0 * test::kDegree, {1, 1, 1}, {0, 0, 0.02})};
+  const auto together = silhouette::estimate_poses(views, model, starts, options);
+  REQUIRE(together.size() == starts.size());
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    const auto alone = silhouette::estimate_pose(views, model, starts[k], options);
+    CHECK(rotation_distance(together[k].wMo, alone.wMo) == 0.0);
+    CHECK(translation_distance(together[k].wMo, alone.wMo) == 0.0);
+    CHECK(together[k].fit == alone.fit);
+    CHECK(rotation_distance(alone.wMo, Pose{}) < 2.0 * test::kDegree);  // the object at the world origin
+  }
 }

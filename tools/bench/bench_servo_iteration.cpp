@@ -49,7 +49,9 @@ std::filesystem::path knowledge_folder() {
   return std::filesystem::path(VISATEC_SOURCE_DIR) / "build" / "knowledge" / "power_socket";
 }
 
-// pipelines/demonstrator.yaml's silhouette.Pose: hypotheses 2, history_views 7.
+// pipelines/demonstrator.yaml's silhouette.Pose: hypotheses 2, history_views 8,
+// of which 7 at the optimal view: the ring's 6 and the current view, which
+// replaces the ring's centre (within history_spacing_deg of it).
 constexpr std::size_t kRefinedHypotheses = 2;
 constexpr std::size_t kSilhouetteViews = 7;
 
@@ -77,7 +79,7 @@ ObjectHypotheses fuse(const IterationCase& c, const IterationResult& r) {
 }
 
 // silhouette.Pose's process(): the best fused hypotheses refined on this
-// view, the best of them then fitted over the kept views and this one.
+// view, each then fitted over the kept views and this one.
 ObjectHypotheses refine(const IterationCase& c, const ObjectHypotheses& fused) {
   std::vector<Pose> starts;
   for (const auto& h : fused.ranked)
@@ -94,9 +96,13 @@ ObjectHypotheses refine(const IterationCase& c, const ObjectHypotheses& fused) {
   if (out.ranked.empty()) return out;
   std::vector<silhouette::OutlineView> views = c.kept_views;
   views.push_back({std::move(outline), c.camera});
-  const auto joint = silhouette::estimate_pose(views, *c.model, *c.camera.wMc * out.ranked.front().cMo, c.joint);
-  out.ranked.front().cMo = c.camera.wMc->inverse() * joint.wMo;
-  out.ranked.front().confidence = joint.fit;
+  std::vector<Pose> joint_starts;
+  for (const auto& h : out.ranked) joint_starts.push_back(*c.camera.wMc * h.cMo);
+  const auto joint = silhouette::estimate_poses(views, *c.model, joint_starts, c.joint);
+  for (std::size_t k = 0; k < joint.size(); ++k) {
+    out.ranked[k].cMo = c.camera.wMc->inverse() * joint[k].wMo;
+    out.ranked[k].confidence = joint[k].fit;
+  }
   out.rank();
   return out;
 }

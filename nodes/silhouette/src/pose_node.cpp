@@ -59,8 +59,8 @@ struct SilhouettePoseNodeOptions {
             "cameras' wMc known); 1: this view alone")
         .range(1, 20);
     s.field("history_spacing_deg", &SilhouettePoseNodeOptions::history_spacing_deg,
-            "a view is kept beside the older ones when its direction from the object differs from the newest "
-            "kept one's by at least this; closer, it replaces it")
+            "a view is kept beside the older ones when its direction from the object differs from every kept "
+            "one's by at least this; closer, it replaces the nearest, which leaves this view's fit too")
         .range(0, 180);
     s.field("history_min_fit", &SilhouettePoseNodeOptions::history_min_fit,
             "a view is kept for later fits only when its own fit (silhouette overlap) reaches this")
@@ -144,8 +144,7 @@ class SilhouettePoseNode : public Node {
     if (options_.history_views > 1 && !out.ranked.empty()) {
       if (!camera.wMc)
         throw std::runtime_error("silhouette.Pose: history_views > 1 fits views in the world, but the camera has no wMc");
-      fit_over_views(out.ranked.front(), std::move(outline), camera);
-      out.rank();
+      fit_over_views(out, std::move(outline), camera);
     }
     kHypotheses.send(c, std::move(out));
   }
@@ -166,29 +165,45 @@ class SilhouettePoseNode : public Node {
     return h;
   }
 
-  // The best hypothesis fitted again over the kept views and this one (the
-  // finest level only: the single view's fit has brought it near; with the
-  // current view's roll and shift refitted alone afterwards, 10 demonstrator
-  // runs ended alike); then this
-  // view joins the kept ones if it fits well, or replaces the newest kept one
-  // when it looks from nearly the same direction.
-  void fit_over_views(ObjectHypothesis& best, silhouette::ImageOutline outline, const CameraModel& camera) {
+  // Every hypothesis fitted again over the kept views and this one (the
+  // finest level only: the single view's fit has brought it near). The fits
+  // over views replace the single-view ones: on this view alone a single-view
+  // fit overlaps the outline better by construction, yet it is free in the
+  // direction this view constrains weakly, which the other views fix (a
+  // single-view fit ranked first had left a demonstrator run 0.9 deg off
+  // where the fit over views was 0.2 deg off). Then this view joins the kept
+  // ones if its own fit is good, in place of a kept one that looks from
+  // nearly the same direction: the kept views stay spread around the object
+  // (the survey's ring), which is what constrains the fit, however old.
+  void fit_over_views(ObjectHypotheses& out, silhouette::ImageOutline outline, const CameraModel& camera) {
     const Pose& wMc = *camera.wMc;
-    Pose wMo = wMc * best.cMo;
-    const double own_fit = best.confidence;
-    if (!history_.empty()) {
-      std::vector<silhouette::OutlineView> views(history_.begin(), history_.end());
+    const double own_fit = out.ranked.front().confidence;
+    // The kept view this one replaces, if any: it leaves this fit too.
+    const Eigen::Vector3d object = (wMc * out.ranked.front().cMo).translation;
+    const auto direction = [&](const CameraModel& c) { return (c.wMc->translation - object).normalized(); };
+    auto replaced = history_.end();
+    double nearest_angle = options_.history_spacing_deg * kPi / 180.0;
+    for (auto kept = history_.begin(); kept != history_.end(); ++kept) {
+      const double angle = std::acos(std::clamp(direction(kept->camera).dot(direction(camera)), -1.0, 1.0));
+      if (angle < nearest_angle) {
+        nearest_angle = angle;
+        replaced = kept;
+      }
+    }
+    std::vector<silhouette::OutlineView> views;
+    for (auto kept = history_.begin(); kept != history_.end(); ++kept)
+      if (kept != replaced) views.push_back(*kept);
+    if (!views.empty()) {
       views.push_back({outline, camera});
-      const auto joint = silhouette::estimate_pose(views, *model_, wMo, joint_);
-      wMo = joint.wMo;
-      best = hypothesis(wMc.inverse() * wMo, joint.fit, camera);
+      std::vector<Pose> starts;
+      for (const auto& h : out.ranked) starts.push_back(wMc * h.cMo);
+      const auto joint = silhouette::estimate_poses(views, *model_, starts, joint_);
+      for (std::size_t k = 0; k < joint.size(); ++k)
+        out.ranked[k] = hypothesis(wMc.inverse() * joint[k].wMo, joint[k].fit, camera);
+      out.rank();
     }
     if (own_fit < options_.history_min_fit) return;
-    const auto direction = [&](const CameraModel& c) { return (c.wMc->translation - wMo.translation).normalized(); };
-    if (!history_.empty() &&
-        std::acos(std::clamp(direction(history_.back().camera).dot(direction(camera)), -1.0, 1.0)) <
-            options_.history_spacing_deg * kPi / 180.0)
-      history_.pop_back();
+    if (replaced != history_.end()) history_.erase(replaced);
     history_.push_back({std::move(outline), camera});
     while (history_.size() > std::size_t(options_.history_views - 1)) history_.pop_front();
   }

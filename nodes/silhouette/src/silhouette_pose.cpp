@@ -265,6 +265,7 @@ bool view_pairs(const ViewRays& view, const Surfaces& grid, const Pose& rMo, con
   for (std::size_t r = 0; r < view.rays.size(); ++r)
     if (distances[r] <= gate) {
       RayPointPair pair = ray_through(view.rays[r], silhouette.points[nearest[r]]);
+
       if (options.across_outline) pair.across = view.across[r];
       if (!view.is_reference) {
         // The ray through this camera's centre, seen from r.
@@ -396,6 +397,16 @@ MultiViewPoseResult estimate_pose(const std::vector<OutlineView>& views, const S
   result.fit = region_overlap(extract_silhouette(levels.back(), newest.camera, fit.rMo).mask, newest.outline.mask,
                               options.search_radius);
   return result;
+}
+
+std::vector<MultiViewPoseResult> estimate_poses(const std::vector<OutlineView>& views, const SurfaceModel& model,
+                                                const std::vector<Pose>& wMo_starts,
+                                                const SilhouettePoseOptions& options) {
+  std::vector<MultiViewPoseResult> results(wMo_starts.size());
+  tbb::parallel_for(std::size_t(0), wMo_starts.size(), [&](std::size_t k) {
+    results[k] = estimate_pose(views, model, wMo_starts[k], options);
+  });
+  return results;
 }
 
 SilhouettePoseResult estimate_pose(const cv::Mat& image, const CameraModel& camera, const SurfaceModel& model,

@@ -110,5 +110,11 @@ struct MultiViewPoseResult {
 // view it is the single-view estimate in the world.
 MultiViewPoseResult estimate_pose(const std::vector<OutlineView>& views, const SurfaceModel& model,
                                   const Pose& wMo_start, const SilhouettePoseOptions& options = {});
+// Several starts over the same views, each fitted as estimate_pose does, in
+// parallel (oneTBB); the results in the starts' order, the same as one call
+// each.
+std::vector<MultiViewPoseResult> estimate_poses(const std::vector<OutlineView>& views, const SurfaceModel& model,
+                                                const std::vector<Pose>& wMo_starts,
+                                                const SilhouettePoseOptions& options = {});
 
 }  // namespace visatec::silhouette
