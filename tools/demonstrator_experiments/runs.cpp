@@ -47,10 +47,16 @@ ObjectSetup object_setup(const std::string& object) {
   // whole box, its height along the image's width, stays in the 40 deg image
   // at every theta (13 px margin at least); the search plane as far above
   // it as the top training view (0.8 m and the mount's 0.06). The robot's
-  // box widened so that the half-sphere of 0.8 m is reachable.
+  // box widened so that the half-sphere of 0.8 m is reachable. Its outline:
+  // the black cow spots are 3-8 grey levels on black velvet's 1-2, below the
+  // triangle threshold (4), so where a spot meets the outline it cut a notch
+  // into it; and the box's edges, 55-170 px long at 0.8 m, need the surface
+  // model sampled twice as finely as the socket's (the full model: 288 phase
+  // vectors).
   return {0.86,
           {"train_theta_to=72", "train_phi_to=348", "train_step=12", "train_distance=0.8", "train_roll=90",
-           "robot.workspace_min=[-0.9, -0.9, 0.05]", "robot.workspace_max=[0.9, 0.9, 0.9]"}};
+           "robot.workspace_min=[-0.9, -0.9, 0.05]", "robot.workspace_max=[0.9, 0.9, 0.9]", "refined.threshold=2",
+           "refined.grid=[576, 145]", "refined.levels=[5, 10, 20, 288]"}};
 }
 
 namespace {

@@ -17,6 +17,7 @@ namespace {
 struct SilhouettePoseNodeOptions {
   std::string object = "power_socket";
   std::vector<double> levels{5, 10, 20, 144};
+  std::array<double, 2> grid{288, 73};
   int iterations = 10;
   double search_radius = 40;
   double threshold = 0;
@@ -33,7 +34,11 @@ struct SilhouettePoseNodeOptions {
     s.field("object", &SilhouettePoseNodeOptions::object, "the sim object whose surface model is fitted")
         .choices({"power_socket", "motor_housing", "milk_carton"});
     s.field("levels", &SilhouettePoseNodeOptions::levels,
-            "low-pass levels, coarse to fine, in phase vectors (seed 4.4.2); 144 is the full 288 x 73 model");
+            "low-pass levels, coarse to fine, in phase vectors (seed 4.4.2); half the grid's azimuths or more is "
+            "the full sampled model (144 for 288 x 73)");
+    s.field("grid", &SilhouettePoseNodeOptions::grid,
+            "the surface model's samples [azimuths, polar rows pole to pole] (seed 4.4.2: 288 x 73); finer "
+            "follows the object's edges closer at about the square of the factor in time");
     s.field("iterations", &SilhouettePoseNodeOptions::iterations, "silhouette extractions per level at most")
         .range(1, 1000);
     s.field("search_radius", &SilhouettePoseNodeOptions::search_radius,
@@ -78,6 +83,9 @@ struct SilhouettePoseNodeOptions {
           return;
         }
       }
+      const auto whole_in = [](double v, double low, double high) { return v >= low && v <= high && v == std::floor(v); };
+      if (!whole_in(o.grid[0], 8, 4096) || int(o.grid[0]) % 2 != 0 || !whole_in(o.grid[1], 5, 2049))
+        c.error("grid", "must be whole numbers: an even count of azimuths in [8, 4096], polar rows in [5, 2049]");
       for (double v : o.initial_pose)
         if (!std::isfinite(v)) c.error("initial_pose", "must be finite");
     });
@@ -107,7 +115,8 @@ class SilhouettePoseNode : public Node {
     options_ = o;
     std::vector<int> levels;
     for (double level : o.levels) levels.push_back(int(level));
-    model_ = std::make_unique<silhouette::SurfaceModel>(silhouette::SurfaceModel::of_object(o.object, levels));
+    model_ = std::make_unique<silhouette::SurfaceModel>(
+        silhouette::SurfaceModel::of_object(o.object, levels, int(o.grid[0]), int(o.grid[1])));
     estimate_.levels = levels;
     estimate_.iterations = o.iterations;
     estimate_.search_radius = o.search_radius;

@@ -1,0 +1,7 @@
+# expect: 7:13: node 'pose' (silhouette.Pose): parameter 'grid': must be whole numbers: an even count of azimuths in [8, 4096], polar rows in [5, 2049]
+graph: silhouette_pose_grid_not_whole
+nodes:
+  pose:
+    type: silhouette.Pose
+    params:
+      grid: [576, 72.5]
