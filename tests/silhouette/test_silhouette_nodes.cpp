@@ -95,11 +95,7 @@ TEST_CASE("silhouette.Pose with history_views sends the fits over views, the nea
   Registry registry;
   register_builtin_nodes(registry);
   const auto model = silhouette::SurfaceModel::of_object("power_socket", {144});
-  testing::NodeHarness node(registry, "silhouette.Pose",
-                            {{"levels", std::vector<double>{144}}, {"hypotheses", 2}, {"history_views", 3},
-                             {"history_spacing_deg", 5.0}});
   const auto view_at = [](int theta, int phi) { return test::silhouette_view(160, 120, theta, phi, 0.4); };
-  const test::SilhouetteView a = view_at(25, 10), b = view_at(25, 60), b_again = view_at(27, 60);
   const auto mask = [&](const test::SilhouetteView& v) {
     return silhouette::extract_silhouette(model.samples(), v.camera, v.cMo).mask;
   };
@@ -112,33 +108,45 @@ TEST_CASE("silhouette.Pose with history_views sends the fits over views, the nea
                         0, 0, 0, 1, 0, 0, 0.8});
     return h;
   };
-  for (const test::SilhouetteView* v : {&a, &b, &b_again}) {
-    node.set_input("image", mask(*v));
-    node.set_input("camera", v->camera);
-    node.set_input("initial", starts(*v));
-    node.process();
-  }
-  const auto& out = node.output<ObjectHypotheses>("hypotheses");
-  REQUIRE(out.ranked.size() == 2);
+  const test::SilhouetteView a = view_at(25, 10), b = view_at(25, 60);
+  // The third view 2 deg from the newest kept view, then 2 deg from the
+  // oldest: either way it replaces that one, which leaves its fit.
+  struct Case {
+    test::SilhouetteView again, other;
+  };
+  for (const Case& c : {Case{view_at(27, 60), a}, Case{view_at(27, 10), b}}) {
+    testing::NodeHarness node(registry, "silhouette.Pose",
+                              {{"levels", std::vector<double>{144}}, {"hypotheses", 2}, {"history_views", 3},
+                               {"history_spacing_deg", 5.0}});
+    for (const test::SilhouetteView* v : {&a, &b, &c.again}) {
+      node.set_input("image", mask(*v));
+      node.set_input("camera", v->camera);
+      node.set_input("initial", starts(*v));
+      node.process();
+    }
+    const auto& out = node.output<ObjectHypotheses>("hypotheses");
+    REQUIRE(out.ranked.size() == 2);
 
-  // The same by hand: b_again is 2 deg from b, so the fit is over a and b_again.
-  silhouette::SilhouettePoseOptions options;
-  options.levels = {144};
-  const silhouette::ImageOutline outline = silhouette::image_outline(mask(b_again), b_again.camera);
-  std::vector<Pose> single_starts;
-  for (const auto& h : starts(b_again).ranked) single_starts.push_back(h.cMo);
-  std::vector<Pose> joint_starts;
-  for (const auto& fit : silhouette::estimate_poses(outline, b_again.camera, model, single_starts, options))
-    joint_starts.push_back(b_again.wMc * fit.cMo);
-  const std::vector<silhouette::OutlineView> views{{silhouette::image_outline(mask(a), a.camera), a.camera},
-                                                   {outline, b_again.camera}};
-  auto joint = silhouette::estimate_poses(views, model, joint_starts, options);
-  std::sort(joint.begin(), joint.end(), [](const auto& x, const auto& y) { return x.fit > y.fit; });
-  for (std::size_t k = 0; k < 2; ++k) {
-    CHECK(out.ranked[k].confidence == joint[k].fit);
-    CHECK(rotation_distance(out.ranked[k].cMo, b_again.wMc.inverse() * joint[k].wMo) < 1e-12);
-    CHECK(translation_distance(out.ranked[k].cMo, b_again.wMc.inverse() * joint[k].wMo) < 1e-12);
-    CHECK(rotation_distance(out.ranked[k].cMo, b_again.cMo) < 3.0 * test::kDegree);
+    // The same by hand: each start fitted on the third view, then over the
+    // other view and the third.
+    silhouette::SilhouettePoseOptions options;
+    options.levels = {144};
+    const silhouette::ImageOutline outline = silhouette::image_outline(mask(c.again), c.again.camera);
+    std::vector<Pose> single_starts;
+    for (const auto& h : starts(c.again).ranked) single_starts.push_back(h.cMo);
+    std::vector<Pose> joint_starts;
+    for (const auto& fit : silhouette::estimate_poses(outline, c.again.camera, model, single_starts, options))
+      joint_starts.push_back(c.again.wMc * fit.cMo);
+    const std::vector<silhouette::OutlineView> views{
+        {silhouette::image_outline(mask(c.other), c.other.camera), c.other.camera}, {outline, c.again.camera}};
+    auto joint = silhouette::estimate_poses(views, model, joint_starts, options);
+    std::sort(joint.begin(), joint.end(), [](const auto& x, const auto& y) { return x.fit > y.fit; });
+    for (std::size_t k = 0; k < 2; ++k) {
+      CHECK(out.ranked[k].confidence == joint[k].fit);
+      CHECK(rotation_distance(out.ranked[k].cMo, c.again.wMc.inverse() * joint[k].wMo) < 1e-12);
+      CHECK(translation_distance(out.ranked[k].cMo, c.again.wMc.inverse() * joint[k].wMo) < 1e-12);
+      CHECK(rotation_distance(out.ranked[k].cMo, c.again.cMo) < 3.0 * test::kDegree);
+    }
   }
 }
 
