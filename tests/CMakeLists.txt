@@ -4,7 +4,7 @@ include(Catch)
 # runs 5-15 times slower).
 set(VISATEC_TEST_TIMEOUT 300 CACHE STRING "Timeout of one Catch2 test case in seconds")
 add_library(visatec_test_main STATIC main.cpp)
-target_link_libraries(visatec_test_main PUBLIC Catch2::Catch2)
+target_link_libraries(visatec_test_main PUBLIC Catch2::Catch2 PRIVATE visatec_formats)
 
 # visatec_test(NAME SOURCES... LIBS ...)
 function(visatec_test name)

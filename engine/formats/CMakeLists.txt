@@ -11,5 +11,11 @@ visatec_library(visatec_formats
   SOURCES ${VISATEC_FORMATS_SOURCES}
   PUBLIC_DEPS opencv_core Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp)
+# Under ThreadSanitizer visatec::parallel_for runs on oneTBB directly
+# (src/parallel_for.cpp, include/visatec/engine/parallel_for.hpp say why);
+# privately, and only then.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=thread")
+  target_link_libraries(visatec_formats PRIVATE TBB::tbb)
+endif()
 add_library(visatec::formats ALIAS visatec_formats)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -4,6 +4,7 @@
 include(${PROJECT_SOURCE_DIR}/tools/fuzz/targets.cmake)
 add_library(visatec_fuzz_replay_main STATIC ${PROJECT_SOURCE_DIR}/tools/fuzz/replay_main.cpp
   ${PROJECT_SOURCE_DIR}/tools/fuzz/seed_corpus.cpp)
+target_link_libraries(visatec_fuzz_replay_main PRIVATE visatec_formats)
 foreach(target IN LISTS VISATEC_FUZZ_TARGETS)
   add_executable(visatec_fuzz_replay_${target} ${PROJECT_SOURCE_DIR}/tools/fuzz/targets/${target}.cpp)
   target_link_libraries(visatec_fuzz_replay_${target} PRIVATE visatec_fuzz_replay_main ${VISATEC_FUZZ_LIBS_${target}})

@@ -3,8 +3,10 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "visatec/engine/parallel_for.hpp"
 
 int main(int argc, char** argv) {
+  visatec::configure_threads_for_sanitizer();
   CLI::App app{"visatec: typed dataflow graphs for robot vision"};
   app.set_version_flag("--version", std::string("visatec ") + VISATEC_VERSION);
   app.require_subcommand(1);

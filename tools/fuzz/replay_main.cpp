@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "seed_corpus.hpp"
+#include "visatec/engine/parallel_for.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s REGRESSION_FOLDER SEED_LIST SOURCE_DIR\n", argv[0]);
     return 2;
   }
+  visatec::configure_threads_for_sanitizer();
   // As libFuzzer's memory limit does: an input that makes a reader allocate
   // what a corrupt header claims fails here too, overcommitting or not.
 #ifndef VISATEC_REPLAY_SANITIZED

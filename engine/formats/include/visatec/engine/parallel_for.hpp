@@ -1,63 +1,66 @@
 #pragma once
-// cv::parallel_for_ for loop bodies written in visatec: the same call, and under
-// ThreadSanitizer the hand-over into and out of the body made visible to it.
+// cv::parallel_for_ for loop bodies written in visatec, and the one place that
+// says how OpenCV's threads run under ThreadSanitizer.
 //
-// OpenCV runs the parts of the loop on oneTBB's workers and waits for them with
-// oneTBB's header code compiled into libopencv_core, without TSan: TSan does not
-// see that the call returns only after every part has ended, and reports the
-// caller's next use of anything a part touched (the body's captures, a result
-// the parts wrote) as a race with that part. Here each part releases, and the
-// caller acquires once the call returns; parts get no ordering among themselves,
-// so a race between two parts is still reported.
+// OpenCV runs its parallel loops on oneTBB's workers and waits for them with
+// oneTBB header code compiled into libopencv_core, without TSan: TSan does not
+// see that a loop returns only after its parts have ended, and reports the
+// caller's next use of what a part touched (a buffer a part allocated, the
+// task_group_context on the caller's stack) as a race with that part. So under
+// TSan OpenCV's own loops (cv::moments, cv::GaussianBlur, ...) run on the
+// calling thread (configure_threads_for_sanitizer), and visatec's loops run on
+// oneTBB directly, whose every hand-over the instrumented libtbb and these
+// TSan-compiled headers show; races between their parts are still reported.
+// The Release build is cv::parallel_for_ unchanged.
 #include <type_traits>
 
 #include <opencv2/core/utility.hpp>
 
 #include "visatec/engine/sanitizers.hpp"
 
-#ifdef VISATEC_THREAD_SANITIZER
-extern "C" void __tsan_acquire(void* address);
-extern "C" void __tsan_release(void* address);
-#endif
-
 namespace visatec {
 namespace detail {
 
-// The loop body OpenCV calls, owned by parallel_for below so that it outlives
-// the acquire (cv::parallel_for_ with a lambda destroys its wrapper before it returns).
+// The loop body as OpenCV's interface, holding a reference: no copy of the
+// caller's callable (cv::parallel_for_'s std::function overload would copy it).
 template <class Body>
-class AnnotatedLoopBody final : public cv::ParallelLoopBody {
+class LoopBody final : public cv::ParallelLoopBody {
  public:
-  explicit AnnotatedLoopBody(Body& body) : body_(body) {}
-  void operator()(const cv::Range& part) const override {
-#ifdef VISATEC_THREAD_SANITIZER
-    __tsan_acquire(&started_);
-#endif
-    body_(part);
-#ifdef VISATEC_THREAD_SANITIZER
-    __tsan_release(&ended_);
-#endif
-  }
-  // Only their addresses matter: TSan's synchronisation objects.
-  mutable char started_ = 0, ended_ = 0;
+  explicit LoopBody(Body& body) : body_(body) {}
+  void operator()(const cv::Range& part) const override { body_(part); }
 
  private:
   Body& body_;
 };
 
+#ifdef VISATEC_THREAD_SANITIZER
+// body over `range` split into parts as cv::parallel_for_ splits it by
+// `stripes`, with tbb::parallel_for (engine/formats/src/parallel_for.cpp,
+// built only under TSan).
+void parallel_for_on_tbb(const cv::Range& range, const cv::ParallelLoopBody& body, double stripes);
+#endif
+
 }  // namespace detail
 
 // body(const cv::Range& part) for parts of `range`, on OpenCV's thread pool, as
-// cv::parallel_for_(range, body, stripes).
+// cv::parallel_for_(range, body, stripes); under TSan on oneTBB, split alike.
 template <class Body>
 void parallel_for(const cv::Range& range, Body&& body, double stripes = -1.0) {
-  const detail::AnnotatedLoopBody<std::remove_reference_t<Body>> loop(body);
+  const detail::LoopBody<std::remove_reference_t<Body>> loop(body);
 #ifdef VISATEC_THREAD_SANITIZER
-  __tsan_release(&loop.started_);
-#endif
+  detail::parallel_for_on_tbb(range, loop, stripes);
+#else
   cv::parallel_for_(range, loop, stripes);
+#endif
+}
+
+// Call first in main() of every program the tests run: under TSan OpenCV's own
+// parallel loops then run their body on the calling thread (cv::setNumThreads(0):
+// cv::parallel_for_ calls the body once over the whole range, whatever the
+// backend). Does nothing in other builds.
+inline void configure_threads_for_sanitizer() {
 #ifdef VISATEC_THREAD_SANITIZER
-  __tsan_acquire(&loop.ended_);
+  cv::setNumThreads(0);
 #endif
 }
 
