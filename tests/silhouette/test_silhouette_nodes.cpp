@@ -87,10 +87,11 @@ TEST_CASE("silhouette.Pose with history_views fits the kept views with the curre
   CHECK_THROWS_WITH(unplaced.process(), Catch::Contains("history_views > 1") && Catch::Contains("wMc"));
 }
 
-// With history_views the hypotheses out are the fits over views, one from each
-// single-view fit (this view alone would rank a single-view fit first, free in
-// its weak direction); a kept view from nearly this direction is replaced by
-// this one and leaves the fit with it.
+// With history_views the hypotheses out are the fits over views (this view
+// alone would rank a single-view fit first, free in its weak direction): of the
+// best single-view fit and of those fitting this view well, one for fits that
+// landed on the same pose; a start that found nothing is dropped. A kept view
+// from nearly this direction is replaced by this one and leaves the fit with it.
 TEST_CASE("silhouette.Pose with history_views sends the fits over views, the nearly repeated view replaced") {
   Registry registry;
   register_builtin_nodes(registry);
@@ -99,13 +100,15 @@ TEST_CASE("silhouette.Pose with history_views sends the fits over views, the nea
   const auto mask = [&](const test::SilhouetteView& v) {
     return silhouette::extract_silhouette(model.samples(), v.camera, v.cMo).mask;
   };
-  // Two starts a degree and two off the truth.
+  // Two starts a degree and two off the truth, whose single-view fits land
+  // together, and one 30 cm away that finds nothing.
   const auto starts = [](const test::SilhouetteView& v) {
     ObjectHypotheses h;
     h.ranked.push_back({"power_socket", "start", test::perturbed(v.cMo, 1.0 * test::kDegree, {1, 0, 0}, {0, 0, 0.02}),
                         0, 0, 0, 1, 0, 0, 0.9});
     h.ranked.push_back({"power_socket", "start", test::perturbed(v.cMo, 2.0 * test::kDegree, {0, 1, 1}, {0, 0, 0.02}),
                         0, 0, 0, 1, 0, 0, 0.8});
+    h.ranked.push_back({"power_socket", "start", Pose::from_array({0.3, 0.3, 0.4, 0, 0, 0}), 0, 0, 0, 1, 0, 0, 0.7});
     return h;
   };
   const test::SilhouetteView a = view_at(25, 10), b = view_at(25, 60);
@@ -116,7 +119,7 @@ TEST_CASE("silhouette.Pose with history_views sends the fits over views, the nea
   };
   for (const Case& c : {Case{view_at(27, 60), a}, Case{view_at(27, 10), b}}) {
     testing::NodeHarness node(registry, "silhouette.Pose",
-                              {{"levels", std::vector<double>{144}}, {"hypotheses", 2}, {"history_views", 3},
+                              {{"levels", std::vector<double>{144}}, {"hypotheses", 3}, {"history_views", 3},
                                {"history_spacing_deg", 5.0}});
     for (const test::SilhouetteView* v : {&a, &b, &c.again}) {
       node.set_input("image", mask(*v));
@@ -125,28 +128,29 @@ TEST_CASE("silhouette.Pose with history_views sends the fits over views, the nea
       node.process();
     }
     const auto& out = node.output<ObjectHypotheses>("hypotheses");
-    REQUIRE(out.ranked.size() == 2);
+    REQUIRE(out.ranked.size() == 1);
 
-    // The same by hand: each start fitted on the third view, then over the
-    // other view and the third.
+    // The same by hand: the starts fitted on the third view (the first two
+    // land within 2 deg and 5 mm, the third fits nothing), then the best of
+    // them over the other view and the third.
     silhouette::SilhouettePoseOptions options;
     options.levels = {144};
     const silhouette::ImageOutline outline = silhouette::image_outline(mask(c.again), c.again.camera);
     std::vector<Pose> single_starts;
     for (const auto& h : starts(c.again).ranked) single_starts.push_back(h.cMo);
-    std::vector<Pose> joint_starts;
-    for (const auto& fit : silhouette::estimate_poses(outline, c.again.camera, model, single_starts, options))
-      joint_starts.push_back(c.again.wMc * fit.cMo);
+    const auto single = silhouette::estimate_poses(outline, c.again.camera, model, single_starts, options);
+    REQUIRE(single.size() == 3);
+    CHECK(rotation_distance(single[0].cMo, single[1].cMo) < 2.0 * test::kDegree);
+    CHECK(translation_distance(single[0].cMo, single[1].cMo) < 0.005);
+    CHECK(single[2].fit < 0.9);
+    const std::size_t best = single[0].fit >= single[1].fit ? 0 : 1;
     const std::vector<silhouette::OutlineView> views{
         {silhouette::image_outline(mask(c.other), c.other.camera), c.other.camera}, {outline, c.again.camera}};
-    auto joint = silhouette::estimate_poses(views, model, joint_starts, options);
-    std::sort(joint.begin(), joint.end(), [](const auto& x, const auto& y) { return x.fit > y.fit; });
-    for (std::size_t k = 0; k < 2; ++k) {
-      CHECK(out.ranked[k].confidence == joint[k].fit);
-      CHECK(rotation_distance(out.ranked[k].cMo, c.again.wMc.inverse() * joint[k].wMo) < 1e-12);
-      CHECK(translation_distance(out.ranked[k].cMo, c.again.wMc.inverse() * joint[k].wMo) < 1e-12);
-      CHECK(rotation_distance(out.ranked[k].cMo, c.again.cMo) < 3.0 * test::kDegree);
-    }
+    const auto joint = silhouette::estimate_pose(views, model, c.again.wMc * single[best].cMo, options);
+    CHECK(out.ranked[0].confidence == joint.fit);
+    CHECK(rotation_distance(out.ranked[0].cMo, c.again.wMc.inverse() * joint.wMo) < 1e-12);
+    CHECK(translation_distance(out.ranked[0].cMo, c.again.wMc.inverse() * joint.wMo) < 1e-12);
+    CHECK(rotation_distance(out.ranked[0].cMo, c.again.cMo) < 3.0 * test::kDegree);
   }
 }
 
@@ -173,4 +177,20 @@ TEST_CASE("several starts fitted over the same views give what one call each giv
     CHECK(together[k].fit == alone.fit);
     CHECK(rotation_distance(alone.wMo, Pose{}) < 2.0 * test::kDegree);  // the object at the world origin
   }
+}
+
+TEST_CASE("distinct_poses keeps a pose unless it lies within both tolerances of an earlier kept one") {
+  const Pose origin;
+  const auto turned = [](double deg) { return test::perturbed(Pose{}, deg * test::kDegree, {0, 0, 1}, {0, 0, 0}); };
+  const auto moved = [](double metres) { return Pose::from_array({metres, 0, 0, 0, 0, 0}); };
+  using silhouette::distinct_poses;
+  const double two_deg = 2.0 * test::kDegree;
+  CHECK(distinct_poses({}, two_deg, 0.005).empty());
+  CHECK(distinct_poses({origin, turned(1.0), moved(0.004)}, two_deg, 0.005) == std::vector<std::size_t>{0});
+  CHECK(distinct_poses({origin, turned(3.0), moved(0.006)}, two_deg, 0.005) == std::vector<std::size_t>{0, 1, 2});
+  // Compared with the kept ones only: 1.5 deg from the second, 3 from the first.
+  CHECK(distinct_poses({origin, turned(3.0), turned(4.5)}, two_deg, 0.005) == std::vector<std::size_t>{0, 1});
+  // Within one tolerance but not the other: distinct.
+  CHECK(distinct_poses({origin, test::perturbed(moved(0.01), 0.5 * test::kDegree, {1, 0, 0}, {0, 0, 0})}, two_deg,
+                       0.005) == std::vector<std::size_t>{0, 1});
 }

@@ -63,6 +63,7 @@ struct IterationCase {
   std::unique_ptr<knowledge::TrainableEstimator> tensor, log_polar, two_d;
   std::optional<silhouette::SurfaceModel> model;
   silhouette::SilhouettePoseOptions single, joint;  // silhouette.Pose's, as its open() makes them
+  double history_min_fit = 0.9;                     // silhouette.Pose's default
   std::vector<silhouette::OutlineView> kept_views;  // the ring's views, oldest first
   fusion::PoseHistory fusion_history{{0.7, 5}};     // the last 4 ring views' estimates
   std::int64_t step = 0;                            // the current view's
@@ -79,7 +80,9 @@ ObjectHypotheses fuse(const IterationCase& c, const IterationResult& r) {
 }
 
 // silhouette.Pose's process(): the best fused hypotheses refined on this
-// view, each then fitted over the kept views and this one.
+// view, the best of them and those fitting this view well then fitted over
+// the kept views and this one, one fit for those within 2 deg and 5 mm of a
+// better one (as the node).
 ObjectHypotheses refine(const IterationCase& c, const ObjectHypotheses& fused) {
   std::vector<Pose> starts;
   for (const auto& h : fused.ranked)
@@ -96,12 +99,18 @@ ObjectHypotheses refine(const IterationCase& c, const ObjectHypotheses& fused) {
   if (out.ranked.empty()) return out;
   std::vector<silhouette::OutlineView> views = c.kept_views;
   views.push_back({std::move(outline), c.camera});
+  std::vector<Pose> single;
+  for (const auto& h : out.ranked)
+    if (single.empty() || h.confidence >= c.history_min_fit) single.push_back(h.cMo);
   std::vector<Pose> joint_starts;
-  for (const auto& h : out.ranked) joint_starts.push_back(*c.camera.wMc * h.cMo);
-  const auto joint = silhouette::estimate_poses(views, *c.model, joint_starts, c.joint);
-  for (std::size_t k = 0; k < joint.size(); ++k) {
-    out.ranked[k].cMo = c.camera.wMc->inverse() * joint[k].wMo;
-    out.ranked[k].confidence = joint[k].fit;
+  for (std::size_t k : silhouette::distinct_poses(single, 2.0 * kDegree, 0.005))
+    joint_starts.push_back(*c.camera.wMc * single[k]);
+  out.ranked.clear();
+  for (const auto& fit : silhouette::estimate_poses(views, *c.model, joint_starts, c.joint)) {
+    ObjectHypothesis h;
+    h.cMo = c.camera.wMc->inverse() * fit.wMo;
+    h.confidence = fit.fit;
+    out.ranked.push_back(h);
   }
   out.rank();
   return out;

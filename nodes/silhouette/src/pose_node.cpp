@@ -68,7 +68,8 @@ struct SilhouettePoseNodeOptions {
             "one's by at least this; closer, it replaces the nearest, which leaves this view's fit too")
         .range(0, 180);
     s.field("history_min_fit", &SilhouettePoseNodeOptions::history_min_fit,
-            "a view is kept for later fits only when its own fit (silhouette overlap) reaches this")
+            "a view is kept for later fits only when its own fit (silhouette overlap) reaches this, and a "
+            "hypothesis other than the best is fitted over the views only when its fit on this view does")
         .range(0, 1);
     s.check([](const SilhouettePoseNodeOptions& o, OptionsCheck& c) {
       if (o.levels.empty()) c.error("levels", "needs at least one level");
@@ -174,8 +175,11 @@ class SilhouettePoseNode : public Node {
     return h;
   }
 
-  // Every hypothesis fitted again over the kept views and this one (the
-  // finest level only: the single view's fit has brought it near). The fits
+  // The hypotheses fitted again over the kept views and this one (the
+  // finest level only: the single view's fit has brought it near): the best
+  // and the others whose single-view fit reaches history_min_fit (a start
+  // that found no outline there is not worth a fit over views), one fit for
+  // single-view fits within 2 deg and 5 mm of a better one. The fits
   // over views replace the single-view ones: on this view alone a single-view
   // fit overlaps the outline better by construction, yet it is free in the
   // direction this view constrains weakly, which the other views fix (a
@@ -204,11 +208,16 @@ class SilhouettePoseNode : public Node {
       if (kept != replaced) views.push_back(*kept);
     if (!views.empty()) {
       views.push_back({outline, camera});
+      // The best single-view fit and the others that fit this view well.
+      std::vector<Pose> single;
+      for (const auto& h : out.ranked)
+        if (single.empty() || h.confidence >= options_.history_min_fit) single.push_back(h.cMo);
       std::vector<Pose> starts;
-      for (const auto& h : out.ranked) starts.push_back(wMc * h.cMo);
-      const auto joint = silhouette::estimate_poses(views, *model_, starts, joint_);
-      for (std::size_t k = 0; k < joint.size(); ++k)
-        out.ranked[k] = hypothesis(wMc.inverse() * joint[k].wMo, joint[k].fit, camera);
+      for (std::size_t k : silhouette::distinct_poses(single, kSamePoseRotation, kSamePoseTranslation))
+        starts.push_back(wMc * single[k]);
+      out.ranked.clear();
+      for (const auto& fit : silhouette::estimate_poses(views, *model_, starts, joint_))
+        out.ranked.push_back(hypothesis(wMc.inverse() * fit.wMo, fit.fit, camera));
       out.rank();
     }
     if (own_fit < options_.history_min_fit) return;
@@ -218,6 +227,9 @@ class SilhouettePoseNode : public Node {
   }
 
   static constexpr double kPi = 3.14159265358979323846;
+  // Single-view fits this close start one fit over views between them.
+  static constexpr double kSamePoseRotation = 2.0 * kPi / 180.0;
+  static constexpr double kSamePoseTranslation = 0.005;
   SilhouettePoseNodeOptions options_;
   silhouette::SilhouettePoseOptions joint_;
   std::deque<silhouette::OutlineView> history_;

@@ -399,6 +399,18 @@ MultiViewPoseResult estimate_pose(const std::vector<OutlineView>& views, const S
   return result;
 }
 
+std::vector<std::size_t> distinct_poses(const std::vector<Pose>& poses, double rotation, double translation) {
+  std::vector<std::size_t> kept;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    bool repeats = false;
+    for (std::size_t earlier : kept)
+      repeats = repeats || (rotation_distance(poses[k], poses[earlier]) <= rotation &&
+                            translation_distance(poses[k], poses[earlier]) <= translation);
+    if (!repeats) kept.push_back(k);
+  }
+  return kept;
+}
+
 std::vector<MultiViewPoseResult> estimate_poses(const std::vector<OutlineView>& views, const SurfaceModel& model,
                                                 const std::vector<Pose>& wMo_starts,
                                                 const SilhouettePoseOptions& options) {

@@ -110,6 +110,12 @@ struct MultiViewPoseResult {
 // view it is the single-view estimate in the world.
 MultiViewPoseResult estimate_pose(const std::vector<OutlineView>& views, const SurfaceModel& model,
                                   const Pose& wMo_start, const SilhouettePoseOptions& options = {});
+// Which of `poses` (best first) start fits of their own: each one unless it
+// lies within `rotation` (radians) and `translation` (metres) of an earlier
+// one kept, whose fit it would repeat (in one basin the fit over views ends
+// at the same pose: starts 1-3.5 deg apart on a survey of the socket ended
+// within 0.001 deg of each other). The indices, in order.
+std::vector<std::size_t> distinct_poses(const std::vector<Pose>& poses, double rotation, double translation);
 // Several starts over the same views, each fitted as estimate_pose does, in
 // parallel (oneTBB); the results in the starts' order, the same as one call
 // each.
