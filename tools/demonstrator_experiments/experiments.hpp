@@ -44,6 +44,7 @@ struct NoiseSettings {
   std::uint64_t seed = 1;
   double offset_deg = 5.0;  // the camera's view beside the optimal view, theta and phi
   double roll_deg = 10.0;
+  double rotation_bandwidth_deg = 5.0;  // fusion.MultiCue's rotation_bandwidth (its default: 5 deg)
 };
 
 // What an object's runs set beyond the graph's defaults: the search plane's

@@ -110,6 +110,11 @@ int main(int argc, char** argv) {
   n->add_option("--offset", noise.offset_deg, "the camera's view: theta and phi this far beside the optimal view, deg")
       ->check(CLI::Range(0.0, 30.0))->capture_default_str();
   n->add_option("--roll", noise.roll_deg, "the camera's roll, deg")->check(CLI::Range(-180.0, 180.0))->capture_default_str();
+  n->add_option("--rotation-bandwidth", noise.rotation_bandwidth_deg,
+                "the multi-cue mean-shift's rotation bandwidth, deg (fusion.MultiCue rotation_bandwidth), for "
+                "between algorithms and history alike")
+      ->check(CLI::Range(0.01, 90.0))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {

@@ -100,7 +100,8 @@ int run_noise_experiment(const NoiseSettings& s) {
   const auto two_d = knowledge::load_estimator(s.knowledge, "two_d", catalog);
 
   const silhouette::SurfaceModel model = silhouette::SurfaceModel::of_object(base.object);
-  fusion::MultiCueOptions fuse;  // fusion.MultiCue's defaults
+  fusion::MultiCueOptions fuse;  // fusion.MultiCue's defaults but the rotation bandwidth
+  fuse.rotation_bandwidth = s.rotation_bandwidth_deg * kDegree;
   fusion::PoseHistory history_3({0.7, 3}), history_5({0.7, 5});
   std::map<std::string, std::vector<double>> errors;  // degrees, per image
   const std::vector<std::string> columns = {"tensor", "log_polar", "two_d", "multi_cue_t_lp", "multi_cue_t_lp_2d",
@@ -179,7 +180,8 @@ int run_noise_experiment(const NoiseSettings& s) {
   md << "# Noise experiment\n\n" << s.images << " images of one view (theta " << fixed(label.theta / kDegree, 1)
      << ", phi " << fixed(label.phi / kDegree, 1) << ", roll " << fixed(label.roll / kDegree, 1)
      << " deg: the optimal view + " << fixed(s.offset_deg, 1) << " deg in theta and phi), Gaussian pixel noise sigma "
-     << fixed(s.sigma, 2) << " grey levels, seed " << s.seed << ". Angular error of the best hypothesis's cMo against the "
+     << fixed(s.sigma, 2) << " grey levels, seed " << s.seed << ", multi-cue rotation bandwidth "
+     << fixed(s.rotation_bandwidth_deg, 2) << " deg. Angular error of the best hypothesis's cMo against the "
      << "truth, degrees. Reductions against multi-cue T+LP (the seed's fig. 4.21 baseline; seed with 5 views: mean -42 %, "
         "std -87 %).\n\n"
      << "| estimate | found | mean | std | max | mean vs T+LP | std vs T+LP |\n|---|---|---|---|---|---|---|\n";
