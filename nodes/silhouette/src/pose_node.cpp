@@ -179,15 +179,14 @@ class SilhouettePoseNode : public Node {
   // finest level only: the single view's fit has brought it near): the best
   // and the others whose single-view fit reaches history_min_fit (a start
   // that found no outline there is not worth a fit over views), one fit for
-  // single-view fits within 2 deg and 5 mm of a better one. The fits
-  // over views replace the single-view ones: on this view alone a single-view
-  // fit overlaps the outline better by construction, yet it is free in the
-  // direction this view constrains weakly, which the other views fix (a
-  // single-view fit ranked first had left a demonstrator run 0.9 deg off
-  // where the fit over views was 0.2 deg off). Then this view joins the kept
-  // ones if its own fit is good, in place of a kept one that looks from
-  // nearly the same direction: the kept views stay spread around the object
-  // (the survey's ring), which is what constrains the fit, however old.
+  // single-view fits within 2 deg and 5 mm of a better one. The fits over
+  // views replace the single-view ones: on this view alone a single-view fit
+  // overlaps the outline better by construction, yet it is free in the
+  // direction this view constrains weakly, which the other views fix. Then
+  // this view joins the kept ones if its own fit is good, in place of a kept
+  // one that looks from nearly the same direction: the kept views stay spread
+  // around the object (the survey's ring), which is what constrains the fit,
+  // however old.
   void fit_over_views(ObjectHypotheses& out, silhouette::ImageOutline outline, const CameraModel& camera) {
     const Pose& wMc = *camera.wMc;
     const double own_fit = out.ranked.front().confidence;
