@@ -151,6 +151,25 @@ TEST_CASE("silhouette.Pose with history_views sends the fits over views, the nea
     CHECK(rotation_distance(out.ranked[0].cMo, c.again.wMc.inverse() * joint.wMo) < 1e-12);
     CHECK(translation_distance(out.ranked[0].cMo, c.again.wMc.inverse() * joint.wMo) < 1e-12);
     CHECK(rotation_distance(out.ranked[0].cMo, c.again.cMo) < 3.0 * test::kDegree);
+
+    // The replaced view is gone and the third kept: a fourth view is fitted
+    // with the other view and the third.
+    const test::SilhouetteView d = view_at(35, 120);
+    node.set_input("image", mask(d));
+    node.set_input("camera", d.camera);
+    node.set_input("initial", starts(d));
+    node.process();
+    const auto& next = node.output<ObjectHypotheses>("hypotheses");
+    REQUIRE(next.ranked.size() == 1);
+    const silhouette::ImageOutline outline_d = silhouette::image_outline(mask(d), d.camera);
+    std::vector<Pose> starts_d;
+    for (const auto& h : starts(d).ranked) starts_d.push_back(h.cMo);
+    const auto single_d = silhouette::estimate_poses(outline_d, d.camera, model, starts_d, options);
+    const std::size_t best_d = single_d[0].fit >= single_d[1].fit ? 0 : 1;
+    const std::vector<silhouette::OutlineView> three{views[0], views[1], {outline_d, d.camera}};
+    const auto joint_d = silhouette::estimate_pose(three, model, d.wMc * single_d[best_d].cMo, options);
+    CHECK(next.ranked[0].confidence == joint_d.fit);
+    CHECK(rotation_distance(next.ranked[0].cMo, d.wMc.inverse() * joint_d.wMo) < 1e-12);
   }
 }
 

@@ -103,7 +103,7 @@ ObjectHypotheses refine(const IterationCase& c, const ObjectHypotheses& fused) {
   for (const auto& h : out.ranked)
     if (single.empty() || h.confidence >= c.history_min_fit) single.push_back(h.cMo);
   std::vector<Pose> joint_starts;
-  for (std::size_t k : silhouette::distinct_poses(single, 2.0 * kDegree, 0.005))
+  for (std::size_t k : silhouette::distinct_poses(single, silhouette::kSamePoseRotation, silhouette::kSamePoseTranslation))
     joint_starts.push_back(*c.camera.wMc * single[k]);
   out.ranked.clear();
   for (const auto& fit : silhouette::estimate_poses(views, *c.model, joint_starts, c.joint)) {

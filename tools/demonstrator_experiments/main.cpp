@@ -112,8 +112,8 @@ int main(int argc, char** argv) {
   n->add_option("--roll", noise.roll_deg, "the camera's roll, deg")->check(CLI::Range(-180.0, 180.0))->capture_default_str();
   n->add_option("--rotation-bandwidth", noise.rotation_bandwidth_deg,
                 "the multi-cue mean-shift's rotation bandwidth, deg (fusion.MultiCue rotation_bandwidth), for "
-                "between algorithms and history alike")
-      ->check(CLI::Range(0.01, 90.0))
+                "between algorithms and history alike; at most fusion's 0.5 rad")
+      ->check(CLI::Range(0.01, 28.0))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 

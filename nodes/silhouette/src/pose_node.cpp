@@ -34,11 +34,13 @@ struct SilhouettePoseNodeOptions {
     s.field("object", &SilhouettePoseNodeOptions::object, "the sim object whose surface model is fitted")
         .choices({"power_socket", "motor_housing", "milk_carton"});
     s.field("levels", &SilhouettePoseNodeOptions::levels,
-            "low-pass levels, coarse to fine, in phase vectors (seed 4.4.2); half the grid's azimuths or more is "
-            "the full sampled model (144 for 288 x 73)");
+            "low-pass levels, coarse to fine, in phase vectors (seed 4.4.2); max(azimuths, 2 (polar rows - 1)) / 2 "
+            "or more is the full sampled model (144 for 288 x 73)");
     s.field("grid", &SilhouettePoseNodeOptions::grid,
-            "the surface model's samples [azimuths, polar rows pole to pole] (seed 4.4.2: 288 x 73); finer "
-            "follows the object's edges closer at about the square of the factor in time");
+            "the surface model's samples [azimuths, polar rows pole to pole] (seed 4.4.2: 288 x 73) of the body "
+            "and of parts without a grid of their own (the socket's cable and the motor's shaft keep 36 x 19); "
+            "finer follows the object's edges closer, at about the factor squared in time at open() and a few "
+            "times it in each fit");
     s.field("iterations", &SilhouettePoseNodeOptions::iterations, "silhouette extractions per level at most")
         .range(1, 1000);
     s.field("search_radius", &SilhouettePoseNodeOptions::search_radius,
@@ -85,8 +87,8 @@ struct SilhouettePoseNodeOptions {
         }
       }
       const auto whole_in = [](double v, double low, double high) { return v >= low && v <= high && v == std::floor(v); };
-      if (!whole_in(o.grid[0], 8, 4096) || int(o.grid[0]) % 2 != 0 || !whole_in(o.grid[1], 5, 2049))
-        c.error("grid", "must be whole numbers: an even count of azimuths in [8, 4096], polar rows in [5, 2049]");
+      if (!whole_in(o.grid[0], 8, 2048) || int(o.grid[0]) % 2 != 0 || !whole_in(o.grid[1], 5, 1025))
+        c.error("grid", "must be whole numbers: an even count of azimuths in [8, 2048], polar rows in [5, 1025]");
       for (double v : o.initial_pose)
         if (!std::isfinite(v)) c.error("initial_pose", "must be finite");
     });
@@ -180,7 +182,8 @@ class SilhouettePoseNode : public Node {
   // and the others whose single-view fit reaches history_min_fit (a start
   // that found no outline there is not worth a fit over views), one fit for
   // single-view fits within 2 deg and 5 mm of a better one. The fits over
-  // views replace the single-view ones: on this view alone a single-view fit
+  // views replace the single-view ones (which are sent as they are while no
+  // other view is kept): on this view alone a single-view fit
   // overlaps the outline better by construction, yet it is free in the
   // direction this view constrains weakly, which the other views fix. Then
   // this view joins the kept ones if its own fit is good, in place of a kept
@@ -190,12 +193,13 @@ class SilhouettePoseNode : public Node {
   void fit_over_views(ObjectHypotheses& out, silhouette::ImageOutline outline, const CameraModel& camera) {
     const Pose& wMc = *camera.wMc;
     const double own_fit = out.ranked.front().confidence;
-    // The kept view this one replaces, if any: it leaves this fit too.
+    // The kept view this one replaces, if any (only a view that will be kept
+    // replaces one): it leaves this fit too.
     const Eigen::Vector3d object = (wMc * out.ranked.front().cMo).translation;
     const auto direction = [&](const CameraModel& c) { return (c.wMc->translation - object).normalized(); };
     auto replaced = history_.end();
     double nearest_angle = options_.history_spacing_deg * kPi / 180.0;
-    for (auto kept = history_.begin(); kept != history_.end(); ++kept) {
+    for (auto kept = history_.begin(); own_fit >= options_.history_min_fit && kept != history_.end(); ++kept) {
       const double angle = std::acos(std::clamp(direction(kept->camera).dot(direction(camera)), -1.0, 1.0));
       if (angle < nearest_angle) {
         nearest_angle = angle;
@@ -212,7 +216,8 @@ class SilhouettePoseNode : public Node {
       for (const auto& h : out.ranked)
         if (single.empty() || h.confidence >= options_.history_min_fit) single.push_back(h.cMo);
       std::vector<Pose> starts;
-      for (std::size_t k : silhouette::distinct_poses(single, kSamePoseRotation, kSamePoseTranslation))
+      for (std::size_t k :
+           silhouette::distinct_poses(single, silhouette::kSamePoseRotation, silhouette::kSamePoseTranslation))
         starts.push_back(wMc * single[k]);
       out.ranked.clear();
       for (const auto& fit : silhouette::estimate_poses(views, *model_, starts, joint_))
@@ -226,9 +231,6 @@ class SilhouettePoseNode : public Node {
   }
 
   static constexpr double kPi = 3.14159265358979323846;
-  // Single-view fits this close start one fit over views between them.
-  static constexpr double kSamePoseRotation = 2.0 * kPi / 180.0;
-  static constexpr double kSamePoseTranslation = 0.005;
   SilhouettePoseNodeOptions options_;
   silhouette::SilhouettePoseOptions joint_;
   std::deque<silhouette::OutlineView> history_;

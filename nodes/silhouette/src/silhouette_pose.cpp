@@ -265,7 +265,6 @@ bool view_pairs(const ViewRays& view, const Surfaces& grid, const Pose& rMo, con
   for (std::size_t r = 0; r < view.rays.size(); ++r)
     if (distances[r] <= gate) {
       RayPointPair pair = ray_through(view.rays[r], silhouette.points[nearest[r]]);
-
       if (options.across_outline) pair.across = view.across[r];
       if (!view.is_reference) {
         // The ray through this camera's centre, seen from r.

@@ -116,6 +116,9 @@ MultiViewPoseResult estimate_pose(const std::vector<OutlineView>& views, const S
 // at the same pose: starts 1-3.5 deg apart on a survey of the socket ended
 // within 0.001 deg of each other). The indices, in order.
 std::vector<std::size_t> distinct_poses(const std::vector<Pose>& poses, double rotation, double translation);
+// silhouette.Pose's tolerances for distinct_poses before its fit over views.
+constexpr double kSamePoseRotation = 2.0 * 3.14159265358979323846 / 180.0;  // radians
+constexpr double kSamePoseTranslation = 0.005;                                // metres
 // Several starts over the same views, each fitted as estimate_pose does, in
 // parallel (oneTBB); the results in the starts' order, the same as one call
 // each.
