@@ -16,15 +16,12 @@
 
 #include "seed_corpus.hpp"
 #include "visatec/engine/parallel_for.hpp"
+#include "visatec/engine/sanitizers.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#if defined(VISATEC_ADDRESS_SANITIZER) || defined(VISATEC_THREAD_SANITIZER)
 #define VISATEC_REPLAY_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define VISATEC_REPLAY_SANITIZED 1
-#endif
 #endif
 
 #ifdef VISATEC_REPLAY_SANITIZED

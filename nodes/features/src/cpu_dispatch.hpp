@@ -7,13 +7,10 @@
 // thread: every program linking visatec_features died with SIGSEGV before main (in
 // __tsan_func_entry, called from the resolver). A TSan build takes the baseline
 // code; what it checks (who touches which memory, from which thread) is the same.
-#if defined(__SANITIZE_THREAD__)
+#include "visatec/engine/sanitizers.hpp"
+
+#ifdef VISATEC_THREAD_SANITIZER
 #define VISATEC_TARGET_CLONES
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define VISATEC_TARGET_CLONES
-#endif
-#endif
-#ifndef VISATEC_TARGET_CLONES
+#else
 #define VISATEC_TARGET_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
