@@ -80,9 +80,7 @@ ObjectHypotheses fuse(const IterationCase& c, const IterationResult& r) {
 }
 
 // silhouette.Pose's process(): the best fused hypotheses refined on this
-// view, the best of them and those fitting this view well then fitted over
-// the kept views and this one, one fit for those within 2 deg and 5 mm of a
-// better one (as the node).
+// view, then fitted over the kept views and this one (refit_over_views).
 ObjectHypotheses refine(const IterationCase& c, const ObjectHypotheses& fused) {
   std::vector<Pose> starts;
   for (const auto& h : fused.ranked)
@@ -99,14 +97,10 @@ ObjectHypotheses refine(const IterationCase& c, const ObjectHypotheses& fused) {
   if (out.ranked.empty()) return out;
   std::vector<silhouette::OutlineView> views = c.kept_views;
   views.push_back({std::move(outline), c.camera});
-  std::vector<Pose> single;
-  for (const auto& h : out.ranked)
-    if (single.empty() || h.confidence >= c.history_min_fit) single.push_back(h.cMo);
-  std::vector<Pose> joint_starts;
-  for (std::size_t k : silhouette::distinct_poses(single, silhouette::kSamePoseRotation, silhouette::kSamePoseTranslation))
-    joint_starts.push_back(*c.camera.wMc * single[k]);
+  std::vector<silhouette::SilhouettePoseResult> single;
+  for (const auto& h : out.ranked) single.push_back({h.cMo, h.confidence});
   out.ranked.clear();
-  for (const auto& fit : silhouette::estimate_poses(views, *c.model, joint_starts, c.joint)) {
+  for (const auto& fit : silhouette::refit_over_views(views, *c.model, single, c.history_min_fit, c.joint)) {
     ObjectHypothesis h;
     h.cMo = c.camera.wMc->inverse() * fit.wMo;
     h.confidence = fit.fit;

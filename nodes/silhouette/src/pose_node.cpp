@@ -211,16 +211,10 @@ class SilhouettePoseNode : public Node {
       if (kept != replaced) views.push_back(*kept);
     if (!views.empty()) {
       views.push_back({outline, camera});
-      // The best single-view fit and the others that fit this view well.
-      std::vector<Pose> single;
-      for (const auto& h : out.ranked)
-        if (single.empty() || h.confidence >= options_.history_min_fit) single.push_back(h.cMo);
-      std::vector<Pose> starts;
-      for (std::size_t k :
-           silhouette::distinct_poses(single, silhouette::kSamePoseRotation, silhouette::kSamePoseTranslation))
-        starts.push_back(wMc * single[k]);
+      std::vector<silhouette::SilhouettePoseResult> single;
+      for (const auto& h : out.ranked) single.push_back({h.cMo, h.confidence});
       out.ranked.clear();
-      for (const auto& fit : silhouette::estimate_poses(views, *model_, starts, joint_))
+      for (const auto& fit : silhouette::refit_over_views(views, *model_, single, options_.history_min_fit, joint_))
         out.ranked.push_back(hypothesis(wMc.inverse() * fit.wMo, fit.fit, camera));
       out.rank();
     }

@@ -420,6 +420,20 @@ std::vector<MultiViewPoseResult> estimate_poses(const std::vector<OutlineView>& 
   return results;
 }
 
+std::vector<MultiViewPoseResult> refit_over_views(const std::vector<OutlineView>& views, const SurfaceModel& model,
+                                                  const std::vector<SilhouettePoseResult>& single, double min_fit,
+                                                  const SilhouettePoseOptions& options) {
+  if (views.empty() || !views.back().camera.wMc)
+    throw std::invalid_argument("refit_over_views: needs views, the newest with its camera's wMc");
+  std::vector<Pose> poses;
+  for (const SilhouettePoseResult& s : single)
+    if (poses.empty() || s.fit >= min_fit) poses.push_back(s.cMo);
+  const Pose& wMc = *views.back().camera.wMc;
+  std::vector<Pose> starts;
+  for (std::size_t k : distinct_poses(poses, kSamePoseRotation, kSamePoseTranslation)) starts.push_back(wMc * poses[k]);
+  return estimate_poses(views, model, starts, options);
+}
+
 SilhouettePoseResult estimate_pose(const cv::Mat& image, const CameraModel& camera, const SurfaceModel& model,
                                    const Pose& cMo_start, const SilhouettePoseOptions& options) {
   return estimate_pose(image_outline(image, camera, options.threshold, options.channel), camera, model, cMo_start,

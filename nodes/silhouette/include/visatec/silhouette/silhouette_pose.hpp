@@ -125,5 +125,14 @@ constexpr double kSamePoseTranslation = 0.005;                                //
 std::vector<MultiViewPoseResult> estimate_poses(const std::vector<OutlineView>& views, const SurfaceModel& model,
                                                 const std::vector<Pose>& wMo_starts,
                                                 const SilhouettePoseOptions& options = {});
+// The fits over `views` that the newest view's single-view fits lead to
+// (`single`: ranked best first by their fit, cMo in the newest view's camera):
+// the best one's, and those of the others whose fit reaches `min_fit`, one for
+// fits within kSamePoseRotation and kSamePoseTranslation of a better one
+// (distinct_poses); in parallel, in that order. silhouette.Pose's refinement
+// over views.
+std::vector<MultiViewPoseResult> refit_over_views(const std::vector<OutlineView>& views, const SurfaceModel& model,
+                                                  const std::vector<SilhouettePoseResult>& single, double min_fit,
+                                                  const SilhouettePoseOptions& options = {});
 
 }  // namespace visatec::silhouette
