@@ -63,11 +63,12 @@ LabelledView labelled(const KnowledgeBase& base, const KnowledgeView& v, cv::Mat
 
 // The render at the base's optimal view, for the in-plane estimators (seed
 // 6.2: the 2D algorithm is trained there); none while no view is chosen. Its
-// id is the number after the last training view's: it is none of them.
-std::vector<LabelledView> optimal_view_of(const KnowledgeBase& base, const std::filesystem::path& folder) {
+// id is `id`, the number after the last training view's: it is none of them.
+std::vector<LabelledView> optimal_view_of(const KnowledgeBase& base, const std::filesystem::path& folder,
+                                          std::size_t id) {
   if (!base.optimal_view) return {};
   LabelledView l;
-  l.id = base.views.size();
+  l.id = id;
   l.image = read_png(folder / base.optimal_view->image);
   l.camera = base.camera;
   l.camera.wMc = base.optimal_wMc();
@@ -131,7 +132,7 @@ void retrain_estimators(const std::filesystem::path& folder, const std::vector<s
       throw KnowledgeError("knowledge base '" + folder.string() + "' has no database of estimator '" + name + "'");
     auto estimator = catalog.make(name, base.object);
     estimator->train(views);
-    if (estimator->in_plane_only()) estimator->train(optimal_view_of(base, folder));
+    if (estimator->in_plane_only()) estimator->train(optimal_view_of(base, folder, base.views.size()));
     const std::filesystem::path file = folder / estimator->database_file();
     const std::filesystem::path partial = folder / (estimator->database_file() + ".partial");
     estimator->save(partial);
@@ -264,7 +265,9 @@ TrainingReport train_object(const TrainingSettings& s) {
       auto estimator = s.catalog.make(name, base.object);
       estimator->train(old);
       estimator->train(fresh);
-      if (estimator->in_plane_only()) estimator->train(optimal_view_of(base, folder));
+      // The views being added are not in base.views yet: the id follows them too.
+      if (estimator->in_plane_only())
+        estimator->train(optimal_view_of(base, folder, base.views.size() + added.size()));
       estimator->save(temporary / estimator->database_file());
       base.estimators.push_back({name, estimator->database_version(), estimator->database_file()});
     }
