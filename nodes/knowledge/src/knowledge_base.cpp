@@ -112,6 +112,22 @@ YAML::Node yaml_list(const YAML::Node& node, const char* key, const std::string&
   return list;
 }
 
+// A view label's keys, inside an open map of knowledge.yaml.
+void emit_label(YAML::Emitter& y, const ViewLabel& label) {
+  y << YAML::Key << "theta" << YAML::Value << label.theta << YAML::Key << "phi" << YAML::Value << label.phi
+    << YAML::Key << "roll" << YAML::Value << label.roll << YAML::Key << "distance" << YAML::Value << label.distance;
+}
+
+// A view label from the map `node` of `source`, its fields named `where`.theta and so on.
+ViewLabel read_label(const YAML::Node& node, const std::string& source, const std::string& where) {
+  ViewLabel label;
+  label.theta = yaml_value<double>(node["theta"], source, where + ".theta");
+  label.phi = yaml_value<double>(node["phi"], source, where + ".phi");
+  label.roll = yaml_value<double>(node["roll"], source, where + ".roll");
+  label.distance = yaml_value<double>(node["distance"], source, where + ".distance");
+  return label;
+}
+
 }  // namespace
 
 const TrainedEstimator* KnowledgeBase::find_estimator(const std::string& name) const {
@@ -259,17 +275,18 @@ void write_knowledge_files(const std::filesystem::path& folder, const KnowledgeB
   y << YAML::Key << "optimal_view" << YAML::Value;
   if (base.optimal_view) {
     const OptimalView& o = *base.optimal_view;
-    y << YAML::Flow << YAML::BeginMap << YAML::Key << "theta" << YAML::Value << o.label.theta << YAML::Key << "phi"
-      << YAML::Value << o.label.phi << YAML::Key << "roll" << YAML::Value << o.label.roll << YAML::Key << "distance"
-      << YAML::Value << o.label.distance << YAML::Key << "image" << YAML::Value << o.image << YAML::EndMap;
+    y << YAML::Flow << YAML::BeginMap;
+    emit_label(y, o.label);
+    y << YAML::Key << "image" << YAML::Value << o.image << YAML::EndMap;
   } else {
     y << YAML::Null;
   }
   y << YAML::Key << "views" << YAML::Value << YAML::BeginSeq;
-  for (const auto& v : base.views)
-    y << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << v.id << YAML::Key << "theta"
-      << YAML::Value << v.label.theta << YAML::Key << "phi" << YAML::Value << v.label.phi << YAML::Key << "roll"
-      << YAML::Value << v.label.roll << YAML::Key << "distance" << YAML::Value << v.label.distance << YAML::EndMap;
+  for (const auto& v : base.views) {
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << v.id;
+    emit_label(y, v.label);
+    y << YAML::EndMap;
+  }
   y << YAML::EndSeq << YAML::EndMap;
   std::filesystem::create_directories(folder);
   write_text(manifest_file(folder),
@@ -352,10 +369,7 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
     } else {
       if (!o.IsMap()) fail(source, "optimal_view", "is not a map (theta, phi, roll, distance, image) or ~");
       OptimalView view;
-      view.label.theta = yaml_value<double>(o["theta"], source, "optimal_view.theta");
-      view.label.phi = yaml_value<double>(o["phi"], source, "optimal_view.phi");
-      view.label.roll = yaml_value<double>(o["roll"], source, "optimal_view.roll");
-      view.label.distance = yaml_value<double>(o["distance"], source, "optimal_view.distance");
+      view.label = read_label(o, source, "optimal_view");
       view.image = yaml_value<std::string>(o["image"], source, "optimal_view.image");
       std::string field;
       if (const std::string why = check_view_label(view.label, &field); !why.empty())
@@ -377,10 +391,7 @@ KnowledgeBase read_knowledge_base(const std::filesystem::path& folder) {
     KnowledgeView v;
     v.id = yaml_value<std::size_t>(views[i]["id"], source, where + ".id");
     if (v.id != i) fail(source, where + ".id", "is " + std::to_string(v.id) + ", expected " + std::to_string(i));
-    v.label.theta = yaml_value<double>(views[i]["theta"], source, where + ".theta");
-    v.label.phi = yaml_value<double>(views[i]["phi"], source, where + ".phi");
-    v.label.roll = yaml_value<double>(views[i]["roll"], source, where + ".roll");
-    v.label.distance = yaml_value<double>(views[i]["distance"], source, where + ".distance");
+    v.label = read_label(views[i], source, where);
     const auto pose = poses.find(v.id);
     if (pose == poses.end()) fail(gt_source, "view " + std::to_string(v.id), "is missing");
     if (!cameras.count(v.id)) fail(camera_source, "view " + std::to_string(v.id), "is missing");
